@@ -1,0 +1,10 @@
+add_executable(stampforge-cli
+  main.cpp
+  CliArgs.cpp
+  Report.cpp
+  MeshCommands.cpp
+  ShowCommand.cpp
+)
+target_include_directories(stampforge-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stampforge-cli PRIVATE stampforge_io stampforge_core Qt6::Core)
+stampforge_target_defaults(stampforge-cli)

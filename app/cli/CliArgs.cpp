@@ -1,0 +1,67 @@
+#include "CliArgs.h"
+
+#include "common/Error.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace sf::cli {
+namespace {
+
+std::string shortNumber(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+} // namespace
+
+CliArgs::CliArgs(const std::vector<std::string>& args, const std::set<std::string>& valueOptions,
+                 const std::set<std::string>& flags) {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a.rfind("--", 0) != 0 || a == "--") {
+            positional_.push_back(a);
+            continue;
+        }
+        std::string name = a.substr(2), inlineValue;
+        const bool hasInline = name.find('=') != std::string::npos;
+        if (hasInline) {
+            inlineValue = name.substr(name.find('=') + 1);
+            name = name.substr(0, name.find('='));
+        }
+        if (flags.count(name) && !hasInline) {
+            flags_.insert(name);
+        } else if (valueOptions.count(name)) {
+            if (!hasInline && i + 1 >= args.size())
+                throw UsageError{"--" + name + ": needs a value"};
+            values_[name] = hasInline ? inlineValue : args[++i];
+        } else {
+            throw UsageError{a + ": unknown option (see --help)"};
+        }
+    }
+}
+
+std::optional<std::string> CliArgs::value(const std::string& name) const {
+    auto it = values_.find(name);
+    if (it == values_.end())
+        return std::nullopt;
+    return it->second;
+}
+
+double CliArgs::number(const std::string& name, double fallback, double min, double max) const {
+    const auto text = value(name);
+    if (!text)
+        return fallback;
+    char* end = nullptr;
+    const double v = std::strtod(text->c_str(), &end);
+    if (text->empty() || *end != '\0' || !std::isfinite(v))
+        throw InvalidParameter("--" + name, "'" + *text + "' is not a number");
+    if (v < min || v > max)
+        throw InvalidParameter("--" + name, "'" + *text + "' is out of range [" + shortNumber(min) +
+                                                ", " + shortNumber(max) + "]");
+    return v;
+}
+
+} // namespace sf::cli

@@ -1,0 +1,41 @@
+// show PROJECT: what a project holds, stage by stage.
+#include "CliArgs.h"
+#include "Commands.h"
+#include "Report.h"
+
+#include "io/ProjectFile.h"
+#include "mesh/MeshStats.h"
+
+#include <filesystem>
+
+namespace sf::cli {
+
+int runShow(const Args& argv) {
+    const CliArgs args(argv, {}, {"json", "quiet"});
+    if (args.positional().size() != 1)
+        throw UsageError{"show: expects one project file (stampforge-cli show PROJECT)"};
+    const std::string& path = args.positional()[0];
+    const Project project = loadProject(path);
+    const MeshStats stats = computeStats(buildSurfaceMesh(project.skin));
+    Report report;
+    report.set("project", QString::fromStdString(path));
+    report.set("version", qint64(kProjectFormatVersion));
+    report.set("name", QString::fromStdString(project.name));
+    report.set("file_bytes", qint64(std::filesystem::file_size(path)));
+    report.set("source_file", QString::fromStdString(project.skinSource.fileName));
+    report.set("source_format", QString::fromStdString(project.skinSource.format));
+    report.set("vertices", qint64(stats.vertices));
+    report.set("faces", qint64(stats.faces));
+    report.set("components", qint64(stats.components));
+    report.set("closed", stats.closed);
+    report.set("bbox_min", toJson(stats.bounds.min));
+    report.set("bbox_max", toJson(stats.bounds.max));
+    // Stages that later issues fill in; zero until they exist in the project.
+    for (const char* stage : {"coarse_elements", "accurate_elements", "trajectories", "examples",
+                              "stamps"})
+        report.set(stage, 0);
+    report.print(args.flag("json"));
+    return 0;
+}
+
+} // namespace sf::cli

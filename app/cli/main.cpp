@@ -1,0 +1,73 @@
+// stampforge-cli: the headless door to everything the GUI does to a project.
+// One catch-all here maps failures to the exit statuses of the CLI contract.
+#include "CliArgs.h"
+#include "Commands.h"
+
+#include "common/Error.h"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+namespace sf::cli {
+
+const std::vector<Command>& commands() {
+    static const std::vector<Command> list = {
+        {"info", "import a mesh file and describe it",
+         "stampforge-cli info MESH [--json] [--import-timeout S] [--import-memory MIB]", runInfo},
+        {"new", "create a project from a mesh",
+         "stampforge-cli new PROJECT --mesh MESH [--name NAME] [--force] [--json]\n"
+         "                  [--import-timeout S] [--import-memory MIB]",
+         runNew},
+        {"show", "describe a project", "stampforge-cli show PROJECT [--json]", runShow},
+    };
+    return list;
+}
+
+namespace {
+
+void printUsage(std::FILE* out) {
+    std::fprintf(out, "usage: stampforge-cli COMMAND [ARGS] [OPTIONS]\n\ncommands:\n");
+    for (const Command& c : commands())
+        std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+    std::fprintf(out, "\n`stampforge-cli COMMAND --help` for a command's options.\n"
+                      "Exit status: 0 done, 1 the work failed, 2 bad usage or input.\n");
+}
+
+int dispatch(int argc, char** argv) {
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        printUsage(argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    const std::string name = argv[1];
+    for (const Command& c : commands()) {
+        if (name != c.name)
+            continue;
+        Args args(argv + 2, argv + argc);
+        for (const std::string& a : args)
+            if (a == "--help" || a == "-h") {
+                std::printf("%s\n  %s\n", c.usage, c.summary);
+                return 0;
+            }
+        return c.run(args);
+    }
+    throw UsageError{name + ": unknown command (stampforge-cli --help lists them)"};
+}
+
+} // namespace
+} // namespace sf::cli
+
+int main(int argc, char** argv) {
+    try {
+        return sf::cli::dispatch(argc, argv);
+    } catch (const sf::cli::UsageError& e) {
+        std::fprintf(stderr, "error: %s\n", e.message.c_str());
+    } catch (const sf::Error& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: internal: %s\n", e.what());
+        return 1;
+    }
+    return 2;
+}

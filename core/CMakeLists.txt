@@ -1,0 +1,24 @@
+# core: the headless product logic. stampforge_core links no Qt at all;
+# stampforge_io (the project file) is the one place QtCore is allowed.
+add_library(stampforge_core STATIC
+  mesh/IndexedMesh.cpp
+  mesh/MeshRepair.cpp
+  mesh/SurfaceMesh.cpp
+  mesh/MeshStats.cpp
+  mesh/MeshImport.cpp
+  mesh/IsolatedImport.cpp
+)
+target_include_directories(stampforge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stampforge_core
+  PUBLIC Eigen3::Eigen OpenMeshCore
+  PRIVATE assimp::assimp)
+# OpenMesh's headers need _USE_MATH_DEFINES on some platforms and warn under -Wshadow.
+target_compile_definitions(stampforge_core PUBLIC _USE_MATH_DEFINES)
+set_target_properties(stampforge_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+stampforge_target_defaults(stampforge_core)
+
+add_library(stampforge_io STATIC
+  io/ProjectFile.cpp
+)
+target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
+stampforge_target_defaults(stampforge_io)

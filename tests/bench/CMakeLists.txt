@@ -1,0 +1,1 @@
+# Benchmarks: built, never run by CTest by default.

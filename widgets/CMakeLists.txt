@@ -1,0 +1,12 @@
+# widgets: Qt widgets and the VTK viewport. VTK stays private to this target:
+# no header of widgets/ includes a VTK header.
+add_library(stampforge_widgets STATIC
+  viewport/Viewport.cpp
+)
+target_include_directories(stampforge_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stampforge_widgets
+  PUBLIC stampforge_core Qt6::Widgets Qt6::OpenGLWidgets
+  PRIVATE ${VTK_LIBRARIES})
+set_target_properties(stampforge_widgets PROPERTIES AUTOMOC ON)
+stampforge_target_defaults(stampforge_widgets)
+vtk_module_autoinit(TARGETS stampforge_widgets MODULES ${VTK_LIBRARIES})
