@@ -7,4 +7,5 @@ add_executable(stampforge-cli
 )
 target_include_directories(stampforge-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge-cli PRIVATE stampforge_io stampforge_core Qt6::Core)
+set_target_properties(stampforge-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${STAMPFORGE_BIN_DIR})
 stampforge_target_defaults(stampforge-cli)

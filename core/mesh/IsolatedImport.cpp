@@ -155,39 +155,65 @@ void writeAll(int fd, const std::vector<char>& data) {
     ::_exit(0); // no atexit handlers, no flushing of the parent's stdio buffers
 }
 
-// Reads until EOF or the deadline; returns false on timeout.
-bool readUntilEof(int fd, std::vector<char>& out, int timeoutMs) {
+// Reads the child's answer (`fds[0]`) and what it printed to stderr (`fds[1]`,
+// kept to its last 4 KB) until the answer's EOF; returns false on timeout.
+bool readUntilEof(const int fds[2], std::vector<char>& answer, std::string& diagnostics,
+                  int timeoutMs) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeoutMs);
     char chunk[65536];
+    pollfd p[2] = {{fds[0], POLLIN, 0}, {fds[1], POLLIN, 0}};
     for (;;) {
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
             deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0)
             return false;
-        pollfd p{fd, POLLIN, 0};
-        const int ready = ::poll(&p, 1, static_cast<int>(left.count()));
+        const int ready = ::poll(p, p[1].fd >= 0 ? 2 : 1, static_cast<int>(left.count()));
         if (ready < 0 && errno == EINTR)
             continue;
         if (ready <= 0)
             return false;
-        const ssize_t n = ::read(fd, chunk, sizeof chunk);
+        if (p[1].fd >= 0 && p[1].revents) {
+            const ssize_t n = ::read(p[1].fd, chunk, sizeof chunk);
+            if (n > 0)
+                diagnostics.append(chunk, static_cast<std::size_t>(n));
+            else
+                p[1].fd = -1; // stderr closed; keep waiting for the answer
+            if (diagnostics.size() > 4096)
+                diagnostics.erase(0, diagnostics.size() - 4096);
+        }
+        if (!p[0].revents)
+            continue;
+        const ssize_t n = ::read(fds[0], chunk, sizeof chunk);
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0)
             return true;
-        out.insert(out.end(), chunk, chunk + n);
+        answer.insert(answer.end(), chunk, chunk + n);
     }
 }
 
-std::string describeDeath(int status) {
+// The last non-empty line the importer printed, e.g. its failed assertion.
+std::string lastLine(const std::string& text) {
+    std::size_t end = text.find_last_not_of("\r\n \t");
+    if (end == std::string::npos)
+        return {};
+    const std::size_t newline = text.find_last_of('\n', end);
+    const std::size_t begin = newline == std::string::npos ? 0 : newline + 1;
+    return text.substr(begin, end + 1 - begin);
+}
+
+std::string describeDeath(int status, const std::string& diagnostics) {
+    std::string how;
     if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
         const char* name = sigabbrev_np(sig);
-        return "the importer failed on this file (it crashed with signal " + std::to_string(sig) +
-               (name ? std::string(", SIG") + name : std::string()) + ")";
+        how = "it crashed with signal " + std::to_string(sig) +
+              (name ? std::string(", SIG") + name : std::string());
+    } else {
+        how = "it exited with status " + std::to_string(WEXITSTATUS(status)) + " without an answer";
     }
-    return "the importer failed on this file (it exited with status " +
-           std::to_string(WEXITSTATUS(status)) + " without an answer)";
+    const std::string said = lastLine(diagnostics);
+    return "the importer failed on this file (" + how + (said.empty() ? "" : ": " + said) + ")";
 }
 
 std::string secondsText(int ms) {
@@ -199,23 +225,36 @@ std::string secondsText(int ms) {
 } // namespace
 
 ImportedMesh importMeshIsolated(const std::string& path, const ImportLimits& limits) {
-    int fds[2];
-    if (::pipe(fds) != 0)
+    int answer[2], errors[2];
+    if (::pipe(answer) != 0)
         throw ImportError(path, std::string("cannot start the importer: ") + std::strerror(errno));
+    if (::pipe(errors) != 0) {
+        ::close(answer[0]);
+        ::close(answer[1]);
+        throw ImportError(path, std::string("cannot start the importer: ") + std::strerror(errno));
+    }
+    std::fflush(nullptr); // the child must not inherit unflushed output
     const pid_t pid = ::fork();
     if (pid < 0) {
-        ::close(fds[0]);
-        ::close(fds[1]);
+        for (int fd : {answer[0], answer[1], errors[0], errors[1]})
+            ::close(fd);
         throw ImportError(path, std::string("cannot start the importer: ") + std::strerror(errno));
     }
     if (pid == 0) {
-        ::close(fds[0]);
-        runChild(path, limits, fds[1]);
+        ::close(answer[0]);
+        ::close(errors[0]);
+        ::dup2(errors[1], STDERR_FILENO); // assimp's assertion messages become our diagnostics
+        ::close(errors[1]);
+        runChild(path, limits, answer[1]);
     }
-    ::close(fds[1]);
+    ::close(answer[1]);
+    ::close(errors[1]);
     std::vector<char> message;
-    const bool finished = readUntilEof(fds[0], message, limits.timeoutMs);
-    ::close(fds[0]);
+    std::string diagnostics;
+    const int readEnds[2] = {answer[0], errors[0]};
+    const bool finished = readUntilEof(readEnds, message, diagnostics, limits.timeoutMs);
+    ::close(answer[0]);
+    ::close(errors[0]);
     if (!finished)
         ::kill(pid, SIGKILL);
     int status = 0;
@@ -225,7 +264,7 @@ ImportedMesh importMeshIsolated(const std::string& path, const ImportLimits& lim
         throw ImportError(path, "the importer failed on this file (no answer within " +
                                     secondsText(limits.timeoutMs) + ", stopped)");
     if (message.empty() || !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
-        throw ImportError(path, describeDeath(status));
+        throw ImportError(path, describeDeath(status, diagnostics));
     try {
         Reader reader(message);
         char tag;

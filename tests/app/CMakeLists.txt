@@ -1,0 +1,10 @@
+stampforge_add_test(tst_cli
+  SOURCES tst_cli.cpp ../core/MeshFixtures.cpp
+  LABEL app)
+add_dependencies(tst_cli stampforge-cli)
+
+stampforge_add_test(tst_mainwindow
+  SOURCES tst_mainwindow.cpp ../core/MeshFixtures.cpp
+  LIBS stampforge_gui
+  LABEL app)
+add_dependencies(tst_mainwindow stampforge-cli)

@@ -1,0 +1,234 @@
+// The authoring window driven as a user would: open, look, rotate, reset,
+// save as, reopen; bad files leave the open work intact; crash recovery.
+#include "../core/MeshFixtures.h"
+
+#include "MainWindow.h"
+#include "ProjectDocument.h"
+#include "RecoveryStore.h"
+
+#include "io/ProjectFile.h"
+#include "panels/WorkflowPanel.h"
+#include "viewport/Viewport.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace sf;
+
+namespace {
+
+// A closed box of 2x2 quads per side: enough triangles to shade.
+Project boxProject(const std::string& name) {
+    Project p;
+    p.name = name;
+    const double s[2] = {-1, 1};
+    for (double x : s)
+        for (double y : s)
+            for (double z : s)
+                p.skin.positions.push_back({x * 1.5, y, z * 0.5});
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+        p.skin.triangles.push_back({q[0], q[1], q[2]});
+        p.skin.triangles.push_back({q[0], q[2], q[3]});
+    }
+    p.skinSource.fileName = "box.obj";
+    p.skinSource.format = "obj";
+    return p;
+}
+
+double imageDifference(const QImage& a, const QImage& b) {
+    if (a.size() != b.size())
+        return 1.0;
+    double sum = 0;
+    for (int y = 0; y < a.height(); y += 2)
+        for (int x = 0; x < a.width(); x += 2) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            sum += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) +
+                   std::abs(p.blue() - q.blue());
+        }
+    return sum / (3.0 * 255.0 * (a.width() / 2) * (a.height() / 2));
+}
+
+} // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir dir_;
+    std::unique_ptr<gui::MainWindow> window_;
+    QString projectFile(const std::string& name) {
+        const QString path = dir_.filePath(QString::fromStdString(name) + ".sfproj");
+        saveProject(boxProject(name), path.toStdString());
+        return path;
+    }
+    QImage frame() { return window_->viewport()->grabFramebuffer(); }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void init();
+    void cleanup() { window_.reset(); }
+    void testDefaults();
+    void openProjectShowsTheMesh();
+    void cameraRotateAndReset();
+    void corruptProjectLeavesWorkIntact();
+    void saveAsWritesAFileThatReopens();
+    void importMeshRunsInAHelperProcess();
+    void importOfACrashingFileLeavesWorkIntact();
+    void recoveryFindsACrashedSession();
+};
+
+void TestMainWindow::init() {
+    window_ = std::make_unique<gui::MainWindow>();
+    window_->setInteractive(false);
+    window_->resize(1000, 700);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void TestMainWindow::testDefaults() {
+    QVERIFY(!window_->document()->hasProject());
+    QVERIFY(window_->document()->undoStack());
+    QVERIFY(window_->findChild<QAction*>("undoAction"));
+    QVERIFY(window_->findChild<QAction*>("redoAction"));
+    for (const char* dock : {"workflowDock", "propertiesDock", "logDock"})
+        QVERIFY2(window_->findChild<QDockWidget*>(dock), dock);
+    QVERIFY(window_->windowTitle().contains("no project"));
+}
+
+void TestMainWindow::openProjectShowsTheMesh() {
+    const QImage empty = frame();
+    QVERIFY(window_->openProject(projectFile("shown")));
+    QCOMPARE(window_->document()->project().skin.triangles.size(), std::size_t(12));
+    QVERIFY(window_->windowTitle().contains("shown.sfproj"));
+    auto* workflow = window_->findChild<widgets::WorkflowPanel*>();
+    QCOMPARE(workflow->state(widgets::WorkflowPanel::Stage::Mesh),
+             widgets::WorkflowPanel::State::Done);
+    const QImage shown = frame();
+    const QPoint centre(shown.width() / 2, shown.height() / 2);
+    QVERIFY(shown.pixelColor(centre) != empty.pixelColor(centre));
+    QVERIFY(imageDifference(empty, shown) > 0.02);
+}
+
+void TestMainWindow::cameraRotateAndReset() {
+    QVERIFY(window_->openProject(projectFile("camera")));
+    const QImage before = frame();
+    widgets::Viewport* vp = window_->viewport();
+    const QPoint c(vp->width() / 2, vp->height() / 2);
+    QTest::mousePress(vp, Qt::LeftButton, {}, c);
+    for (int i = 1; i <= 10; ++i) {
+        QMouseEvent move(QEvent::MouseMove, c + QPoint(15 * i, 6 * i), vp->mapToGlobal(c),
+                         Qt::NoButton, Qt::LeftButton, {});
+        QApplication::sendEvent(vp, &move);
+    }
+    QTest::mouseRelease(vp, Qt::LeftButton, {}, c + QPoint(150, 60));
+    const QImage rotated = frame();
+    QVERIFY2(imageDifference(before, rotated) > 0.01, "a drag did not rotate the view");
+    vp->resetCamera();
+    const QImage reset = frame();
+    QVERIFY2(imageDifference(before, reset) < 0.01, "reset did not restore the view");
+}
+
+void TestMainWindow::corruptProjectLeavesWorkIntact() {
+    QVERIFY(window_->openProject(projectFile("intact")));
+    const Project before = window_->document()->project();
+    const QString good = projectFile("tobreak");
+    QFile f(good);
+    QVERIFY(f.open(QIODevice::ReadWrite));
+    const QByteArray bytes = f.readAll();
+    f.resize(bytes.size() / 2);
+    f.close();
+    QVERIFY(!window_->openProject(good));
+    QVERIFY(window_->lastError().startsWith(good));
+    QVERIFY(window_->document()->project() == before);
+    QVERIFY(window_->windowTitle().contains("intact.sfproj"));
+}
+
+void TestMainWindow::saveAsWritesAFileThatReopens() {
+    QVERIFY(window_->openProject(projectFile("original")));
+    const QString copy = dir_.filePath("copy.sfproj");
+    QVERIFY(window_->saveProjectAs(copy));
+    QVERIFY(window_->windowTitle().contains("copy.sfproj"));
+    QVERIFY(!window_->document()->isModified());
+    QVERIFY(loadProject(copy.toStdString()) == window_->document()->project());
+    gui::MainWindow second;
+    second.setInteractive(false);
+    QVERIFY(second.openProject(copy));
+    QVERIFY(second.document()->project() == window_->document()->project());
+}
+
+void TestMainWindow::importMeshRunsInAHelperProcess() {
+    const QString mesh = dir_.filePath("imported.obj");
+    QVERIFY(test::writeFile(mesh, test::cubeObj()));
+    QSignalSpy done(window_.get(), &gui::MainWindow::importFinished);
+    window_->importMesh(mesh);
+    QVERIFY(done.wait(30000));
+    QCOMPARE(done.first().first().toBool(), true);
+    QCOMPARE(window_->document()->project().skin.positions.size(), std::size_t(8));
+    QCOMPARE(window_->document()->project().name, std::string("imported"));
+    QVERIFY(window_->document()->isModified()); // never saved yet
+}
+
+void TestMainWindow::importOfACrashingFileLeavesWorkIntact() {
+    QVERIFY(window_->openProject(projectFile("keep")));
+    const Project before = window_->document()->project();
+    const QString mesh = dir_.filePath("crash.ply");
+    QVERIFY(test::writeFile(mesh, test::plyThatAbortsAssimp()));
+    QSignalSpy done(window_.get(), &gui::MainWindow::importFinished);
+    window_->importMesh(mesh);
+    QVERIFY(done.wait(30000));
+    QCOMPARE(done.first().first().toBool(), false);
+    QVERIFY2(window_->lastError().contains("the importer failed on this file"),
+             qPrintable(window_->lastError()));
+    QVERIFY(window_->lastError().startsWith(mesh));
+    QVERIFY(window_->document()->project() == before);
+    QVERIFY(!window_->document()->isModified());
+}
+
+void TestMainWindow::recoveryFindsACrashedSession() {
+    const QString folder = dir_.filePath("recovery");
+    // A child session autosaves and dies without cleaning up, as in a crash.
+    const pid_t child = fork();
+    if (child == 0) {
+        gui::RecoveryStore crashed(folder);
+        crashed.save(boxProject("lost work"), "/somewhere/lost.sfproj");
+        _exit(0);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    QVERIFY(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    gui::RecoveryStore store(folder);
+    const QStringList orphans = store.orphans();
+    QCOMPARE(orphans.size(), 1);
+    const gui::RecoveredProject r = store.load(orphans.first());
+    QCOMPARE(r.project, boxProject("lost work"));
+    QCOMPARE(r.originalPath, QString("/somewhere/lost.sfproj"));
+    store.remove(orphans.first());
+    QVERIFY(store.orphans().isEmpty());
+    // Our own live session is never offered.
+    store.save(boxProject("live"), {});
+    QVERIFY(store.orphans().isEmpty());
+    QVERIFY(store.hasOwnRecovery());
+    store.discard();
+    QVERIFY(!store.hasOwnRecovery());
+}
+
+int main(int argc, char** argv) {
+    widgets::Viewport::prepareSurfaceFormat();
+    qputenv("STAMPFORGE_CLI", STAMPFORGE_BINARY_DIR "/bin/stampforge-cli");
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("StampForgeTests");
+    TestMainWindow test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_mainwindow.moc"
