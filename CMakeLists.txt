@@ -29,6 +29,9 @@ if(STAMPFORGE_BUILD_GUI)
     InteractionStyle RenderingFreeType RenderingAnnotation)
 endif()
 
+# Both executables in one folder: the GUI finds stampforge-cli next to itself.
+set(STAMPFORGE_BIN_DIR ${PROJECT_BINARY_DIR}/bin)
+
 enable_testing()
 
 add_subdirectory(core)

@@ -19,6 +19,11 @@ stampforge_target_defaults(stampforge_core)
 
 add_library(stampforge_io STATIC
   io/ProjectFile.cpp
+  io/AtomicFile.cpp
+  io/CborFields.cpp
+  io/Envelope.cpp
+  io/MeshBytes.cpp
+  io/ProjectSections.cpp
 )
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
 stampforge_target_defaults(stampforge_io)

@@ -5,7 +5,7 @@ A closed capsule (radius 0.5, straight part 1.0 along x) with smooth bumps, so
 that shading shows shape; parameters below. Run it again to regenerate."""
 import math, os
 
-RADIUS, LENGTH, RINGS, SEGMENTS, BUMPS, BUMP_DEPTH = 0.5, 1.0, 48, 64, 5, 0.04
+RADIUS, LENGTH, RINGS, SEGMENTS, BUMPS, BUMP_DEPTH = 0.5, 1.0, 48, 64, 6, 0.1
 
 def point(u, v):
     # u in [0, 1] along the capsule (hemisphere, cylinder, hemisphere), v around it

@@ -16,12 +16,12 @@ function(stampforge_add_test name)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABEL}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-# TEMP-INTEGRATION: guards removed once every area exists
-foreach(area core io widgets app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
-endforeach()
+add_subdirectory(core)
+add_subdirectory(io)
+if(STAMPFORGE_BUILD_GUI)
+  add_subdirectory(widgets)
+  add_subdirectory(app)
+endif()
 add_subdirectory(bench)
 
 # The layering rule of docs/architecture: core/ includes no GUI or VTK header,

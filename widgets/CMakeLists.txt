@@ -2,6 +2,10 @@
 # no header of widgets/ includes a VTK header.
 add_library(stampforge_widgets STATIC
   viewport/Viewport.cpp
+  viewport/CameraFit.cpp
+  viewport/SkinGeometry.cpp
+  panels/WorkflowPanel.cpp
+  panels/ProjectSummaryPanel.cpp
 )
 target_include_directories(stampforge_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_widgets

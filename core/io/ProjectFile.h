@@ -10,10 +10,14 @@
 
 namespace sf {
 
+// Bumped only when an older reader would misread a file; new sections need no
+// bump (docs/project-format.md, "Compatibility").
 inline constexpr std::uint32_t kProjectFormatVersion = 1;
 
 // Writes atomically: the previous file at `path` survives any crash, kill or full
-// disk during the save. Throws ProjectFormatError (naming the file) on failure.
+// disk during the save. Throws ProjectFormatError (naming the file) on failure,
+// and before touching the disk if the project would not load again (a position
+// that is not finite, an index out of range, text that is not UTF-8).
 void saveProject(const Project& project, const std::string& path);
 
 // Throws ProjectFormatError naming the file and the reason (missing, truncated,

@@ -1,11 +1,10 @@
 #pragma once
 // The 3D viewport: a QOpenGLWidget hosting a VTK render window (VTK's own Qt
 // module is built against Qt 5 on Debian 12, so the bridge is ours). No VTK type
-// appears in this header; everything VTK lives in Viewport.cpp.
+// appears in this header; everything VTK lives in the .cpp files next to it.
 
 #include <QImage>
 #include <QOpenGLWidget>
-
 #include <memory>
 
 namespace sf {

@@ -1,0 +1,20 @@
+# The GUI: a library (so GUI tests drive the real window) and the executable.
+add_library(stampforge_gui STATIC
+  MainWindow.cpp
+  ProjectDocument.cpp
+  MeshImportJob.cpp
+  RecoveryStore.cpp
+  Settings.cpp
+  PreferencesDialog.cpp
+)
+target_include_directories(stampforge_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stampforge_gui PUBLIC stampforge_widgets stampforge_io Qt6::Widgets)
+set_target_properties(stampforge_gui PROPERTIES AUTOMOC ON)
+stampforge_target_defaults(stampforge_gui)
+
+add_executable(stampforge main.cpp)
+target_link_libraries(stampforge PRIVATE stampforge_gui)
+target_compile_definitions(stampforge PRIVATE STAMPFORGE_VERSION="${PROJECT_VERSION}")
+set_target_properties(stampforge PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${STAMPFORGE_BIN_DIR})
+add_dependencies(stampforge stampforge-cli) # imports run in stampforge-cli
+stampforge_target_defaults(stampforge)

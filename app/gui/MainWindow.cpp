@@ -1,0 +1,484 @@
+#include "MainWindow.h"
+
+#include "MeshImportJob.h"
+#include "PreferencesDialog.h"
+#include "ProjectDocument.h"
+#include "RecoveryStore.h"
+#include "Settings.h"
+
+#include "common/Error.h"
+#include "panels/ProjectSummaryPanel.h"
+#include "panels/WorkflowPanel.h"
+#include "viewport/Viewport.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLocale>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+
+namespace sf::gui {
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+const char* const kMeshFilter =
+    "Meshes (*.obj *.stl *.ply *.off *.gltf *.glb *.fbx *.dae *.3ds);;All files (*)";
+const char* const kProjectFilter = "StampForge projects (*.sfproj);;All files (*)";
+
+bool isProjectFile(const QString& path) {
+    return QFileInfo(path).suffix().compare("sfproj", Qt::CaseInsensitive) == 0;
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), document_(new ProjectDocument(this)),
+      viewport_(new widgets::Viewport(this)), importJob_(new MeshImportJob(this)),
+      recovery_(std::make_unique<RecoveryStore>()) {
+    setObjectName("mainWindow");
+    setCentralWidget(viewport_);
+    setAcceptDrops(true);
+    createActions();
+    createDocks();
+    createMenus();
+    statusCounts_ = new QLabel(this);
+    statusFrame_ = new QLabel(this);
+    statusBar()->addWidget(statusCounts_, 1);
+    statusBar()->addPermanentWidget(statusFrame_);
+    connect(viewport_, &widgets::Viewport::frameRendered, this, [this](double ms) {
+        statusFrame_->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1));
+    });
+    connect(document_, &ProjectDocument::projectReplaced, this, &MainWindow::refreshFromDocument);
+    connect(document_, &ProjectDocument::stateChanged, this, &MainWindow::refreshTitle);
+    connect(importJob_, &MeshImportJob::finished, this, [this](const Project& project) {
+        if (importProgress_)
+            importProgress_->reset();
+        document_->reset(project, {});
+        log(tr("Imported %1: %2 vertices, %3 faces")
+                .arg(QString::fromStdString(project.skinSource.fileName))
+                .arg(project.skin.positions.size())
+                .arg(project.skin.triangles.size()));
+        emit importFinished(true);
+    });
+    connect(importJob_, &MeshImportJob::failed, this, [this](const QString& message) {
+        if (importProgress_)
+            importProgress_->reset();
+        showError(tr("Import failed"), message,
+                  tr("Your open project is unchanged. Check the file in the program that wrote "
+                     "it, or export it again as OBJ, STL or PLY."));
+        emit importFinished(false);
+    });
+    connect(&autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
+    restoreSettings();
+    refreshFromDocument();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createActions() {
+    QUndoStack* undo = document_->undoStack();
+    QAction* undoAction = undo->createUndoAction(this, tr("&Undo"));
+    undoAction->setShortcut(QKeySequence::Undo);
+    undoAction->setObjectName("undoAction");
+    QAction* redoAction = undo->createRedoAction(this, tr("&Redo"));
+    redoAction->setShortcuts({QKeySequence::Redo, QKeySequence(tr("Ctrl+Y"))});
+    redoAction->setObjectName("redoAction");
+    addActions({undoAction, redoAction});
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newAction = file->addAction(tr("&New from Mesh…"), this, &MainWindow::newFromMesh);
+    newAction->setShortcut(QKeySequence::New);
+    newAction->setToolTip(tr("Import a mesh file (OBJ, STL, PLY, OFF, glTF, FBX, Collada) as the "
+                             "skin of a new project"));
+    QAction* openAction = file->addAction(tr("&Open…"), this, &MainWindow::open);
+    openAction->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addSeparator();
+    saveAction_ = file->addAction(tr("&Save"), this, &MainWindow::save);
+    saveAction_->setShortcut(QKeySequence::Save);
+    saveAsAction_ = file->addAction(tr("Save &As…"), this, &MainWindow::saveAs);
+    saveAsAction_->setShortcut(QKeySequence::SaveAs);
+    closeAction_ = file->addAction(tr("&Close Project"), this, [this] {
+        if (maybeSave()) {
+            document_->close();
+            recovery_->discard();
+        }
+    });
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addActions(actions());
+    edit->addSeparator();
+    edit->addAction(tr("&Preferences…"), this, &MainWindow::showPreferences)
+        ->setShortcut(QKeySequence::Preferences);
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    QAction* reset = viewMenu_->addAction(tr("&Reset Camera"), viewport_,
+                                          &widgets::Viewport::resetCamera);
+    reset->setShortcut(Qt::Key_R);
+    QAction* fit = viewMenu_->addAction(tr("&Fit View"), viewport_, &widgets::Viewport::fitView);
+    fit->setShortcut(Qt::Key_F);
+    using SV = widgets::Viewport::StandardView;
+    QMenu* views = viewMenu_->addMenu(tr("Standard &Views"));
+    for (auto [name, view] : {std::pair{tr("&Front"), SV::Front}, {tr("&Back"), SV::Back},
+                              {tr("&Left"), SV::Left}, {tr("&Right"), SV::Right},
+                              {tr("&Top"), SV::Top}, {tr("B&ottom"), SV::Bottom},
+                              {tr("&Isometric"), SV::Isometric}})
+        views->addAction(name, viewport_, [this, v = view] { viewport_->setStandardView(v); });
+    viewMenu_->addSeparator();
+    auto toggle = [this](const QString& name, bool on, auto slot) {
+        QAction* a = viewMenu_->addAction(name);
+        a->setCheckable(true);
+        a->setChecked(on);
+        connect(a, &QAction::toggled, viewport_, slot);
+        return a;
+    };
+    toggle(tr("Show &Skin"), true, &widgets::Viewport::setSkinVisible);
+    toggle(tr("Show &Edges"), false, &widgets::Viewport::setEdgesVisible);
+    toggle(tr("Show &Axes"), true, &widgets::Viewport::setAxesVisible);
+    toggle(tr("Show Frame &Time"), false, &widgets::Viewport::setFrameTimeVisible);
+    viewMenu_->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        viewMenu_->addAction(dock->toggleViewAction());
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About StampForge"), this, [this] {
+        QMessageBox::about(this, tr("About StampForge"),
+                           tr("<b>StampForge %1</b><p>Data-driven deformation detail for coarse "
+                              "interactive elastic objects, after Seiler, Spillmann and Harders "
+                              "(SCA 2012).</p>")
+                               .arg(QApplication::applicationVersion()));
+    });
+
+    QToolBar* tools = addToolBar(tr("Main"));
+    tools->setObjectName("mainToolBar");
+    tools->addActions({newAction, openAction, saveAction_});
+    tools->addSeparator();
+    tools->addActions({reset, fit});
+    updateRecentMenu();
+}
+
+void MainWindow::createDocks() {
+    auto addDock = [this](const QString& title, const char* name, QWidget* content,
+                          Qt::DockWidgetArea area) {
+        auto* dock = new QDockWidget(title, this);
+        dock->setObjectName(name);
+        dock->setWidget(content);
+        addDockWidget(area, dock);
+    };
+    workflow_ = new widgets::WorkflowPanel(this);
+    addDock(tr("Workflow"), "workflowDock", workflow_, Qt::LeftDockWidgetArea);
+    summary_ = new widgets::ProjectSummaryPanel(this);
+    addDock(tr("Properties"), "propertiesDock", summary_, Qt::RightDockWidgetArea);
+    log_ = new QPlainTextEdit(this);
+    log_->setObjectName("logView");
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(2000);
+    addDock(tr("Log"), "logDock", log_, Qt::BottomDockWidgetArea);
+}
+
+void MainWindow::restoreSettings() {
+    QSettings settings;
+    if (!restoreGeometry(settings.value("window/geometry").toByteArray()))
+        resize(1280, 800);
+    if (!restoreState(settings.value("window/state").toByteArray())) {
+        // First start: the viewport gets the room, the docks what they need.
+        const auto docks = findChildren<QDockWidget*>();
+        for (QDockWidget* dock : docks) {
+            if (dockWidgetArea(dock) == Qt::BottomDockWidgetArea)
+                resizeDocks({dock}, {140}, Qt::Vertical);
+            else
+                resizeDocks({dock}, {dock->objectName() == "workflowDock" ? 200 : 300},
+                            Qt::Horizontal);
+        }
+    }
+    autosaveTimer_.start(settings::autosaveIntervalSeconds() * 1000);
+}
+
+void MainWindow::refreshFromDocument() {
+    const bool has = document_->hasProject();
+    if (has)
+        viewport_->setSkin(document_->project().skin);
+    else
+        viewport_->clearSkin();
+    summary_->showProject(has ? &document_->project() : nullptr);
+    workflow_->setState(widgets::WorkflowPanel::Stage::Mesh,
+                        has ? widgets::WorkflowPanel::State::Done
+                            : widgets::WorkflowPanel::State::NotStarted);
+    const QLocale locale;
+    statusCounts_->setText(
+        has ? tr("Mesh: %1 vertices, %2 faces")
+                  .arg(locale.toString(qulonglong(document_->project().skin.positions.size())),
+                       locale.toString(qulonglong(document_->project().skin.triangles.size())))
+            : tr("No project — File ▸ New from Mesh (Ctrl+N), or drop a mesh file here"));
+    saveAsAction_->setEnabled(has);
+    closeAction_->setEnabled(has);
+    refreshTitle();
+}
+
+void MainWindow::refreshTitle() {
+    saveAction_->setEnabled(document_->hasProject());
+    const QString name = document_->hasProject() ? document_->displayName() : tr("no project");
+    setWindowTitle(name + "[*] — StampForge");
+    setWindowModified(document_->isModified());
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = QSettings().value("recentFiles").toStringList();
+    for (const QString& f : files)
+        recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
+            if (maybeSave())
+                openProject(f);
+        })->setToolTip(f);
+    if (!files.isEmpty()) {
+        recentMenu_->addSeparator();
+        recentMenu_->addAction(tr("Clear List"), this, [this] {
+            QSettings().remove("recentFiles");
+            updateRecentMenu();
+        });
+    }
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QSettings settings;
+    QStringList files = settings.value("recentFiles").toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > kMaxRecentFiles)
+        files.removeLast();
+    settings.setValue("recentFiles", files);
+    updateRecentMenu();
+}
+
+bool MainWindow::openPath(const QString& path) {
+    if (isProjectFile(path))
+        return openProject(path);
+    importMesh(path);
+    return true;
+}
+
+bool MainWindow::openProject(const QString& path) {
+    try {
+        document_->open(path);
+    } catch (const Error& e) {
+        showError(tr("Cannot open project"), QString::fromUtf8(e.what()),
+                  tr("The project that was open is unchanged. If the file was damaged, "
+                     "look for a recovery file or an earlier copy."));
+        return false;
+    }
+    recovery_->discard();
+    addRecentFile(path);
+    setLastFolder(path);
+    log(tr("Opened %1").arg(path));
+    return true;
+}
+
+void MainWindow::importMesh(const QString& path) {
+    if (importJob_->isRunning())
+        importJob_->cancel();
+    setLastFolder(path);
+    log(tr("Importing %1 …").arg(path));
+    const int timeoutMs = settings::importTimeoutSeconds() * 1000;
+    importJob_->start(path, timeoutMs);
+    if (!interactive_)
+        return;
+    if (!importProgress_) {
+        importProgress_ = new QProgressDialog(this);
+        importProgress_->setWindowTitle(tr("Importing"));
+        importProgress_->setRange(0, 0); // the importer reports no progress: a busy bar
+        importProgress_->setMinimumDuration(300);
+        importProgress_->setAutoReset(false);
+        connect(importProgress_, &QProgressDialog::canceled, this, [this] {
+            importJob_->cancel();
+            log(tr("Import cancelled"));
+            emit importFinished(false);
+        });
+    }
+    importProgress_->setLabelText(tr("Importing %1 …").arg(QFileInfo(path).fileName()));
+    importProgress_->open();
+}
+
+bool MainWindow::saveProjectAs(const QString& path) {
+    try {
+        document_->saveAs(path);
+    } catch (const Error& e) {
+        showError(tr("Cannot save project"), QString::fromUtf8(e.what()),
+                  tr("Nothing was overwritten. Choose another folder or free some disk space, "
+                     "then save again."));
+        return false;
+    }
+    recovery_->discard();
+    addRecentFile(path);
+    setLastFolder(path);
+    log(tr("Saved %1").arg(path));
+    return true;
+}
+
+bool MainWindow::save() {
+    if (!document_->hasProject())
+        return false;
+    if (document_->filePath().isEmpty())
+        return saveAs();
+    return saveProjectAs(document_->filePath());
+}
+
+bool MainWindow::saveAs() {
+    if (!document_->hasProject())
+        return false;
+    const QString suggested =
+        lastFolder() + "/" + QString::fromStdString(document_->project().name) + ".sfproj";
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggested,
+                                                tr(kProjectFilter));
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += ".sfproj";
+    return saveProjectAs(path);
+}
+
+void MainWindow::newFromMesh() {
+    if (!maybeSave())
+        return;
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("New Project from Mesh"), lastFolder(), tr(kMeshFilter));
+    if (!path.isEmpty())
+        importMesh(path);
+}
+
+void MainWindow::open() {
+    if (!maybeSave())
+        return;
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open Project"), lastFolder(), tr(kProjectFilter));
+    if (!path.isEmpty())
+        openProject(path);
+}
+
+bool MainWindow::maybeSave() {
+    if (!document_->isModified() || !interactive_)
+        return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"),
+        tr("“%1” has unsaved changes. Save them first?").arg(document_->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::autosave() {
+    if (!document_->isModified())
+        return;
+    try {
+        recovery_->save(document_->project(), document_->filePath());
+        statusBar()->showMessage(tr("Recovery copy saved"), 2000);
+    } catch (const Error& e) {
+        log(tr("Autosave failed: %1").arg(e.what()));
+    }
+}
+
+void MainWindow::offerRecovery() {
+    for (const QString& path : recovery_->orphans()) {
+        RecoveredProject recovered;
+        try {
+            recovered = recovery_->load(path);
+        } catch (const Error& e) {
+            log(tr("Unreadable recovery file removed: %1").arg(e.what()));
+            recovery_->remove(path);
+            continue;
+        }
+        const QString name = QString::fromStdString(recovered.project.name);
+        const auto answer =
+            !interactive_ ? QMessageBox::No
+                          : QMessageBox::question(
+                                this, tr("Recover unsaved work?"),
+                                tr("StampForge did not close properly. Unsaved work on “%1” was "
+                                   "kept from %2. Recover it?")
+                                    .arg(name, QFileInfo(path).lastModified().toString()),
+                                QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+        if (answer == QMessageBox::Yes) {
+            document_->reset(std::move(recovered.project), {});
+            log(tr("Recovered unsaved work on %1").arg(name));
+        }
+        recovery_->remove(path);
+        if (answer == QMessageBox::Yes)
+            break; // one document per window
+    }
+}
+
+void MainWindow::showPreferences() {
+    PreferencesDialog dialog(this);
+    if (dialog.exec() == QDialog::Accepted)
+        autosaveTimer_.start(settings::autosaveIntervalSeconds() * 1000);
+}
+
+void MainWindow::showError(const QString& title, const QString& message, const QString& advice) {
+    lastError_ = message;
+    log(title + ": " + message);
+    if (!interactive_)
+        return;
+    QMessageBox box(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
+    box.setInformativeText(advice);
+    box.exec();
+}
+
+void MainWindow::log(const QString& line) {
+    log_->appendPlainText(QDateTime::currentDateTime().toString("HH:mm:ss  ") + line);
+}
+
+QString MainWindow::lastFolder() const {
+    return QSettings().value("lastFolder", QDir::homePath()).toString();
+}
+
+void MainWindow::setLastFolder(const QString& fileOrFolder) {
+    const QFileInfo info(fileOrFolder);
+    QSettings().setValue("lastFolder", info.isDir() ? info.absoluteFilePath() : info.absolutePath());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    importJob_->cancel();
+    recovery_->discard();
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls() && event->mimeData()->urls().first().isLocalFile())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QString path = event->mimeData()->urls().first().toLocalFile();
+    event->acceptProposedAction();
+    if (maybeSave())
+        openPath(path);
+}
+
+} // namespace sf::gui

@@ -1,0 +1,101 @@
+#pragma once
+// The authoring window: viewport in the middle, workflow on the left,
+// properties on the right, log at the bottom (../shared/design/gui.md).
+
+#include <QMainWindow>
+#include <QStringList>
+#include <QTimer>
+
+#include <memory>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QProgressDialog;
+
+namespace sf::widgets {
+class ProjectSummaryPanel;
+class Viewport;
+class WorkflowPanel;
+} // namespace sf::widgets
+
+namespace sf::gui {
+
+class MeshImportJob;
+class ProjectDocument;
+class RecoveryStore;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    ProjectDocument* document() const { return document_; }
+    widgets::Viewport* viewport() const { return viewport_; }
+    RecoveryStore* recovery() const { return recovery_.get(); }
+
+    // Opens a project or imports a mesh, by extension. Errors are shown in a
+    // dialog (unless `quiet`, then only logged); returns whether it worked.
+    bool openPath(const QString& path);
+    bool openProject(const QString& path);
+    void importMesh(const QString& path);
+    bool saveProjectAs(const QString& path);
+    // Offers what crashed sessions left behind (call once the window is shown).
+    void offerRecovery();
+    // No dialogs: errors are only logged (tests, --screenshot).
+    void setInteractive(bool interactive) { interactive_ = interactive; }
+    QString lastError() const { return lastError_; }
+
+signals:
+    // A mesh import finished, successfully or not.
+    void importFinished(bool ok);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void createMenus();
+    void createDocks();
+    void restoreSettings();
+    void refreshFromDocument();
+    void refreshTitle();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    bool maybeSave();
+    bool save();
+    bool saveAs();
+    void newFromMesh();
+    void open();
+    void autosave();
+    void showPreferences();
+    void showError(const QString& title, const QString& message, const QString& advice);
+    void log(const QString& line);
+    QString lastFolder() const;
+    void setLastFolder(const QString& fileOrFolder);
+
+    ProjectDocument* document_;
+    widgets::Viewport* viewport_;
+    widgets::WorkflowPanel* workflow_ = nullptr;
+    widgets::ProjectSummaryPanel* summary_ = nullptr;
+    QPlainTextEdit* log_ = nullptr;
+    QLabel* statusCounts_ = nullptr;
+    QLabel* statusFrame_ = nullptr;
+    MeshImportJob* importJob_;
+    QProgressDialog* importProgress_ = nullptr;
+    std::unique_ptr<RecoveryStore> recovery_;
+    QTimer autosaveTimer_;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QAction* saveAction_ = nullptr;
+    QAction* saveAsAction_ = nullptr;
+    QAction* closeAction_ = nullptr;
+    bool interactive_ = true;
+    QString lastError_;
+};
+
+} // namespace sf::gui

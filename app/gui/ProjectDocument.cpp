@@ -1,0 +1,58 @@
+#include "ProjectDocument.h"
+
+#include "io/ProjectFile.h"
+
+#include <QFileInfo>
+
+namespace sf::gui {
+
+ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent) {
+    connect(&undoStack_, &QUndoStack::cleanChanged, this, &ProjectDocument::stateChanged);
+}
+
+QString ProjectDocument::displayName() const {
+    if (!hasProject_)
+        return {};
+    if (!filePath_.isEmpty())
+        return QFileInfo(filePath_).fileName();
+    return QString::fromStdString(project_.name) + " (unsaved)";
+}
+
+bool ProjectDocument::isModified() const {
+    return hasProject_ && (neverSaved_ || !undoStack_.isClean());
+}
+
+void ProjectDocument::reset(Project project, const QString& path) {
+    project_ = std::move(project);
+    hasProject_ = true;
+    filePath_ = path;
+    neverSaved_ = path.isEmpty();
+    undoStack_.clear();
+    emit projectReplaced();
+    emit stateChanged();
+}
+
+void ProjectDocument::close() {
+    project_ = Project{};
+    hasProject_ = false;
+    neverSaved_ = false;
+    filePath_.clear();
+    undoStack_.clear();
+    emit projectReplaced();
+    emit stateChanged();
+}
+
+void ProjectDocument::open(const QString& path) {
+    Project loaded = loadProject(path.toStdString()); // throws before anything changes
+    reset(std::move(loaded), QFileInfo(path).absoluteFilePath());
+}
+
+void ProjectDocument::saveAs(const QString& path) {
+    saveProject(project_, path.toStdString());
+    filePath_ = QFileInfo(path).absoluteFilePath();
+    neverSaved_ = false;
+    undoStack_.setClean();
+    emit stateChanged();
+}
+
+} // namespace sf::gui

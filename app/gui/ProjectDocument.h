@@ -1,0 +1,47 @@
+#pragma once
+// The open project as the GUI sees it: the core Project, the file it lives in,
+// the undo stack that every edit goes through, and whether it needs saving.
+
+#include "project/Project.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+namespace sf::gui {
+
+class ProjectDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit ProjectDocument(QObject* parent = nullptr);
+
+    const Project& project() const { return project_; }
+    bool hasProject() const { return hasProject_; }
+    // The .sfproj path, empty for a project not yet saved.
+    const QString& filePath() const { return filePath_; }
+    QString displayName() const;
+    bool isModified() const;
+    QUndoStack* undoStack() { return &undoStack_; }
+
+    // Replaces the document. `path` empty means "never saved" (modified).
+    void reset(Project project, const QString& path);
+    void close();
+    // Throws sf::Error naming the file; the document is unchanged on failure.
+    void open(const QString& path);
+    void saveAs(const QString& path);
+
+signals:
+    // The project was replaced (opened, created, closed).
+    void projectReplaced();
+    // Modified state, file path or name changed.
+    void stateChanged();
+
+private:
+    Project project_;
+    bool hasProject_ = false;
+    bool neverSaved_ = false;
+    QString filePath_;
+    QUndoStack undoStack_;
+};
+
+} // namespace sf::gui

@@ -1,0 +1,148 @@
+#include "io/CborFields.h"
+
+#include "io/PayloadError.h"
+
+#include <QCborStreamReader>
+#include <QCborValue>
+#include <QSet>
+
+namespace sf::io {
+
+namespace {
+
+// The sections of format 1 nest three deep; the margin leaves later sections room
+// while keeping the recursive walk (and QCborValue's) far from the stack's end.
+constexpr int kMaxDepth = 32;
+
+[[noreturn]] void failReader(QCborStreamReader& reader) {
+    throw PayloadError("malformed payload: " + reader.lastError().toString().toStdString() +
+                       " at byte " + std::to_string(reader.currentOffset()));
+}
+
+// QCborValue reserves room for a container's announced length before it reads
+// the elements; a walk with the stream reader, which allocates nothing, first
+// proves that every announced length is backed by real bytes.
+void walk(QCborStreamReader& reader, int depth) {
+    if (depth > kMaxDepth)
+        throw PayloadError("malformed payload: nested deeper than " + std::to_string(kMaxDepth) +
+                           " levels");
+    if (!reader.isContainer()) {
+        if (!reader.next())
+            failReader(reader);
+        return;
+    }
+    if (!reader.enterContainer())
+        failReader(reader);
+    while (reader.hasNext())
+        walk(reader, depth + 1);
+    if (reader.lastError() != QCborError::NoError || !reader.leaveContainer())
+        failReader(reader);
+}
+
+void checkWellFormed(const QByteArray& payload) {
+    QCborStreamReader reader(payload);
+    walk(reader, 0);
+    if (reader.currentOffset() != payload.size())
+        throw PayloadError("malformed payload: unexpected bytes after the CBOR data item");
+}
+
+} // namespace
+
+QCborMap decodePayloadMap(const QByteArray& payload) {
+    checkWellFormed(payload);
+    QCborParserError error;
+    const QCborValue value = QCborValue::fromCbor(payload, &error);
+    if (error.error != QCborError::NoError)
+        throw PayloadError("malformed payload: " + error.errorString().toStdString());
+    if (!value.isMap())
+        throw PayloadError("malformed payload: the top level is not a CBOR map");
+    return value.toMap();
+}
+
+FieldReader::FieldReader(const QCborMap& map, std::string where, const char* noun)
+    : map_(map), where_(std::move(where)), noun_(noun) {
+    QSet<QString> seen;
+    for (auto it = map_.cbegin(); it != map_.cend(); ++it) {
+        if (!it.key().isString())
+            fail("a key is not a text string");
+        if (seen.contains(it.key().toString()))
+            fail("the key '" + it.key().toString().toStdString() + "' appears twice");
+        seen.insert(it.key().toString());
+    }
+}
+
+bool FieldReader::has(QAnyStringView key) const {
+    return map_.contains(key.toString());
+}
+
+std::string FieldReader::text(QAnyStringView key) const {
+    const QCborValue value = field(key);
+    if (!value.isString())
+        wrongType(key, "a text string");
+    return value.toString().toStdString();
+}
+
+std::uint64_t FieldReader::count(QAnyStringView key, std::uint64_t max) const {
+    const QCborValue value = field(key);
+    if (!value.isInteger())
+        wrongType(key, "an integer");
+    const qint64 n = value.toInteger();
+    if (n < 0 || std::uint64_t(n) > max)
+        fail(entry(key) + " is " + std::to_string(n) + ", outside [0, " + std::to_string(max) +
+             "]");
+    return std::uint64_t(n);
+}
+
+QByteArray FieldReader::bytes(QAnyStringView key, std::uint64_t expectedSize) const {
+    const QCborValue value = field(key);
+    if (!value.isByteArray())
+        wrongType(key, "a byte string");
+    QByteArray bytes = value.toByteArray();
+    if (std::uint64_t(bytes.size()) != expectedSize)
+        fail(entry(key) + " holds " + std::to_string(bytes.size()) +
+             " bytes, the counts call for " + std::to_string(expectedSize));
+    return bytes;
+}
+
+FieldReader FieldReader::map(QAnyStringView key, const std::string& where) const {
+    const QCborValue value = field(key);
+    if (!value.isMap())
+        wrongType(key, "a map");
+    return FieldReader(value.toMap(), where);
+}
+
+bool FieldReader::flag(QAnyStringView key, bool absent) const {
+    if (!has(key))
+        return absent;
+    const QCborValue value = field(key);
+    if (!value.isBool())
+        wrongType(key, "true or false");
+    return value.toBool();
+}
+
+QStringList FieldReader::keys() const {
+    QStringList keys;
+    for (const QCborValue& key : map_.keys())
+        keys += key.toString();
+    return keys;
+}
+
+std::string FieldReader::entry(QAnyStringView key) const {
+    return std::string("the ") + noun_ + " '" + key.toString().toStdString() + "'";
+}
+
+void FieldReader::fail(const std::string& reason) const {
+    throw PayloadError("malformed " + where_ + ": " + reason);
+}
+
+QCborValue FieldReader::field(QAnyStringView key) const {
+    if (!has(key))
+        fail(entry(key) + " is missing");
+    return map_.value(key.toString());
+}
+
+void FieldReader::wrongType(QAnyStringView key, const char* expected) const {
+    fail(entry(key) + " must be " + expected);
+}
+
+} // namespace sf::io

@@ -1,0 +1,48 @@
+#pragma once
+// Reading a CBOR payload defensively: first a structural walk that proves the
+// bytes well formed before QCborValue allocates anything for them, then typed
+// access to the fields of each map with errors that name the map and the field.
+
+#include <QAnyStringView>
+#include <QByteArray>
+#include <QCborMap>
+#include <QString>
+#include <cstdint>
+#include <string>
+
+namespace sf::io {
+
+// The payload as a CBOR map. Throws PayloadError for malformed CBOR, trailing
+// bytes, nesting deeper than any section needs, or a top level that is no map.
+QCborMap decodePayloadMap(const QByteArray& payload);
+
+// The entries of one map, `where` naming it in errors ("section 'skin'") and
+// `noun` its entries ("field", "section"). Keys must be distinct text strings.
+// Entries not asked for are ignored, so that a later version may add fields
+// that older readers can do without.
+class FieldReader {
+public:
+    // Throws PayloadError.
+    FieldReader(const QCborMap& map, std::string where, const char* noun = "field");
+
+    bool has(QAnyStringView key) const;
+    std::string text(QAnyStringView key) const;
+    std::uint64_t count(QAnyStringView key, std::uint64_t max) const; // an integer in [0, max]
+    QByteArray bytes(QAnyStringView key, std::uint64_t expectedSize) const;
+    FieldReader map(QAnyStringView key, const std::string& where) const;
+    bool flag(QAnyStringView key, bool absent) const; // a boolean, `absent` when missing
+    QStringList keys() const;
+
+    [[noreturn]] void fail(const std::string& reason) const;
+
+private:
+    QCborValue field(QAnyStringView key) const;
+    std::string entry(QAnyStringView key) const; // "the field 'name'"
+    [[noreturn]] void wrongType(QAnyStringView key, const char* expected) const;
+
+    QCborMap map_;
+    std::string where_;
+    const char* noun_;
+};
+
+} // namespace sf::io

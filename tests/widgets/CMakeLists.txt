@@ -1,0 +1,6 @@
+# Widget tests drive the real widgets; they need a display (scripts/test runs ctest
+# under xvfb-run) because QOpenGLWidget does not work on the offscreen platform.
+stampforge_add_test(tst_viewport
+  SOURCES tst_viewport.cpp
+  LIBS stampforge_widgets
+  LABEL widgets)

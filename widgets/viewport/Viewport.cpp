@@ -1,0 +1,574 @@
+#include "viewport/Viewport.h"
+
+#include "mesh/IndexedMesh.h"
+#include "viewport/CameraFit.h"
+#include "viewport/SkinGeometry.h"
+
+#include <Eigen/Core>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vtkActor.h>
+#include <vtkAxesActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCaptionActor2D.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLightKit.h>
+#include <vtkNew.h>
+#include <vtkOpenGLState.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+namespace sf::widgets {
+
+namespace {
+
+// The side of the orientation axes' corner, in logical pixels.
+constexpr double kAxesSide = 120.0;
+// Qt reports wheel rotation in eighths of a degree; one notch is 15 degrees.
+constexpr int kWheelNotch = 120;
+
+Eigen::Vector3d toEigen(const double* v) {
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+} // namespace
+
+struct Viewport::Impl {
+    explicit Impl(Viewport* owner);
+
+    void setUpWindow();
+    void setUpScene();
+    void setUpAxes();
+    void setUpFrameTimeText();
+    void observe(unsigned long event);
+    static void onWindowEvent(vtkObject* caller, unsigned long event, void* clientData,
+                              void* callData);
+
+    void initializeGraphics();
+    void releaseGraphics();
+    void syncSize();
+    void syncAxesCamera();
+    void updateFrameTimeText();
+    void render();
+    void makeOpaque();
+
+    void setDirection(const ViewDirection& direction);
+    void requestFit();
+    void applyPendingFit();
+    ViewFrame viewFrame() const;
+
+    void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
+    void updateSkinActor();
+
+    Viewport* q;
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    vtkNew<vtkGenericRenderWindowInteractor> interactor;
+    vtkNew<vtkInteractorStyleTrackballCamera> style;
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkLightKit> lights;
+    vtkNew<vtkPolyData> skin;
+    vtkNew<vtkPolyDataMapper> mapper;
+    vtkNew<vtkActor> skinActor;
+    vtkNew<vtkRenderer> axesRenderer;
+    vtkNew<vtkAxesActor> axes;
+    vtkNew<vtkTextActor> frameTimeText;
+    vtkNew<vtkCallbackCommand> windowCallback;
+    QMetaObject::Connection contextConnection;
+
+    bool glReady = false;
+    bool painting = false;
+    bool skinLoaded = false;
+    bool skinVisible = true;
+    bool fitPending = false;
+    // True from a fit until the user moves the camera: while it holds, a resize refits.
+    bool fitted = false;
+    int wheelRemainder = 0;
+    double lastFrameMs = 0.0;
+};
+
+Viewport::Impl::Impl(Viewport* owner) : q(owner) {
+    setUpWindow();
+    setUpScene();
+    setUpAxes();
+    setUpFrameTimeText();
+    setDirection(defaultDirection());
+}
+
+void Viewport::Impl::setUpWindow() {
+    // The context is Qt's; VTK renders into its own framebuffer and blits the result
+    // into whatever framebuffer is bound, which inside paintGL is the widget's.
+    window->SetOwnContext(false);
+    window->SetFrameBlitModeToBlitToCurrent();
+    window->SetReadyForRendering(false);
+    window->SetMultiSamples(4);
+    window->SetNumberOfLayers(2);
+    windowCallback->SetClientData(this);
+    windowCallback->SetCallback(&Impl::onWindowEvent);
+    observe(vtkCommand::WindowMakeCurrentEvent);
+    observe(vtkCommand::WindowIsCurrentEvent);
+    observe(vtkCommand::WindowFrameEvent);
+
+    interactor->SetRenderWindow(window);
+    interactor->SetInteractorStyle(style);
+    // Renders happen only in paintGL; the style's Render() calls become no-ops.
+    interactor->EnableRenderOff();
+    interactor->Initialize();
+}
+
+void Viewport::Impl::observe(unsigned long event) {
+    window->AddObserver(event, windowCallback);
+}
+
+void Viewport::Impl::onWindowEvent(vtkObject*, unsigned long event, void* clientData,
+                                   void* callData) {
+    auto* self = static_cast<Impl*>(clientData);
+    switch (event) {
+    case vtkCommand::WindowMakeCurrentEvent:
+        // QOpenGLWidget::makeCurrent also binds the widget's framebuffer. VTK asks for
+        // the context in the middle of a render, with its own framebuffer bound and cached
+        // in vtkOpenGLState; rebinding then would make VTK attach its textures to ours.
+        if (QOpenGLContext::currentContext() != self->q->context())
+            self->q->makeCurrent();
+        break;
+    case vtkCommand::WindowIsCurrentEvent: {
+        QOpenGLContext* context = self->q->context();
+        *static_cast<bool*>(callData) =
+            context != nullptr && QOpenGLContext::currentContext() == context;
+        break;
+    }
+    case vtkCommand::WindowFrameEvent:
+        // A render VTK started on its own reached the screen only if Qt repaints.
+        if (!self->painting)
+            self->q->update();
+        break;
+    default:
+        break;
+    }
+}
+
+void Viewport::Impl::setUpScene() {
+    renderer->GradientBackgroundOn();
+    renderer->SetBackground(0.11, 0.13, 0.17);  // bottom
+    renderer->SetBackground2(0.38, 0.43, 0.50); // top
+    lights->SetKeyLightIntensity(0.85);
+    lights->AddLightsToRenderer(renderer);
+    window->AddRenderer(renderer);
+
+    mapper->SetInputData(skin);
+    mapper->ScalarVisibilityOff();
+    skinActor->SetMapper(mapper);
+    vtkProperty* property = skinActor->GetProperty();
+    property->SetColor(0.80, 0.73, 0.64); // warm clay
+    property->SetAmbient(0.08);
+    property->SetDiffuse(0.85);
+    property->SetSpecular(0.25);
+    property->SetSpecularPower(30.0);
+    property->SetInterpolationToPhong();
+    property->SetEdgeColor(0.22, 0.19, 0.17);
+    property->EdgeVisibilityOff();
+}
+
+void Viewport::Impl::setUpAxes() {
+    // A second, non-interactive renderer in the lower-left corner whose camera copies the
+    // main camera's orientation (vtkOrientationMarkerWidget would need InteractionWidgets).
+    axesRenderer->SetLayer(1);
+    axesRenderer->InteractiveOff();
+    axesRenderer->AddActor(axes);
+    axes->SetShaftTypeToCylinder();
+    axes->SetCylinderRadius(0.04);
+    axes->SetConeRadius(0.5);
+    axes->SetNormalizedLabelPosition(1.25, 1.25, 1.25);
+    for (vtkCaptionActor2D* caption :
+         {axes->GetXAxisCaptionActor2D(), axes->GetYAxisCaptionActor2D(),
+          axes->GetZAxisCaptionActor2D()}) {
+        caption->GetCaptionTextProperty()->ShadowOff();
+        caption->GetCaptionTextProperty()->ItalicOff();
+    }
+    window->AddRenderer(axesRenderer);
+}
+
+void Viewport::Impl::setUpFrameTimeText() {
+    frameTimeText->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    frameTimeText->SetPosition(0.01, 0.98);
+    vtkTextProperty* text = frameTimeText->GetTextProperty();
+    text->SetVerticalJustificationToTop();
+    text->SetColor(0.85, 0.88, 0.92);
+    text->SetFontSize(13);
+    frameTimeText->VisibilityOff();
+    renderer->AddViewProp(frameTimeText);
+}
+
+// Done in the first paintGL rather than in initializeGL: there the widget's framebuffer
+// exists and is bound, the state VTK will render in from then on.
+void Viewport::Impl::initializeGraphics() {
+    if (glReady)
+        return;
+    window->SetReadyForRendering(true);
+    window->InitializeFromCurrentContext();
+    glReady = true;
+}
+
+void Viewport::Impl::releaseGraphics() {
+    if (!glReady)
+        return;
+    q->makeCurrent();
+    window->Finalize();
+    window->SetReadyForRendering(false);
+    glReady = false;
+}
+
+void Viewport::Impl::syncSize() {
+    const qreal ratio = q->devicePixelRatioF();
+    const int w = std::max(1, static_cast<int>(std::lround(q->width() * ratio)));
+    const int h = std::max(1, static_cast<int>(std::lround(q->height() * ratio)));
+    const int* size = window->GetSize();
+    if (size[0] == w && size[1] == h)
+        return;
+    window->SetSize(w, h);
+    interactor->SetSize(w, h);
+    fitPending = fitPending || (fitted && skinLoaded);
+    frameTimeText->GetTextProperty()->SetFontSize(static_cast<int>(13 * ratio));
+    // A square corner of fixed size in logical pixels, whatever the window's size.
+    const double side = kAxesSide * ratio;
+    axesRenderer->SetViewport(0.0, 0.0, std::min(1.0, side / w), std::min(1.0, side / h));
+}
+
+void Viewport::Impl::syncAxesCamera() {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    vtkCamera* axesCamera = axesRenderer->GetActiveCamera();
+    const Eigen::Vector3d towardsCamera = -toEigen(camera->GetDirectionOfProjection());
+    const Eigen::Vector3d position = 5.0 * towardsCamera;
+    axesCamera->SetFocalPoint(0.0, 0.0, 0.0);
+    axesCamera->SetPosition(position.data());
+    axesCamera->SetViewUp(camera->GetViewUp());
+    axesRenderer->ResetCameraClippingRange();
+}
+
+void Viewport::Impl::updateFrameTimeText() {
+    if (!frameTimeText->GetVisibility())
+        return;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f ms", lastFrameMs);
+    frameTimeText->SetInput(text);
+}
+
+void Viewport::Impl::render() {
+    // Qt changes GL state behind VTK's cache between frames; re-read it, and give Qt its
+    // state back afterwards.
+    vtkOpenGLState* state = window->GetState();
+    state->Reset();
+    state->Push();
+    state->vtkglDepthFunc(GL_LEQUAL);
+    painting = true;
+    window->Render();
+    painting = false;
+    state->Pop();
+    makeOpaque();
+}
+
+void Viewport::Impl::makeOpaque() {
+    // VTK's blit copies alpha, and a renderer's background alpha defaults to 0: a
+    // translucent widget would blend with what is behind it (VTK's own Qt widget does the
+    // same, paraview#17159). The gradient happens to write 1, but nothing promises it.
+    QOpenGLFunctions* gl = q->context()->functions();
+    GLboolean mask[4];
+    GLfloat clear[4];
+    gl->glGetBooleanv(GL_COLOR_WRITEMASK, mask);
+    gl->glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+    gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    gl->glClear(GL_COLOR_BUFFER_BIT);
+    gl->glColorMask(mask[0], mask[1], mask[2], mask[3]);
+    gl->glClearColor(clear[0], clear[1], clear[2], clear[3]);
+}
+
+void Viewport::Impl::setDirection(const ViewDirection& direction) {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const Eigen::Vector3d focal = toEigen(camera->GetFocalPoint());
+    const Eigen::Vector3d position = focal + camera->GetDistance() * direction.towardsCamera;
+    camera->SetPosition(position.data());
+    camera->SetViewUp(direction.up.data());
+    camera->OrthogonalizeViewUp();
+    requestFit();
+}
+
+// The fit needs the aspect ratio of the window as it will be drawn, which is known for
+// sure only in paintGL (setSkin typically runs before the widget is shown or laid out).
+void Viewport::Impl::requestFit() {
+    fitPending = skinLoaded;
+    q->update();
+}
+
+void Viewport::Impl::applyPendingFit() {
+    if (!fitPending)
+        return;
+    fitPending = false;
+    fitted = true;
+    const CameraPose pose = fitCamera(skinPositions(skin), skinBounds(skin), viewFrame());
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetFocalPoint(pose.focalPoint.data());
+    camera->SetPosition(pose.position.data());
+    camera->SetViewUp(pose.up.data());
+    renderer->ResetCameraClippingRange();
+}
+
+ViewFrame Viewport::Impl::viewFrame() const {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const int* size = window->GetSize();
+    const double aspect = static_cast<double>(size[0]) / std::max(1, size[1]);
+    return fitFrame(toEigen(camera->GetDirectionOfProjection()), toEigen(camera->GetViewUp()),
+                    camera->GetViewAngle(), aspect);
+}
+
+void Viewport::Impl::setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers,
+                                      int repeat) {
+    const QPointF p = position * q->devicePixelRatioF();
+    interactor->SetAltKey(modifiers.testFlag(Qt::AltModifier) ? 1 : 0);
+    interactor->SetEventInformationFlipY(static_cast<int>(std::lround(p.x())),
+                                         static_cast<int>(std::lround(p.y())),
+                                         modifiers.testFlag(Qt::ControlModifier) ? 1 : 0,
+                                         modifiers.testFlag(Qt::ShiftModifier) ? 1 : 0, 0, repeat);
+}
+
+void Viewport::Impl::updateSkinActor() {
+    skinActor->SetVisibility(skinLoaded && skinVisible);
+}
+
+// ---------------------------------------------------------------------------------------
+
+Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), d(std::make_unique<Impl>(this)) {
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(false);
+    setMinimumSize(64, 64);
+}
+
+Viewport::~Viewport() {
+    disconnect(d->contextConnection);
+    // VTK's GL objects must go while their context is current.
+    makeCurrent();
+    d->releaseGraphics();
+    // The window's own destructor must not call back into this half-destroyed widget.
+    d->window->RemoveAllObservers();
+    d.reset();
+    doneCurrent();
+}
+
+void Viewport::prepareSurfaceFormat() {
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+    format.setRedBufferSize(8);
+    format.setGreenBufferSize(8);
+    format.setBlueBufferSize(8);
+    format.setAlphaBufferSize(8);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    // VTK multisamples in its own framebuffer; the context itself needs none.
+    format.setSamples(0);
+    QSurfaceFormat::setDefaultFormat(format);
+    QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+}
+
+void Viewport::setSkin(const IndexedMesh& mesh) {
+    if (mesh.empty()) {
+        clearSkin();
+        return;
+    }
+    writeSkinGeometry(mesh, d->skin);
+    if (!d->renderer->HasViewProp(d->skinActor))
+        d->renderer->AddActor(d->skinActor);
+    d->skinLoaded = true;
+    d->updateSkinActor();
+    d->requestFit();
+}
+
+void Viewport::clearSkin() {
+    d->renderer->RemoveActor(d->skinActor);
+    d->skin->Initialize();
+    d->skinLoaded = false;
+    d->fitPending = false;
+    update();
+}
+
+bool Viewport::hasSkin() const {
+    return d->skinLoaded;
+}
+
+void Viewport::setSkinVisible(bool visible) {
+    d->skinVisible = visible;
+    d->updateSkinActor();
+    update();
+}
+
+void Viewport::setEdgesVisible(bool visible) {
+    d->skinActor->GetProperty()->SetEdgeVisibility(visible);
+    update();
+}
+
+void Viewport::setAxesVisible(bool visible) {
+    d->axes->SetVisibility(visible);
+    update();
+}
+
+void Viewport::setFrameTimeVisible(bool visible) {
+    d->frameTimeText->SetVisibility(visible);
+    update();
+}
+
+void Viewport::resetCamera() {
+    vtkCamera* camera = d->renderer->GetActiveCamera();
+    camera->SetViewAngle(30.0);
+    d->setDirection(defaultDirection());
+}
+
+void Viewport::fitView() {
+    d->requestFit();
+}
+
+void Viewport::setStandardView(StandardView view) {
+    d->setDirection(viewDirection(view));
+}
+
+void Viewport::initializeGL() {
+    // The context goes away when the widget moves to another top-level window; VTK's
+    // resources must be released with it, and initializeGL runs again on the new one.
+    disconnect(d->contextConnection);
+    d->contextConnection = connect(
+        context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { d->releaseGraphics(); },
+        Qt::DirectConnection);
+}
+
+void Viewport::resizeGL(int, int) {
+    d->syncSize();
+}
+
+void Viewport::paintGL() {
+    d->syncSize();
+    d->initializeGraphics();
+    d->applyPendingFit();
+    d->syncAxesCamera();
+    d->updateFrameTimeText();
+    QElapsedTimer timer;
+    timer.start();
+    d->render();
+    d->lastFrameMs = static_cast<double>(timer.nsecsElapsed()) / 1.0e6;
+    emit frameRendered(d->lastFrameMs);
+}
+
+namespace {
+
+struct ButtonEvents {
+    unsigned long press = vtkCommand::NoEvent;
+    unsigned long release = vtkCommand::NoEvent;
+};
+
+ButtonEvents buttonEvents(Qt::MouseButton button) {
+    switch (button) {
+    case Qt::LeftButton:
+        return {vtkCommand::LeftButtonPressEvent, vtkCommand::LeftButtonReleaseEvent};
+    case Qt::MiddleButton:
+        return {vtkCommand::MiddleButtonPressEvent, vtkCommand::MiddleButtonReleaseEvent};
+    case Qt::RightButton:
+        return {vtkCommand::RightButtonPressEvent, vtkCommand::RightButtonReleaseEvent};
+    default:
+        return {};
+    }
+}
+
+} // namespace
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+    const ButtonEvents events = buttonEvents(event->button());
+    if (events.press == vtkCommand::NoEvent)
+        return QOpenGLWidget::mousePressEvent(event);
+    d->applyPendingFit();
+    d->fitted = false;
+    const int repeat = event->type() == QEvent::MouseButtonDblClick ? 1 : 0;
+    d->setEventPosition(event->position(), event->modifiers(), repeat);
+    d->interactor->InvokeEvent(events.press, event);
+    event->accept();
+    update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+    const ButtonEvents events = buttonEvents(event->button());
+    if (events.release == vtkCommand::NoEvent)
+        return QOpenGLWidget::mouseReleaseEvent(event);
+    d->setEventPosition(event->position(), event->modifiers());
+    d->interactor->InvokeEvent(events.release, event);
+    event->accept();
+    update();
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+    d->setEventPosition(event->position(), event->modifiers());
+    d->interactor->InvokeEvent(vtkCommand::MouseMoveEvent, event);
+    event->accept();
+    if (event->buttons() != Qt::NoButton)
+        update();
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+    d->applyPendingFit();
+    d->fitted = false;
+    d->setEventPosition(event->position(), event->modifiers());
+    // Accumulate so that high-resolution wheels and touchpads zoom by whole notches.
+    d->wheelRemainder += event->angleDelta().y();
+    for (; d->wheelRemainder >= kWheelNotch; d->wheelRemainder -= kWheelNotch)
+        d->interactor->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);
+    for (; d->wheelRemainder <= -kWheelNotch; d->wheelRemainder += kWheelNotch)
+        d->interactor->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, event);
+    event->accept();
+    update();
+}
+
+// Keys never reach VTK's interactor style: its defaults ('e' quits, 'w' wireframe, 's',
+// '3' stereo, ...) would bypass the application. Only F and R mean something here.
+void Viewport::keyPressEvent(QKeyEvent* event) {
+    const bool plain = (event->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier;
+    if (plain && event->key() == Qt::Key_F) {
+        fitView();
+        event->accept();
+    } else if (plain && event->key() == Qt::Key_R) {
+        resetCamera();
+        event->accept();
+    } else {
+        QOpenGLWidget::keyPressEvent(event);
+    }
+}
+
+void Viewport::keyReleaseEvent(QKeyEvent* event) {
+    QOpenGLWidget::keyReleaseEvent(event);
+}
+
+void Viewport::enterEvent(QEnterEvent* event) {
+    d->interactor->InvokeEvent(vtkCommand::EnterEvent, event);
+    QOpenGLWidget::enterEvent(event);
+}
+
+void Viewport::leaveEvent(QEvent* event) {
+    d->interactor->InvokeEvent(vtkCommand::LeaveEvent, event);
+    QOpenGLWidget::leaveEvent(event);
+}
+
+} // namespace sf::widgets
