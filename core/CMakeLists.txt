@@ -7,6 +7,9 @@ add_library(stampforge_core STATIC
   mesh/MeshStats.cpp
   mesh/MeshImport.cpp
   mesh/IsolatedImport.cpp
+  sim/ProbeContact.cpp
+  sim/Supports.cpp
+  train/Trajectory.cpp
 )
 target_include_directories(stampforge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_core

@@ -2,3 +2,6 @@ stampforge_add_test(tst_meshimport
   SOURCES tst_meshimport.cpp MeshFixtures.cpp
   LIBS stampforge_core assimp::assimp
   LABEL core)
+stampforge_add_test(tst_supports SOURCES tst_supports.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_trajectory SOURCES tst_trajectory.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_probecontact SOURCES tst_probecontact.cpp LIBS stampforge_core LABEL core)
