@@ -7,9 +7,25 @@ add_library(stampforge_core STATIC
   mesh/MeshStats.cpp
   mesh/MeshImport.cpp
   mesh/IsolatedImport.cpp
+  mesh/Voxeliser.cpp
+  mesh/InsideTest.cpp
+  mesh/SurfaceCells.cpp
+  mesh/CellConnectivity.cpp
+  mesh/Embedding.cpp
+  mesh/NearestElement.cpp
   sim/ProbeContact.cpp
+  sim/ProbeSimulation.cpp
   sim/Supports.cpp
+  train/PressPoint.cpp
   train/Trajectory.cpp
+  sim/Material.cpp
+  sim/HexElement.cpp
+  sim/PolarDecomposition.cpp
+  sim/CorotationalHexes.cpp
+  sim/ProfileLdlt.cpp
+  sim/RestPreconditioner.cpp
+  sim/CoarseModel.cpp
+  sim/CoarseStep.cpp
 )
 target_include_directories(stampforge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_core
@@ -27,6 +43,8 @@ add_library(stampforge_io STATIC
   io/Envelope.cpp
   io/MeshBytes.cpp
   io/ProjectSections.cpp
+  io/PackedArrays.cpp
+  io/StageSections.cpp
 )
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
 stampforge_target_defaults(stampforge_io)

@@ -4,6 +4,10 @@ add_executable(stampforge-cli
   Report.cpp
   MeshCommands.cpp
   ShowCommand.cpp
+  CoarseCommands.cpp
+  CoarseOptions.cpp
+  Progress.cpp
+  TrajectoryChoice.cpp
 )
 target_include_directories(stampforge-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge-cli PRIVATE stampforge_io stampforge_core Qt6::Core)

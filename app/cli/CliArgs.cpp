@@ -2,6 +2,7 @@
 
 #include "common/Error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,7 +37,7 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const std::set<std::strin
         } else if (valueOptions.count(name)) {
             if (!hasInline && i + 1 >= args.size())
                 throw UsageError{"--" + name + ": needs a value"};
-            values_[name] = hasInline ? inlineValue : args[++i];
+            values_.emplace(name, hasInline ? inlineValue : args[++i]);
         } else {
             throw UsageError{a + ": unknown option (see --help)"};
         }
@@ -44,10 +45,34 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const std::set<std::strin
 }
 
 std::optional<std::string> CliArgs::value(const std::string& name) const {
-    auto it = values_.find(name);
-    if (it == values_.end())
+    const auto [first, last] = values_.equal_range(name);
+    if (first == last)
         return std::nullopt;
-    return it->second;
+    return std::prev(last)->second;
+}
+
+std::vector<std::string> CliArgs::values(const std::string& name) const {
+    std::vector<std::string> out;
+    const auto [first, last] = values_.equal_range(name);
+    for (auto it = first; it != last; ++it)
+        out.push_back(it->second);
+    return out;
+}
+
+std::string optionName(const ParameterInfo& info) {
+    std::string name = info.key;
+    std::replace(name.begin(), name.end(), '_', '-');
+    return name;
+}
+
+double CliArgs::parameter(const ParameterInfo& info, double current) const {
+    const std::string name = optionName(info);
+    const double v = number(name, current, -HUGE_VAL, HUGE_VAL);
+    ParameterInfo asOption = info;
+    const std::string option = "--" + name;
+    asOption.key = option.c_str();
+    asOption.check(v);
+    return v;
 }
 
 double CliArgs::number(const std::string& name, double fallback, double min, double max) const {

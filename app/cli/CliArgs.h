@@ -2,6 +2,8 @@
 // The command line of stampforge-cli: COMMAND, positional arguments, and
 // --name VALUE / --flag options. Parsing only; each command says what it accepts.
 
+#include "common/Parameter.h"
+
 #include <map>
 #include <optional>
 #include <set>
@@ -19,15 +21,22 @@ public:
 
     const std::vector<std::string>& positional() const { return positional_; }
     bool flag(const std::string& name) const { return flags_.count(name) > 0; }
-    std::optional<std::string> value(const std::string& name) const;
+    std::optional<std::string> value(const std::string& name) const; // the last one given
+    std::vector<std::string> values(const std::string& name) const;  // every one, in order
     // A number option in [min, max]; throws InvalidParameter naming the option.
     double number(const std::string& name, double fallback, double min, double max) const;
+    // The option --KEY (underscores as dashes) of a declared parameter, checked
+    // against its range; `current` when absent.
+    double parameter(const ParameterInfo& info, double current) const;
 
 private:
     std::vector<std::string> positional_;
     std::set<std::string> flags_;
-    std::map<std::string, std::string> values_;
+    std::multimap<std::string, std::string> values_;
 };
+
+// The option name of a declared parameter: its key with dashes ("time-step").
+std::string optionName(const ParameterInfo& info);
 
 // Bad usage: exit status 2, message "error: WHAT: WHY".
 struct UsageError {

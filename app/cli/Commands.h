@@ -20,6 +20,8 @@ struct Command {
 int runInfo(const Args& args);
 int runNew(const Args& args);
 int runShow(const Args& args);
+int runGrid(const Args& args);
+int runSimulate(const Args& args);
 
 const std::vector<Command>& commands();
 

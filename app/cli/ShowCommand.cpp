@@ -30,9 +30,13 @@ int runShow(const Args& argv) {
     report.set("closed", stats.closed);
     report.set("bbox_min", toJson(stats.bounds.min));
     report.set("bbox_max", toJson(stats.bounds.max));
+    report.set("coarse_elements", project.coarse ? project.coarse->grid.elementCount() : 0);
+    report.set("coarse_nodes", project.coarse ? project.coarse->grid.nodeCount() : 0);
+    report.set("fixed_nodes",
+               project.coarse ? qint64(project.coarse->settings.fixedNodes.size()) : 0);
+    report.set("trajectories", qint64(project.trajectories.size()));
     // Stages that later issues fill in; zero until they exist in the project.
-    for (const char* stage : {"coarse_elements", "accurate_elements", "trajectories", "examples",
-                              "stamps"})
+    for (const char* stage : {"accurate_elements", "examples", "stamps"})
         report.set(stage, 0);
     report.print(args.flag("json"));
     return 0;

@@ -2,9 +2,11 @@
 
 #include "io/PayloadError.h"
 
+#include <QCborArray>
 #include <QCborStreamReader>
 #include <QCborValue>
 #include <QSet>
+#include <cmath>
 
 namespace sf::io {
 
@@ -118,6 +120,30 @@ bool FieldReader::flag(QAnyStringView key, bool absent) const {
     if (!value.isBool())
         wrongType(key, "true or false");
     return value.toBool();
+}
+
+double FieldReader::number(QAnyStringView key) const {
+    const QCborValue value = field(key);
+    if (!value.isDouble() && !value.isInteger())
+        wrongType(key, "a number");
+    const double v = value.toDouble();
+    if (!std::isfinite(v))
+        fail(entry(key) + " is not finite");
+    return v;
+}
+
+std::vector<FieldReader> FieldReader::list(QAnyStringView key, const std::string& where) const {
+    const QCborValue value = field(key);
+    if (!value.isArray())
+        wrongType(key, "an array");
+    std::vector<FieldReader> out;
+    const QCborArray array = value.toArray();
+    for (qsizetype i = 0; i < array.size(); ++i) {
+        if (!array.at(i).isMap())
+            fail(entry(key) + " must hold maps only");
+        out.emplace_back(array.at(i).toMap(), where + " [" + std::to_string(i) + "]");
+    }
+    return out;
 }
 
 QStringList FieldReader::keys() const {

@@ -9,6 +9,7 @@
 #include <QString>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace sf::io {
 
@@ -31,6 +32,9 @@ public:
     QByteArray bytes(QAnyStringView key, std::uint64_t expectedSize) const;
     FieldReader map(QAnyStringView key, const std::string& where) const;
     bool flag(QAnyStringView key, bool absent) const; // a boolean, `absent` when missing
+    double number(QAnyStringView key) const;          // a finite float or integer
+    // An array of maps, each named "`where` [i]" in errors.
+    std::vector<FieldReader> list(QAnyStringView key, const std::string& where) const;
     QStringList keys() const;
 
     [[noreturn]] void fail(const std::string& reason) const;

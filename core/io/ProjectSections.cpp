@@ -3,6 +3,7 @@
 #include "io/CborFields.h"
 #include "io/MeshBytes.h"
 #include "io/PayloadError.h"
+#include "io/StageSections.h"
 
 #include <QCborStreamWriter>
 #include <QCborValue>
@@ -115,13 +116,22 @@ struct Section {
     // Sections of format 1 are always written; a section added later is
     // optional to be present, its absence meaning that stage's defaults.
     bool required;
+    // Whether the project has anything to write there; nullptr: always.
+    bool (*present)(const Project&) = nullptr;
 };
 
 constexpr Section kSections[] = {
     {"meta"_L1, encodeMeta, decodeMeta, true},
     {"skin"_L1, encodeSkin, decodeSkin, true},
     {"skin_source"_L1, encodeSkinSource, decodeSkinSource, true},
+    {"coarse"_L1, encodeCoarse, decodeCoarse, false, hasCoarse},
+    {"probe"_L1, encodeProbe, decodeProbe, false},
+    {"trajectories"_L1, encodeTrajectories, decodeTrajectories, false},
 };
+
+bool isPresent(const Section& s, const Project& project) {
+    return !s.present || s.present(project);
+}
 
 bool isKnown(const QString& name) {
     for (const Section& s : kSections) {
@@ -153,8 +163,13 @@ bool isUtf8(const std::string& s) {
 } // namespace
 
 void encodeProject(const Project& project, QCborStreamWriter& out) {
-    out.startMap(std::size(kSections));
+    qsizetype count = 0;
+    for (const Section& s : kSections)
+        count += isPresent(s, project);
+    out.startMap(count);
     for (const Section& s : kSections) {
+        if (!isPresent(s, project))
+            continue;
         out.append(s.name);
         s.encode(out, project);
     }

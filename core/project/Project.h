@@ -3,10 +3,18 @@
 // and loads it; each stage of the pipeline adds its own section here (coarse grid,
 // accurate grid, trajectories, examples, stamps) as the stages arrive.
 
+#include "mesh/HexGrid.h"
 #include "mesh/IndexedMesh.h"
 #include "mesh/MeshRepair.h"
+#include "mesh/Voxeliser.h"
+#include "sim/CoarseModel.h"
+#include "sim/ProbeContact.h"
+#include "sim/Supports.h"
+#include "train/Trajectory.h"
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace sf {
 
@@ -20,10 +28,32 @@ struct SkinSource {
     bool operator==(const SkinSource&) const = default;
 };
 
+// Stage 2: the coarse model. The grid is stored, not rebuilt on opening, so a
+// project reopens exactly whatever later voxeliser versions would make of it.
+struct CoarseSetup {
+    HexGridOptions gridOptions;
+    HexGrid grid;
+    std::vector<SupportRegion> supports;
+    CoarseSettings settings; // material, damping, time step, gravity, resolved fixed nodes
+
+    bool operator==(const CoarseSetup&) const = default;
+};
+
+// The sphere probe of the coarse model's interactive mode and of simulate.
+struct ProbeSetup {
+    double radius = kToolRadius.defaultValue; // 0: derived from the skin's size
+    ContactSettings contact;
+
+    bool operator==(const ProbeSetup&) const = default;
+};
+
 struct Project {
     std::string name;
     IndexedMesh skin;
     SkinSource skinSource;
+    std::optional<CoarseSetup> coarse;
+    ProbeSetup probe;
+    std::vector<Trajectory> trajectories;
 
     bool operator==(const Project&) const = default;
 };

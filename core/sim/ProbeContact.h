@@ -7,6 +7,7 @@
 // normal correction and slides otherwise. Corrections change positions only;
 // the caller turns them into velocities (dx / h) so momentum follows.
 
+#include "common/Parameter.h"
 #include "sim/ToolPose.h"
 
 #include <Eigen/Core>
@@ -21,9 +22,32 @@ struct SphereTool {
     ToolPose pose;
 };
 
+inline constexpr ParameterInfo kFriction{
+    "friction",
+    "Friction (mu)",
+    "",
+    0.0,
+    10.0,
+    true,
+    true,
+    0.5,
+    "Coulomb friction between tool and skin: the skin sticks to the tool while the "
+    "tangential pull stays below mu times the normal push, and slides above it."};
+inline constexpr ParameterInfo kToolRadius{
+    "tool_radius",
+    "Tool radius",
+    "m",
+    0.0,
+    1e6,
+    false,
+    true,
+    0.0,
+    "Radius of the sphere probe; 0 picks 8% of the skin's bounding-box diagonal."};
+
 struct ContactSettings {
-    double friction = 0.5; // Coulomb coefficient mu (static = kinetic here)
-    int iterations = 4;    // Gauss-Seidel sweeps over the contact vertices
+    double friction = kFriction.defaultValue; // Coulomb coefficient mu (static = kinetic here)
+    int iterations = 4;                       // Gauss-Seidel sweeps over the contact vertices
+    bool operator==(const ContactSettings&) const = default;
 };
 
 // What a frame's contact yields.

@@ -8,3 +8,8 @@ stampforge_add_test(tst_mainwindow
   LIBS stampforge_gui
   LABEL app)
 add_dependencies(tst_mainwindow stampforge-cli)
+
+stampforge_add_test(tst_cli_coarse
+  SOURCES tst_cli_coarse.cpp ../core/MeshFixtures.cpp
+  LABEL app)
+add_dependencies(tst_cli_coarse stampforge-cli)

@@ -5,3 +5,6 @@ stampforge_add_test(tst_meshimport
 stampforge_add_test(tst_supports SOURCES tst_supports.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_trajectory SOURCES tst_trajectory.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_probecontact SOURCES tst_probecontact.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_coarsemodel SOURCES tst_coarsemodel.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_coarsestress SOURCES tst_coarsestress.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_hexgrid SOURCES tst_hexgrid.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)

@@ -3,7 +3,6 @@
 #include <QDataStream>
 #include <QFile>
 #include <QStringList>
-
 #include <array>
 #include <cstring>
 
@@ -11,9 +10,8 @@ namespace sf::test {
 namespace {
 
 // Unit cube corners and outward-facing triangles (counter-clockwise seen from outside).
-constexpr std::array<std::array<float, 3>, 8> kCorners = {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0},
-                                                          {0, 1, 0}, {0, 0, 1}, {1, 0, 1},
-                                                          {1, 1, 1}, {0, 1, 1}}};
+constexpr std::array<std::array<float, 3>, 8> kCorners = {
+    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
 constexpr std::array<std::array<int, 4>, 6> kQuads = {
     {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}}};
 
@@ -84,7 +82,9 @@ QByteArray stlBinary(int triangles, float firstCoordinate, float scale, float of
     return out;
 }
 
-QByteArray cubeStlBinary() { return stlBinary(12, 0.f, 1.f, 0.f); }
+QByteArray cubeStlBinary() {
+    return stlBinary(12, 0.f, 1.f, 0.f);
+}
 
 QByteArray cubePlyAscii() {
     QByteArray out = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"

@@ -1,19 +1,16 @@
 // Mesh import: every supported format, every kind of bad input, and the repair
 // that makes any triangle soup safe for OpenMesh.
 #include "MeshFixtures.h"
-
 #include "common/Error.h"
 #include "mesh/IsolatedImport.h"
 #include "mesh/MeshImport.h"
 #include "mesh/MeshStats.h"
 
+#include <QTemporaryDir>
+#include <QtTest>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
-
-#include <QTemporaryDir>
-#include <QtTest>
-
 #include <cmath>
 #include <limits>
 #include <random>
@@ -138,8 +135,7 @@ void TestMeshImport::weldIsRelativeToTheBoundingBox_data() {
 void TestMeshImport::weldIsRelativeToTheBoundingBox() {
     QFETCH(double, scale);
     const float s = static_cast<float>(scale);
-    const ImportedMesh imported =
-        importMesh(written("scaled.stl", test::stlBinary(12, s, s, s)));
+    const ImportedMesh imported = importMesh(written("scaled.stl", test::stlBinary(12, s, s, s)));
     QCOMPARE(imported.mesh.positions.size(), std::size_t(8));
     QVERIFY(computeStats(buildSurfaceMesh(imported.mesh)).closed);
 }
@@ -164,9 +160,9 @@ void TestMeshImport::badInput_data() {
     QTest::newRow("lines only") << "lines.obj"
                                 << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n")
                                 << "no triangles";
-    QTest::newRow("only degenerate") << "degenerate.off"
-                                     << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 0 0\n3 0 1 2\n")
-                                     << "degenerate";
+    QTest::newRow("only degenerate")
+        << "degenerate.off" << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 0 0\n3 0 1 2\n")
+        << "degenerate";
 }
 
 void TestMeshImport::badInput() {
@@ -179,7 +175,8 @@ void TestMeshImport::badInput() {
 }
 
 void TestMeshImport::nonFiniteCoordinateIsRefused() {
-    expectImportError(written("nan.stl", test::stlBinary(12, std::nanf(""), 1.f, 0.f)), "non-finite");
+    expectImportError(written("nan.stl", test::stlBinary(12, std::nanf(""), 1.f, 0.f)),
+                      "non-finite");
     expectImportError(
         written("inf.stl", test::stlBinary(12, std::numeric_limits<float>::infinity(), 1.f, 0.f)),
         "non-finite");
@@ -208,7 +205,7 @@ IndexedMesh soupOf(const std::vector<Eigen::Vector3d>& points,
     return soup;
 }
 
-const std::vector<Eigen::Vector3d> kSquare = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+const std::vector<Eigen::Vector3d> kSquare = {{0, 0, 0},     {1, 0, 0},      {1, 1, 0}, {0, 1, 0},
                                               {0.5, 0.5, 1}, {0.5, 0.5, -1}, {2, 2, 0}};
 
 } // namespace

@@ -118,7 +118,8 @@ void TestProbeContact::fixedNodesNeverMove() {
     contact.resolve(x, tool, tool.pose, 0.01);
     for (std::size_t i = 0; i < slab.nodes.size(); ++i)
         if (slab.fixed[i])
-            QCOMPARE(Eigen::Vector3d(x.segment<3>(3 * i)), Eigen::Vector3d(before.segment<3>(3 * i)));
+            QCOMPARE(Eigen::Vector3d(x.segment<3>(3 * i)),
+                     Eigen::Vector3d(before.segment<3>(3 * i)));
     QVERIFY(x != before);
 }
 

@@ -48,14 +48,13 @@ void TestSupports::halfSpaceSelectsOneSide() {
 void TestSupports::boundaryNodesNeedTheTolerance() {
     const SupportRegion plane = halfSpaceSupport({0, 0, 0}, {0, 0, 1});
     QCOMPARE(fixedNodes(lattice(), {plane}, 1e-9).size(), std::size_t(9));
-    QVERIFY_THROWS_EXCEPTION(InvalidParameter,
-                             fixedNodes(lattice(), {halfSpaceSupport({0, 0, -1e-6}, {0, 0, 1})}, 0));
+    QVERIFY_THROWS_EXCEPTION(
+        InvalidParameter, fixedNodes(lattice(), {halfSpaceSupport({0, 0, -1e-6}, {0, 0, 1})}, 0));
 }
 
 void TestSupports::regionsUnite() {
-    const auto fixed = fixedNodes(lattice(),
-                                  {boxSupport({0, 0, 0}, {0, 2, 2}), boxSupport({0, 0, 0}, {2, 0, 2})},
-                                  1e-9);
+    const auto fixed = fixedNodes(
+        lattice(), {boxSupport({0, 0, 0}, {0, 2, 2}), boxSupport({0, 0, 0}, {2, 0, 2})}, 1e-9);
     QCOMPARE(fixed.size(), std::size_t(9 + 9 - 3));
     QVERIFY(std::is_sorted(fixed.begin(), fixed.end()));
 }
@@ -83,8 +82,8 @@ void TestSupports::everythingFixedIsRefused() {
 void TestSupports::badRegionsAreRefused() {
     QVERIFY_THROWS_EXCEPTION(InvalidParameter, boxSupport({1, 0, 0}, {0, 1, 1}));
     QVERIFY_THROWS_EXCEPTION(InvalidParameter, halfSpaceSupport({0, 0, 0}, {0, 0, 0}));
-    QVERIFY_THROWS_EXCEPTION(InvalidParameter,
-                             boxSupport({0, 0, 0}, {std::numeric_limits<double>::infinity(), 1, 1}));
+    QVERIFY_THROWS_EXCEPTION(
+        InvalidParameter, boxSupport({0, 0, 0}, {std::numeric_limits<double>::infinity(), 1, 1}));
 }
 
 QTEST_GUILESS_MAIN(TestSupports)

@@ -68,7 +68,8 @@ void TestTrajectory::pressThenSlideMovesAlongTheSurface() {
     const Trajectory t = pressTrajectory(m);
     QCOMPARE(t.name, std::string("press-slide"));
     const int slideEnd = 1 + m.framesIn + m.framesHold + m.framesSlide - 1;
-    const Eigen::Vector3d slid = t.poses[slideEnd].position - t.poses[slideEnd - m.framesSlide].position;
+    const Eigen::Vector3d slid =
+        t.poses[slideEnd].position - t.poses[slideEnd - m.framesSlide].position;
     QVERIFY((slid - Eigen::Vector3d(0.3, 0, 0)).norm() < 1e-12);
 }
 
@@ -102,10 +103,18 @@ void TestTrajectory::badPressesAreRefused() {
     m.toolRadius = 0.1;
     m.depth = 0.1;
     switch (which) {
-    case 0: m.inwardNormal = Eigen::Vector3d::Zero(); break;
-    case 1: m.depth = -0.1; break;
-    case 2: m.toolRadius = 0.0; break;
-    case 3: m.framesIn = 0; break;
+    case 0:
+        m.inwardNormal = Eigen::Vector3d::Zero();
+        break;
+    case 1:
+        m.depth = -0.1;
+        break;
+    case 2:
+        m.toolRadius = 0.0;
+        break;
+    case 3:
+        m.framesIn = 0;
+        break;
     case 4:
         m.slideDirection = {0, 0, 1};
         m.slideDistance = 0.1;

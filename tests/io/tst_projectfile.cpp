@@ -3,6 +3,8 @@
 // The test frames payloads itself, from docs/project-format.md, so that files
 // with a valid checksum but a malformed payload can be built.
 
+#include "EnvelopeFixtures.h"
+
 #include "common/Error.h"
 #include "io/ProjectFile.h"
 
@@ -40,8 +42,10 @@ namespace {
 using Qt::StringLiterals::operator""_L1;
 using Qt::StringLiterals::operator""_s;
 
-constexpr qsizetype kHeaderSize = 24;
-constexpr qsizetype kChecksumSize = 32;
+using sf::test::frame;
+using sf::test::kChecksumSize;
+using sf::test::kHeaderSize;
+using sf::test::payloadOf;
 
 sf::Project quadProject() {
     sf::Project p;
@@ -114,21 +118,6 @@ void writeBytes(const QString& path, const QByteArray& bytes) {
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
     QCOMPARE(f.write(bytes), bytes.size());
-}
-
-// The documented envelope: signature, version, reserved, length, payload, BLAKE2b-256.
-QByteArray frame(const QByteArray& payload, quint32 version = 1) {
-    QByteArray file("SFPROJ\r\n");
-    file.resize(kHeaderSize, '\0');
-    qToLittleEndian<quint32>(version, file.data() + 8);
-    qToLittleEndian<quint64>(quint64(payload.size()), file.data() + 16);
-    file += payload;
-    return file + QCryptographicHash::hash(file, QCryptographicHash::Blake2b_256);
-}
-
-QCborMap payloadOf(const QByteArray& file) {
-    const QByteArray payload = file.mid(kHeaderSize, file.size() - kHeaderSize - kChecksumSize);
-    return QCborValue::fromCbor(payload).toMap();
 }
 
 std::optional<sf::ProjectFormatError> loadError(const std::string& path) {
@@ -353,7 +342,10 @@ void TestProjectFile::fileLayoutIsAsDocumented() {
                                                                  QCryptographicHash::Blake2b_256));
 
     const QCborMap payload = payloadOf(file);
-    QCOMPARE(payload.keys(), (QList<QCborValue>{"meta"_L1, "skin"_L1, "skin_source"_L1}));
+    // No coarse grid yet, so no "coarse" section; the probe and trajectory
+    // sections are always written (tst_stagesections covers their contents).
+    QCOMPARE(payload.keys(), (QList<QCborValue>{"meta"_L1, "skin"_L1, "skin_source"_L1,
+                                                "probe"_L1, "trajectories"_L1}));
     const QCborMap skin = payload.value("skin"_L1).toMap();
     QCOMPARE(skin.value("vertex_count"_L1).toInteger(), qint64(4));
     QCOMPARE(skin.value("triangle_count"_L1).toInteger(), qint64(2));
@@ -572,10 +564,10 @@ void TestProjectFile::malformedPayloadIsRefused_data() {
     addMalformedRow("repair count missing", withField("skin_source", "repair", repair),
                     "'split_vertices' is missing");
     addMalformedRow("format a bool", withField("skin_source", "format", true), "text string");
-    addMalformedRow("unknown section", with("coarse", QCborMap{{"cells"_L1, 8}}),
-                    "written by a newer StampForge: the section 'coarse' is unknown");
+    addMalformedRow("unknown section", with("stamps", QCborMap{{"cells"_L1, 8}}),
+                    "written by a newer StampForge: the section 'stamps' is unknown");
     addMalformedRow("unknown section, optional false",
-                    with("coarse", QCborMap{{"optional"_L1, false}}), "newer StampForge");
+                    with("stamps", QCborMap{{"optional"_L1, false}}), "newer StampForge");
     addMalformedRow("optional flag a number", with("view", QCborMap{{"optional"_L1, 1}}),
                     "'optional' must be true or false");
     addMalformedRow("unknown section a number", with("view", 1),

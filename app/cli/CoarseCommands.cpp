@@ -1,0 +1,180 @@
+// grid PROJECT and simulate PROJECT: building the coarse model and running it
+// along a probe trajectory.
+#include "CliArgs.h"
+#include "CoarseOptions.h"
+#include "Commands.h"
+#include "Progress.h"
+#include "Report.h"
+#include "TrajectoryChoice.h"
+
+#include "common/Error.h"
+#include "io/ProjectFile.h"
+#include "mesh/Embedding.h"
+#include "sim/ProbeSimulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace sf::cli {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+double median(std::vector<double> v) {
+    if (v.empty())
+        return 0.0;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
+// Pieces are the user's to know about: kept silently, they would surprise.
+void checkComponents(const GridReport& report, const HexGridOptions& options) {
+    if (report.components <= 1)
+        return;
+    if (!options.keepLargestComponent)
+        throw InvalidParameter("grid", "falls apart into " + std::to_string(report.components) +
+                                           " pieces; use more cells, or leave out "
+                                           "--keep-all-components to keep the largest");
+    std::fprintf(stderr, "warning: the grid fell apart into %d pieces; kept the largest\n",
+                 report.components);
+}
+
+CoarseSetup buildCoarseSetup(const Project& project, const CliArgs& args, GridReport& report) {
+    CoarseSetup setup = project.coarse.value_or(CoarseSetup{});
+    setup.gridOptions = gridOptionsFrom(args, setup.gridOptions);
+    HexGridResult built = buildHexGrid(project.skin, setup.gridOptions);
+    report = built.report;
+    checkComponents(report, setup.gridOptions);
+    if (built.grid.elementCount() != setup.grid.elementCount())
+        setup.settings.youngsModuli.clear(); // per-element values belonged to the old grid
+    setup.grid = std::move(built.grid);
+    setup.supports = supportsFrom(args, setup.supports, setup.grid);
+    setup.settings = settingsFrom(args, setup.settings);
+    setup.settings.fixedNodes = fixedNodes(setup.grid.nodes, setup.supports, 1e-6 * setup.grid.cellSize);
+    setup.settings.validate(setup.grid);
+    return setup;
+}
+
+} // namespace
+
+int runGrid(const Args& argv) {
+    std::set<std::string> options = coarseValueOptions();
+    options.insert("out");
+    std::set<std::string> flags = coarseFlags();
+    flags.insert({"json", "quiet"});
+    const CliArgs args(argv, options, flags);
+    if (args.positional().size() != 1)
+        throw UsageError{"grid: expects one project (stampforge-cli grid PROJECT [--cells N])"};
+    const std::string& path = args.positional()[0];
+    Project project = loadProject(path);
+    const auto start = std::chrono::steady_clock::now();
+    GridReport gridReport;
+    CoarseSetup setup = buildCoarseSetup(project, args, gridReport);
+    const double gridMs = msSince(start);
+    const Embedding embedding = embedPoints(project.skin.positions, setup.grid);
+    const AffineErrorReport affine = embeddingAffineError(project.skin.positions, setup.grid, embedding);
+    project.coarse = setup;
+    const std::string out = args.value("out").value_or(path);
+    saveProject(project, out);
+
+    Report report;
+    report.set("project", QString::fromStdString(out));
+    report.set("coarse_elements", setup.grid.elementCount());
+    report.set("coarse_nodes", setup.grid.nodeCount());
+    report.set("unembedded_vertices", embedding.clampedCount);
+    report.set("embedding_affine_error", affine.maxRelativeError);
+    report.set("cell_size", setup.grid.cellSize);
+    report.set("lattice", QJsonArray{gridReport.latticeCounts.x(), gridReport.latticeCounts.y(),
+                                     gridReport.latticeCounts.z()});
+    report.set("inside_cells", gridReport.insideCells);
+    report.set("surface_cells", gridReport.surfaceCells);
+    report.set("dropped_cells", gridReport.droppedCells());
+    report.set("components", gridReport.components);
+    report.set("open_rows", gridReport.oddRows);
+    report.set("fixed_nodes", qint64(setup.settings.fixedNodes.size()));
+    report.set("grid_ms", gridMs);
+    report.print(args.flag("json"));
+    return 0;
+}
+
+int runSimulate(const Args& argv) {
+    std::set<std::string> options = coarseValueOptions();
+    options.insert({"trajectory", "frames", "depth", "radius", "friction", "settle"});
+    const CliArgs args(argv, options, {"json", "quiet", "store"});
+    if (args.positional().size() != 1)
+        throw UsageError{"simulate: expects one project (stampforge-cli simulate PROJECT)"};
+    const std::string& path = args.positional()[0];
+    Project project = loadProject(path);
+    if (!project.coarse)
+        throw InvalidParameter(path, "has no coarse grid yet (stampforge-cli grid " + path + ")");
+    const CoarseSetup& coarse = *project.coarse;
+    const CoarseSettings settings = settingsFrom(args, coarse.settings);
+    const double diagonal = project.skin.bounds().diagonal();
+    const double radius = args.parameter(kToolRadius, project.probe.radius > 0 ? project.probe.radius
+                                                                             : 0.08 * diagonal);
+    ContactSettings contact = project.probe.contact;
+    contact.friction = args.parameter(kFriction, contact.friction);
+    const Trajectory trajectory = chooseTrajectory(project, args, radius, settings.timeStep);
+    ProbeSimulation sim(coarse.grid, settings, project.skin, radius, contact);
+
+    Progress progress("simulate", trajectory.frameCount(), args.flag("quiet") || args.flag("json"));
+    std::vector<double> stepMs, iterations;
+    double maxDisplacement = 0.0, maxForce = 0.0;
+    int contactFrames = 0, firstBad = -1;
+    for (int i = 0; i < trajectory.frameCount(); ++i) {
+        const ProbeFrame f = sim.advance(trajectory.poses[i]);
+        stepMs.push_back(f.milliseconds);
+        iterations.push_back(f.step.solverIterations);
+        maxDisplacement = std::max(maxDisplacement, f.maxDisplacement);
+        maxForce = std::max(maxForce, f.toolForce.norm());
+        contactFrames += f.contactVertices > 0;
+        if (!f.finite && firstBad < 0)
+            firstBad = i;
+        progress.advance(i + 1);
+    }
+    // Then the tool stays where the trajectory left it (clear of the skin) while
+    // the object settles: how close to rest it comes says whether it is stable.
+    const double settleSeconds = args.number("settle", 1.0, 0.0, 3600.0);
+    const int settleFrames = static_cast<int>(std::ceil(settleSeconds / settings.timeStep));
+    ProbeFrame last;
+    for (int i = 0; i < settleFrames && !trajectory.poses.empty(); ++i)
+        last = sim.advance(trajectory.poses.back());
+    progress.finish();
+
+    if (args.flag("store")) {
+        auto& list = project.trajectories;
+        list.erase(std::remove_if(list.begin(), list.end(),
+                                  [&](const Trajectory& t) { return t.name == trajectory.name; }),
+                   list.end());
+        list.push_back(trajectory);
+        saveProject(project, path);
+    }
+    Report report;
+    report.set("frames", trajectory.frameCount());
+    report.set("trajectory", QString::fromStdString(trajectory.name));
+    report.set("coarse_elements", coarse.grid.elementCount());
+    report.set("step_ms", median(stepMs));
+    report.set("step_max_ms", stepMs.empty() ? 0.0 : *std::max_element(stepMs.begin(), stepMs.end()));
+    report.set("solver_iterations", median(iterations));
+    report.set("solver_tolerance", settings.solverTolerance);
+    report.set("max_displacement", maxDisplacement);
+    report.set("max_displacement_relative", maxDisplacement / diagonal);
+    report.set("contact_frames", contactFrames);
+    report.set("max_tool_force", maxForce);
+    report.set("tool_radius", radius);
+    report.set("settle_s", settleSeconds);
+    report.set("rest_displacement_relative", last.maxDisplacement / diagonal);
+    report.set("all_finite", firstBad < 0 && last.finite);
+    report.print(args.flag("json"));
+    if (firstBad >= 0) {
+        std::fprintf(stderr, "error: %s: the simulation diverged at frame %d\n", path.c_str(), firstBad);
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace sf::cli

@@ -1,0 +1,24 @@
+#pragma once
+// The sections that the pipeline's stages add to the project file (after the
+// skin of format 1): each is optional, its absence meaning the stage has not
+// been set up. Registered in ProjectSections.cpp's table.
+
+#include "project/Project.h"
+
+#include <QCborStreamWriter>
+
+namespace sf::io {
+
+class FieldReader;
+
+void encodeCoarse(QCborStreamWriter& out, const Project& project);
+void decodeCoarse(const FieldReader& section, Project& project);
+bool hasCoarse(const Project& project);
+
+void encodeProbe(QCborStreamWriter& out, const Project& project);
+void decodeProbe(const FieldReader& section, Project& project);
+
+void encodeTrajectories(QCborStreamWriter& out, const Project& project);
+void decodeTrajectories(const FieldReader& section, Project& project);
+
+} // namespace sf::io

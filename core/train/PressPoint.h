@@ -1,0 +1,34 @@
+#pragma once
+// Where a generated press goes when the user does not say: the skin vertex
+// highest along +z, pressed along its inward normal (cli.md), with the depth a
+// fraction of the object's thickness there.
+
+#include "mesh/IndexedMesh.h"
+#include "train/Trajectory.h"
+
+namespace sf {
+
+struct PressPoint {
+    int vertex = -1;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d inwardNormal = Eigen::Vector3d::Zero();
+    double thickness = 0.0; // distance to the skin's far side along the inward normal
+};
+
+// Throws Error for an empty skin.
+PressPoint topPressPoint(const IndexedMesh& skin);
+
+// Distance from `origin` along the unit `direction` to the farthest skin
+// crossing (the object's extent along the ray); 0 if the ray misses the skin.
+double thicknessAlong(const IndexedMesh& skin, const Eigen::Vector3d& origin,
+                      const Eigen::Vector3d& direction);
+
+enum class GeneratedMove { Press, Slide };
+
+// A press (or press-then-slide) at the top press point. `depthFraction` of the
+// thickness, in (0, 1); the slide runs along the skin's longest horizontal
+// extent for a third of it.
+Trajectory generatedTrajectory(const IndexedMesh& skin, GeneratedMove move, double depthFraction,
+                               double toolRadius, int frames);
+
+} // namespace sf

@@ -1,0 +1,173 @@
+// stampforge-cli grid and simulate: the contract fields, the project updated
+// only on success, and exit status 2 with "error: ..." for every bad setup.
+#include "../core/MeshFixtures.h"
+
+#include <QCryptographicHash>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class TestCliCoarse : public QObject {
+    Q_OBJECT
+
+private:
+    struct Result {
+        int exitCode;
+        QJsonObject json;
+        QByteArray err;
+    };
+    QTemporaryDir dir_;
+    QString capsule_; // a project made from the bundled sample mesh
+
+    Result run(const QStringList& args) {
+        QProcess p;
+        p.start(STAMPFORGE_BINARY_DIR "/bin/stampforge-cli", args);
+        if (!p.waitForFinished(120000)) {
+            p.kill();
+            p.waitForFinished();
+            return {-1, {}, "timeout"};
+        }
+        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2,
+                QJsonDocument::fromJson(p.readAllStandardOutput()).object(),
+                p.readAllStandardError()};
+    }
+    static QByteArray digest(const QString& path) {
+        QFile f(path);
+        f.open(QIODevice::ReadOnly);
+        return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256);
+    }
+    QString freshProject(const QString& name) {
+        const QString path = dir_.filePath(name + ".sfproj");
+        QFile::remove(path);
+        QFile::copy(capsule_, path);
+        return path;
+    }
+
+private slots:
+    void initTestCase();
+    void gridReportsTheContractFields();
+    void gridIsStoredAndShown();
+    void simulatePressAndSlide_data();
+    void simulatePressAndSlide();
+    void simulateStoresTheTrajectory();
+    void badSetupsExitTwoAndKeepTheProject_data();
+    void badSetupsExitTwoAndKeepTheProject();
+    void openSheetEnclosesNoVolume();
+    void simulateNeedsAGrid();
+};
+
+void TestCliCoarse::initTestCase() {
+    capsule_ = dir_.filePath("capsule.sfproj");
+    const Result r = run({"new", capsule_, "--mesh",
+                          STAMPFORGE_SOURCE_DIR "/resources/samples/bumpy-capsule.obj", "--json"});
+    QCOMPARE(r.exitCode, 0);
+}
+
+void TestCliCoarse::gridReportsTheContractFields() {
+    const QString project = freshProject("grid");
+    const Result r = run({"grid", project, "--cells", "8", "--support", "bottom", "--json"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.json["coarse_elements"].toInt() > 50);
+    QVERIFY(r.json["coarse_nodes"].toInt() > r.json["coarse_elements"].toInt());
+    QCOMPARE(r.json["unembedded_vertices"].toInt(-1), 0);
+    QVERIFY(r.json["embedding_affine_error"].toDouble(1) < 1e-12);
+    QCOMPARE(r.json["components"].toInt(), 1);
+    QVERIFY(r.json["fixed_nodes"].toInt() > 0);
+}
+
+void TestCliCoarse::gridIsStoredAndShown() {
+    const QString project = freshProject("shown");
+    const Result g = run({"grid", project, "--cells", "6", "--json"});
+    QCOMPARE(g.exitCode, 0);
+    const Result s = run({"show", project, "--json"});
+    QCOMPARE(s.exitCode, 0);
+    QCOMPARE(s.json["coarse_elements"].toInt(), g.json["coarse_elements"].toInt());
+    QCOMPARE(s.json["coarse_nodes"].toInt(), g.json["coarse_nodes"].toInt());
+}
+
+void TestCliCoarse::simulatePressAndSlide_data() {
+    QTest::addColumn<QString>("trajectory");
+    QTest::newRow("press") << "press";
+    QTest::newRow("slide") << "slide";
+}
+
+void TestCliCoarse::simulatePressAndSlide() {
+    QFETCH(QString, trajectory);
+    const QString project = freshProject("sim-" + trajectory);
+    QCOMPARE(run({"grid", project, "--cells", "6", "--support", "bottom"}).exitCode, 0);
+    const Result r = run({"simulate", project, "--trajectory", trajectory, "--frames", "60",
+                          "--settle", "2", "--json"});
+    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(r.json["frames"].toInt(), 60);
+    QCOMPARE(r.json["all_finite"].toBool(), true);
+    QVERIFY(r.json["contact_frames"].toInt() > 10);
+    QVERIFY(r.json["max_displacement"].toDouble() > 0.0);
+    QVERIFY(r.json["step_ms"].toDouble() > 0.0);
+    QVERIFY(r.json["step_max_ms"].toDouble() >= r.json["step_ms"].toDouble());
+    // Back near rest two seconds after the tool has left.
+    QVERIFY2(r.json["rest_displacement_relative"].toDouble() < 0.05,
+             qPrintable(QString::number(r.json["rest_displacement_relative"].toDouble())));
+}
+
+void TestCliCoarse::simulateStoresTheTrajectory() {
+    const QString project = freshProject("store");
+    QCOMPARE(run({"grid", project, "--cells", "5"}).exitCode, 0);
+    QCOMPARE(run({"simulate", project, "--frames", "20", "--settle", "0", "--store"}).exitCode, 0);
+    QCOMPARE(run({"show", project, "--json"}).json["trajectories"].toInt(), 1);
+    const Result again = run({"simulate", project, "--trajectory", "press", "--json"});
+    QCOMPARE(again.exitCode, 0);
+}
+
+void TestCliCoarse::badSetupsExitTwoAndKeepTheProject_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("zero cells") << QStringList{"--cells", "0"} << "--cells";
+    QTest::newRow("negative cells") << QStringList{"--cells", "-3"} << "--cells";
+    QTest::newRow("too many cells") << QStringList{"--cells", "5000"} << "--cells";
+    QTest::newRow("fractional cells") << QStringList{"--cells", "4.5"} << "--cells";
+    QTest::newRow("E zero") << QStringList{"--youngs-modulus", "0"} << "--youngs-modulus";
+    QTest::newRow("E negative") << QStringList{"--youngs-modulus", "-5"} << "--youngs-modulus";
+    QTest::newRow("nu 0.5") << QStringList{"--poisson-ratio", "0.5"} << "--poisson-ratio";
+    QTest::newRow("nu 0.7") << QStringList{"--poisson-ratio", "0.7"} << "--poisson-ratio";
+    QTest::newRow("negative density") << QStringList{"--density", "-1"} << "--density";
+    QTest::newRow("support holds nothing")
+        << QStringList{"--support", "box:10,10,10,11,11,11"} << "holds no grid node";
+    QTest::newRow("support holds everything")
+        << QStringList{"--support", "box:-10,-10,-10,10,10,10"} << "nothing is left to move";
+    QTest::newRow("bad support") << QStringList{"--support", "circle:1"} << "--support";
+    QTest::newRow("time step") << QStringList{"--time-step", "0"} << "--time-step";
+}
+
+void TestCliCoarse::badSetupsExitTwoAndKeepTheProject() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const QString project = freshProject("bad");
+    QCOMPARE(run({"grid", project, "--cells", "5"}).exitCode, 0);
+    const QByteArray before = digest(project);
+    const Result r = run(QStringList{"grid", project} + args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.startsWith("error: "), r.err.constData());
+    QVERIFY2(r.err.contains(message.toUtf8()), r.err.constData());
+    QCOMPARE(digest(project), before);
+}
+
+void TestCliCoarse::openSheetEnclosesNoVolume() {
+    const QString mesh = dir_.filePath("sheet.obj");
+    QVERIFY(sf::test::writeFile(mesh, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n"));
+    const QString project = dir_.filePath("sheet.sfproj");
+    QCOMPARE(run({"new", project, "--mesh", mesh}).exitCode, 0);
+    const Result r = run({"grid", project});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("encloses no volume"), r.err.constData());
+}
+
+void TestCliCoarse::simulateNeedsAGrid() {
+    const Result r = run({"simulate", capsule_});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("has no coarse grid"), r.err.constData());
+}
+
+QTEST_GUILESS_MAIN(TestCliCoarse)
+#include "tst_cli_coarse.moc"

@@ -1,0 +1,183 @@
+// The sections the stages add to the project file: the coarse setup (grid,
+// supports, material), the probe and the trajectories. Exact round trips,
+// older files without them, and refusal of malformed ones.
+#include "EnvelopeFixtures.h"
+
+#include "common/Error.h"
+#include "io/ProjectFile.h"
+#include "mesh/Voxeliser.h"
+
+#include <QCborArray>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace sf;
+
+namespace {
+
+// A closed box 2 x 1 x 1, two triangles per face.
+IndexedMesh boxMesh() {
+    IndexedMesh m;
+    for (int z = 0; z < 2; ++z)
+        for (int y = 0; y < 2; ++y)
+            for (int x = 0; x < 2; ++x)
+                m.positions.emplace_back(2.0 * x, y, z);
+    const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                         {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& f : q) {
+        m.triangles.push_back({f[0], f[1], f[2]});
+        m.triangles.push_back({f[0], f[2], f[3]});
+    }
+    return m;
+}
+
+Project coarseProject() {
+    Project p;
+    p.name = "staged";
+    p.skin = boxMesh();
+    p.skinSource = {"box.obj", "obj", {}};
+    CoarseSetup c;
+    c.gridOptions.cellsAlongLongestAxis = 4;
+    c.gridOptions.dropWeakConnections = true;
+    c.grid = buildHexGrid(p.skin, c.gridOptions).grid;
+    c.supports = {halfSpaceSupport({0, 0, 0.1}, {0, 0, 1}), boxSupport({1.9, -1, -1}, {3, 2, 2})};
+    c.settings.fixedNodes = fixedNodes(c.grid.nodes, c.supports, 1e-9);
+    c.settings.material = {12345.678, 0.4321, 987.6};
+    c.settings.damping = {0.25, 0.003};
+    c.settings.timeStep = 1.0 / 240.0;
+    c.settings.gravityEnabled = true;
+    c.settings.gravity = {0.1, -9.7, 0.3};
+    for (int e = 0; e < c.grid.elementCount(); ++e)
+        c.settings.youngsModuli.push_back(1e4 + 17.25 * e);
+    p.coarse = c;
+    p.probe.radius = 0.123;
+    p.probe.contact.friction = 0.75;
+    p.probe.contact.iterations = 6;
+    PressMove m;
+    m.surfacePoint = {1, 0.5, 1};
+    m.inwardNormal = {0, 0, -1};
+    m.toolRadius = 0.123;
+    m.depth = 0.2;
+    p.trajectories = {pressTrajectory(m), lineTrajectory({0, 0, 2}, {2, 1, 2}, 7)};
+    p.trajectories[1].poses[3].orientation = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
+    p.trajectories[1].frameSeconds = 0.02;
+    return p;
+}
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void writeAll(const QString& path, const QByteArray& bytes) {
+    QFile::remove(path);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+}
+
+} // namespace
+
+class TestStageSections : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir dir_;
+    QString path(const char* name) const { return dir_.filePath(name); }
+    // The saved coarseProject() with one field of one map of the coarse section replaced.
+    QByteArray withCoarseField(const QString& map, const QString& key, const QCborValue& value);
+
+private slots:
+    void roundTripIsExact();
+    void projectWithoutStagesRoundTrips();
+    void olderFileWithoutSectionsOpens();
+    void malformedCoarseIsRefused_data();
+    void malformedCoarseIsRefused();
+};
+
+QByteArray TestStageSections::withCoarseField(const QString& map, const QString& key,
+                                              const QCborValue& value) {
+    saveProject(coarseProject(), path("base.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("base.sfproj")));
+    QCborMap coarse = payload.value("coarse").toMap();
+    QCborMap inner = coarse.value(map).toMap();
+    inner.insert(key, value);
+    coarse.insert(map, inner);
+    payload.insert(QStringLiteral("coarse"), coarse);
+    return test::frame(QCborValue(payload).toCbor());
+}
+
+void TestStageSections::roundTripIsExact() {
+    const Project p = coarseProject();
+    QVERIFY(p.coarse->grid.elementCount() > 4);
+    QVERIFY(!p.coarse->settings.fixedNodes.empty());
+    saveProject(p, path("rt.sfproj").toStdString());
+    const Project back = loadProject(path("rt.sfproj").toStdString());
+    QVERIFY(back == p);
+    // Saving what was loaded gives the same bytes: nothing drifts through a cycle.
+    saveProject(back, path("rt2.sfproj").toStdString());
+    QCOMPARE(readAll(path("rt2.sfproj")), readAll(path("rt.sfproj")));
+}
+
+void TestStageSections::projectWithoutStagesRoundTrips() {
+    Project p = coarseProject();
+    p.coarse.reset();
+    p.trajectories.clear();
+    saveProject(p, path("bare.sfproj").toStdString());
+    const Project back = loadProject(path("bare.sfproj").toStdString());
+    QVERIFY(!back.coarse);
+    QVERIFY(back == p);
+    QVERIFY(!test::payloadOf(readAll(path("bare.sfproj"))).contains(QStringLiteral("coarse")));
+}
+
+void TestStageSections::olderFileWithoutSectionsOpens() {
+    // A file of the foundation: meta, skin and skin_source only.
+    saveProject(coarseProject(), path("new.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("new.sfproj")));
+    for (const char* section : {"coarse", "probe", "trajectories"})
+        payload.remove(QString(section));
+    writeAll(path("old.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    const Project old = loadProject(path("old.sfproj").toStdString());
+    QVERIFY(!old.coarse);
+    QVERIFY(old.trajectories.empty());
+    QCOMPARE(old.probe, ProbeSetup{});
+    QCOMPARE(old.skin, coarseProject().skin);
+}
+
+void TestStageSections::malformedCoarseIsRefused_data() {
+    QTest::addColumn<QString>("map");
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QCborValue>("value");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("poisson 0.5") << "settings" << "poisson_ratio" << QCborValue(0.5) << "poisson";
+    QTest::newRow("E negative") << "settings" << "youngs_modulus" << QCborValue(-1.0) << "youngs";
+    QTest::newRow("E not a number") << "settings" << "youngs_modulus" << QCborValue("soft")
+                                    << "must be a number";
+    QTest::newRow("fixed node count") << "settings" << "fixed_node_count" << QCborValue(99999)
+                                      << "fixed_nodes";
+    QTest::newRow("node count") << "grid" << "node_count" << QCborValue(3) << "elements";
+    QTest::newRow("cell size") << "grid" << "cell_size" << QCborValue(0.0) << "cell_size";
+    QTest::newRow("nodes") << "grid" << "nodes" << QCborValue(QByteArray(5, 'x')) << "nodes";
+    QTest::newRow("cells outside lattice")
+        << "grid" << "cell_counts" << QCborValue(QCborMap{{"x", 1}, {"y", 1}, {"z", 1}})
+        << "outside the lattice";
+}
+
+void TestStageSections::malformedCoarseIsRefused() {
+    QFETCH(QString, map);
+    QFETCH(QString, key);
+    QFETCH(QCborValue, value);
+    QFETCH(QString, reason);
+    writeAll(path("bad.sfproj"), withCoarseField(map, key, value));
+    try {
+        loadProject(path("bad.sfproj").toStdString());
+        QFAIL("a malformed coarse section was accepted");
+    } catch (const ProjectFormatError& e) {
+        QVERIFY2(e.reason().find("section 'coarse'") != std::string::npos, e.what());
+        QVERIFY2(e.reason().find(reason.toStdString()) != std::string::npos, e.what());
+    }
+}
+
+QTEST_GUILESS_MAIN(TestStageSections)
+#include "tst_stagesections.moc"
