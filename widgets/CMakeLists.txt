@@ -4,6 +4,11 @@ add_library(stampforge_widgets STATIC
   viewport/Viewport.cpp
   viewport/CameraFit.cpp
   viewport/SkinGeometry.cpp
+  viewport/GlSurface.cpp
+  viewport/GridOverlay.cpp
+  viewport/SceneStyle.cpp
+  viewport/SkinPicking.cpp
+  viewport/ToolSphere.cpp
   panels/WorkflowPanel.cpp
   panels/ProjectSummaryPanel.cpp
 )

@@ -8,3 +8,4 @@ stampforge_add_test(tst_probecontact SOURCES tst_probecontact.cpp LIBS stampforg
 stampforge_add_test(tst_coarsemodel SOURCES tst_coarsemodel.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_coarsestress SOURCES tst_coarsestress.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_hexgrid SOURCES tst_hexgrid.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_probestress SOURCES tst_probestress.cpp LIBS stampforge_core LABEL core)

@@ -2,11 +2,10 @@
 // the view it fills, whether it is shaded), never exact pixels: llvmpipe output varies.
 // On failure the grabbed image is saved next to the test binary to be looked at.
 
-#include "mesh/IndexedMesh.h"
+#include "ViewportFixtures.h"
 #include "viewport/Viewport.h"
 
 #include <QApplication>
-#include <QDir>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
@@ -14,107 +13,12 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <memory>
-#include <vector>
 
+using namespace sf::test;
 using sf::widgets::Viewport;
 
 namespace {
-
-// An icosphere scaled into an ellipsoid: smooth (so shading is visible) and with three
-// different extents (so rotations and standard views change the silhouette).
-sf::IndexedMesh makeEllipsoid(const Eigen::Vector3d& radii, const Eigen::Vector3d& centre,
-                              int subdivisions = 3) {
-    const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-    sf::IndexedMesh mesh;
-    mesh.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
-                      {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
-    mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                      {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                      {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                      {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-    for (int s = 0; s < subdivisions; ++s) {
-        std::map<std::pair<int, int>, int> midpoints;
-        auto midpoint = [&](int a, int b) {
-            const auto key = std::minmax(a, b);
-            auto [it, inserted] = midpoints.try_emplace(key, int(mesh.positions.size()));
-            if (inserted)
-                mesh.positions.push_back(0.5 * (mesh.positions[a] + mesh.positions[b]));
-            return it->second;
-        };
-        std::vector<std::array<int, 3>> finer;
-        for (const auto& [a, b, c] : mesh.triangles) {
-            const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-            finer.insert(finer.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
-        }
-        mesh.triangles = std::move(finer);
-    }
-    for (Eigen::Vector3d& p : mesh.positions)
-        p = centre + p.normalized().cwiseProduct(radii);
-    return mesh;
-}
-
-sf::IndexedMesh defaultMesh() {
-    return makeEllipsoid({1.6, 1.0, 0.6}, {0.2, -0.1, 0.3});
-}
-
-// Which pixels differ from the background image, and where they are.
-struct Coverage {
-    double fraction = 0.0;
-    QRect box;
-    QPointF centroid;
-    double shadingSpread = 0.0; // 5th to 95th percentile of grey level inside the mask
-};
-
-bool differs(QRgb a, QRgb b) {
-    return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
-                     std::abs(qBlue(a) - qBlue(b))}) > 24;
-}
-
-Coverage coverage(const QImage& image, const QImage& background) {
-    Coverage c;
-    std::vector<int> greys;
-    double sx = 0, sy = 0;
-    for (int y = 0; y < image.height(); ++y) {
-        for (int x = 0; x < image.width(); ++x) {
-            const QRgb p = image.pixel(x, y);
-            if (!differs(p, background.pixel(x, y)))
-                continue;
-            greys.push_back(qGray(p));
-            c.box |= QRect(x, y, 1, 1);
-            sx += x;
-            sy += y;
-        }
-    }
-    if (greys.empty())
-        return c;
-    const auto n = double(greys.size());
-    c.fraction = n / (double(image.width()) * image.height());
-    c.centroid = QPointF(sx / n, sy / n);
-    std::sort(greys.begin(), greys.end());
-    c.shadingSpread = greys[greys.size() * 95 / 100] - greys[greys.size() * 5 / 100];
-    return c;
-}
-
-// Fraction of pixels whose foreground/background classification differs between images.
-double maskDifference(const QImage& a, const QImage& b, const QImage& background) {
-    int changed = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x)
-            changed += differs(a.pixel(x, y), background.pixel(x, y)) !=
-                       differs(b.pixel(x, y), background.pixel(x, y));
-    return double(changed) / (double(a.width()) * a.height());
-}
-
-// Fraction of pixels that changed colour noticeably.
-double pixelDifference(const QImage& a, const QImage& b) {
-    int changed = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x)
-            changed += differs(a.pixel(x, y), b.pixel(x, y));
-    return double(changed) / (double(a.width()) * a.height());
-}
 
 double shorterSpan(const Coverage& c, const QImage& image) {
     return image.width() < image.height() ? c.box.width() / double(image.width())
@@ -126,23 +30,7 @@ double limitingSpan(const Coverage& c, const QImage& image) {
     return std::max(c.box.width() / double(image.width()), c.box.height() / double(image.height()));
 }
 
-void saveForInspection(const QImage& image, const char* name) {
-    const QString path = QDir(QStringLiteral(STAMPFORGE_BINARY_DIR))
-                             .filePath(QStringLiteral("tst_viewport-%1.png").arg(name));
-    image.save(path);
-    qWarning("saved %s", qPrintable(path));
-}
-
 } // namespace
-
-// Saves the image when the condition fails (or always with SF_SAVE_IMAGES=1).
-#define VERIFY_IMAGE(condition, image, name)                                                       \
-    do {                                                                                           \
-        const bool ok_ = (condition);                                                              \
-        if (!ok_ || qEnvironmentVariableIntValue("SF_SAVE_IMAGES"))                                \
-            saveForInspection(image, name);                                                        \
-        QVERIFY2(ok_, #condition);                                                                 \
-    } while (false)
 
 class TestViewport : public QObject {
     Q_OBJECT

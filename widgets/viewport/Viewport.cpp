@@ -2,7 +2,12 @@
 
 #include "mesh/IndexedMesh.h"
 #include "viewport/CameraFit.h"
+#include "viewport/GlSurface.h"
+#include "viewport/GridOverlay.h"
+#include "viewport/SceneStyle.h"
 #include "viewport/SkinGeometry.h"
+#include "viewport/SkinPicking.h"
+#include "viewport/ToolSphere.h"
 
 #include <Eigen/Core>
 #include <QCoreApplication>
@@ -10,7 +15,6 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
-#include <QOpenGLFunctions>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 #include <algorithm>
@@ -20,7 +24,6 @@
 #include <vtkAxesActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
-#include <vtkCaptionActor2D.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -56,6 +59,7 @@ struct Viewport::Impl {
 
     void setUpWindow();
     void setUpScene();
+    void setUpXray();
     void setUpAxes();
     void setUpFrameTimeText();
     void observe(unsigned long event);
@@ -68,11 +72,11 @@ struct Viewport::Impl {
     void syncAxesCamera();
     void updateFrameTimeText();
     void render();
-    void makeOpaque();
 
     void setDirection(const ViewDirection& direction);
     void requestFit();
     void applyPendingFit();
+    void prepareCamera();
     ViewFrame viewFrame() const;
 
     void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
@@ -87,6 +91,11 @@ struct Viewport::Impl {
     vtkNew<vtkPolyData> skin;
     vtkNew<vtkPolyDataMapper> mapper;
     vtkNew<vtkActor> skinActor;
+    SkinTopology skinTopology;
+    // Layered over `renderer`, sharing its camera: overlays that show through the skin.
+    vtkNew<vtkRenderer> xrayRenderer;
+    GridOverlay grid{renderer, xrayRenderer};
+    ToolSphere tool{renderer};
     vtkNew<vtkRenderer> axesRenderer;
     vtkNew<vtkAxesActor> axes;
     vtkNew<vtkTextActor> frameTimeText;
@@ -107,6 +116,7 @@ struct Viewport::Impl {
 Viewport::Impl::Impl(Viewport* owner) : q(owner) {
     setUpWindow();
     setUpScene();
+    setUpXray();
     setUpAxes();
     setUpFrameTimeText();
     setDirection(defaultDirection());
@@ -119,7 +129,7 @@ void Viewport::Impl::setUpWindow() {
     window->SetFrameBlitModeToBlitToCurrent();
     window->SetReadyForRendering(false);
     window->SetMultiSamples(4);
-    window->SetNumberOfLayers(2);
+    window->SetNumberOfLayers(3);
     windowCallback->SetClientData(this);
     windowCallback->SetCallback(&Impl::onWindowEvent);
     observe(vtkCommand::WindowMakeCurrentEvent);
@@ -165,9 +175,7 @@ void Viewport::Impl::onWindowEvent(vtkObject*, unsigned long event, void* client
 }
 
 void Viewport::Impl::setUpScene() {
-    renderer->GradientBackgroundOn();
-    renderer->SetBackground(0.11, 0.13, 0.17);  // bottom
-    renderer->SetBackground2(0.38, 0.43, 0.50); // top
+    styleBackground(renderer);
     lights->SetKeyLightIntensity(0.85);
     lights->AddLightsToRenderer(renderer);
     window->AddRenderer(renderer);
@@ -175,43 +183,31 @@ void Viewport::Impl::setUpScene() {
     mapper->SetInputData(skin);
     mapper->ScalarVisibilityOff();
     skinActor->SetMapper(mapper);
-    vtkProperty* property = skinActor->GetProperty();
-    property->SetColor(0.80, 0.73, 0.64); // warm clay
-    property->SetAmbient(0.08);
-    property->SetDiffuse(0.85);
-    property->SetSpecular(0.25);
-    property->SetSpecularPower(30.0);
-    property->SetInterpolationToPhong();
-    property->SetEdgeColor(0.22, 0.19, 0.17);
-    property->EdgeVisibilityOff();
+    styleSkin(skinActor->GetProperty());
+}
+
+void Viewport::Impl::setUpXray() {
+    // Its own depth buffer: what it draws is never hidden by the scene.
+    xrayRenderer->SetLayer(1);
+    xrayRenderer->InteractiveOff();
+    xrayRenderer->SetActiveCamera(renderer->GetActiveCamera());
+    window->AddRenderer(xrayRenderer);
 }
 
 void Viewport::Impl::setUpAxes() {
     // A second, non-interactive renderer in the lower-left corner whose camera copies the
     // main camera's orientation (vtkOrientationMarkerWidget would need InteractionWidgets).
-    axesRenderer->SetLayer(1);
+    axesRenderer->SetLayer(2);
     axesRenderer->InteractiveOff();
     axesRenderer->AddActor(axes);
-    axes->SetShaftTypeToCylinder();
-    axes->SetCylinderRadius(0.04);
-    axes->SetConeRadius(0.5);
-    axes->SetNormalizedLabelPosition(1.25, 1.25, 1.25);
-    for (vtkCaptionActor2D* caption :
-         {axes->GetXAxisCaptionActor2D(), axes->GetYAxisCaptionActor2D(),
-          axes->GetZAxisCaptionActor2D()}) {
-        caption->GetCaptionTextProperty()->ShadowOff();
-        caption->GetCaptionTextProperty()->ItalicOff();
-    }
+    styleAxes(axes);
     window->AddRenderer(axesRenderer);
 }
 
 void Viewport::Impl::setUpFrameTimeText() {
     frameTimeText->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     frameTimeText->SetPosition(0.01, 0.98);
-    vtkTextProperty* text = frameTimeText->GetTextProperty();
-    text->SetVerticalJustificationToTop();
-    text->SetColor(0.85, 0.88, 0.92);
-    text->SetFontSize(13);
+    styleFrameTimeText(frameTimeText->GetTextProperty());
     frameTimeText->VisibilityOff();
     renderer->AddViewProp(frameTimeText);
 }
@@ -246,6 +242,7 @@ void Viewport::Impl::syncSize() {
     interactor->SetSize(w, h);
     fitPending = fitPending || (fitted && skinLoaded);
     frameTimeText->GetTextProperty()->SetFontSize(static_cast<int>(13 * ratio));
+    grid.setPixelRatio(ratio);
     // A square corner of fixed size in logical pixels, whatever the window's size.
     const double side = kAxesSide * ratio;
     axesRenderer->SetViewport(0.0, 0.0, std::min(1.0, side / w), std::min(1.0, side / h));
@@ -281,23 +278,7 @@ void Viewport::Impl::render() {
     window->Render();
     painting = false;
     state->Pop();
-    makeOpaque();
-}
-
-void Viewport::Impl::makeOpaque() {
-    // VTK's blit copies alpha, and a renderer's background alpha defaults to 0: a
-    // translucent widget would blend with what is behind it (VTK's own Qt widget does the
-    // same, paraview#17159). The gradient happens to write 1, but nothing promises it.
-    QOpenGLFunctions* gl = q->context()->functions();
-    GLboolean mask[4];
-    GLfloat clear[4];
-    gl->glGetBooleanv(GL_COLOR_WRITEMASK, mask);
-    gl->glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
-    gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    gl->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    gl->glClear(GL_COLOR_BUFFER_BIT);
-    gl->glColorMask(mask[0], mask[1], mask[2], mask[3]);
-    gl->glClearColor(clear[0], clear[1], clear[2], clear[3]);
+    makeAlphaOpaque(q->context()->functions());
 }
 
 void Viewport::Impl::setDirection(const ViewDirection& direction) {
@@ -327,6 +308,14 @@ void Viewport::Impl::applyPendingFit() {
     camera->SetFocalPoint(pose.focalPoint.data());
     camera->SetPosition(pose.position.data());
     camera->SetViewUp(pose.up.data());
+    renderer->ResetCameraClippingRange();
+}
+
+// The camera as the next frame will draw with: picks and projections must agree with it.
+void Viewport::Impl::prepareCamera() {
+    syncSize();
+    applyPendingFit();
+    // Overlays and a moving skin can leave the range a fit set; picks cast between its planes.
     renderer->ResetCameraClippingRange();
 }
 
@@ -372,20 +361,7 @@ Viewport::~Viewport() {
 }
 
 void Viewport::prepareSurfaceFormat() {
-    QSurfaceFormat format;
-    format.setRenderableType(QSurfaceFormat::OpenGL);
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
-    format.setRedBufferSize(8);
-    format.setGreenBufferSize(8);
-    format.setBlueBufferSize(8);
-    format.setAlphaBufferSize(8);
-    format.setDepthBufferSize(24);
-    format.setStencilBufferSize(8);
-    // VTK multisamples in its own framebuffer; the context itself needs none.
-    format.setSamples(0);
-    QSurfaceFormat::setDefaultFormat(format);
+    QSurfaceFormat::setDefaultFormat(vtkSurfaceFormat());
     QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
 }
 
@@ -394,7 +370,7 @@ void Viewport::setSkin(const IndexedMesh& mesh) {
         clearSkin();
         return;
     }
-    writeSkinGeometry(mesh, d->skin);
+    d->skinTopology = writeSkinGeometry(mesh, d->skin);
     if (!d->renderer->HasViewProp(d->skinActor))
         d->renderer->AddActor(d->skinActor);
     d->skinLoaded = true;
@@ -405,6 +381,7 @@ void Viewport::setSkin(const IndexedMesh& mesh) {
 void Viewport::clearSkin() {
     d->renderer->RemoveActor(d->skinActor);
     d->skin->Initialize();
+    d->skinTopology = {};
     d->skinLoaded = false;
     d->fitPending = false;
     update();
@@ -412,6 +389,54 @@ void Viewport::clearSkin() {
 
 bool Viewport::hasSkin() const {
     return d->skinLoaded;
+}
+
+void Viewport::updateSkinPositions(const std::vector<Eigen::Vector3d>& positions) {
+    if (d->skinLoaded && moveSkinPoints(positions, d->skin, d->skinTopology))
+        update();
+}
+
+void Viewport::setGrid(const HexGrid& grid, const std::vector<int>& fixedNodes) {
+    d->grid.set(grid, fixedNodes);
+    update();
+}
+
+void Viewport::clearGrid() {
+    d->grid.clear();
+    update();
+}
+
+bool Viewport::hasGrid() const {
+    return d->grid.loaded();
+}
+
+void Viewport::setGridVisible(bool visible) {
+    d->grid.setVisible(visible);
+    update();
+}
+
+void Viewport::updateGridNodes(const Eigen::VectorXd& positions) {
+    if (d->grid.moveNodes(positions))
+        update();
+}
+
+void Viewport::setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible) {
+    d->tool.set(centre, radius, visible);
+    update();
+}
+
+std::optional<SurfacePick> Viewport::pickSkin(const QPoint& widgetPos) const {
+    if (!d->skinLoaded || !d->skinVisible)
+        return std::nullopt;
+    d->prepareCamera();
+    // Through the middle of the pixel.
+    return pickSurface(d->renderer, d->skinActor, QPointF(widgetPos) + QPointF(0.5, 0.5),
+                       devicePixelRatioF(), d->skinTopology.cellTriangle);
+}
+
+std::optional<QPointF> Viewport::projectToWidget(const Eigen::Vector3d& world) const {
+    d->prepareCamera();
+    return sf::widgets::projectToWidget(d->renderer, world, devicePixelRatioF());
 }
 
 void Viewport::setSkinVisible(bool visible) {
@@ -465,7 +490,7 @@ void Viewport::resizeGL(int, int) {
 void Viewport::paintGL() {
     d->syncSize();
     d->initializeGraphics();
-    d->applyPendingFit();
+    d->prepareCamera();
     d->syncAxesCamera();
     d->updateFrameTimeText();
     QElapsedTimer timer;

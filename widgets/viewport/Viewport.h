@@ -3,15 +3,28 @@
 // module is built against Qt 5 on Debian 12, so the bridge is ours). No VTK type
 // appears in this header; everything VTK lives in the .cpp files next to it.
 
+#include <Eigen/Core>
 #include <QImage>
 #include <QOpenGLWidget>
+#include <QPoint>
+#include <QPointF>
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace sf {
+struct HexGrid;
 struct IndexedMesh;
-}
+} // namespace sf
 
 namespace sf::widgets {
+
+// A point picked on the skin.
+struct SurfacePick {
+    Eigen::Vector3d point;  // world coordinates
+    Eigen::Vector3d normal; // unit; the smooth (shading) normal there
+    int triangle = -1;      // index into the triangles of the mesh given to setSkin
+};
 
 class Viewport : public QOpenGLWidget {
     Q_OBJECT
@@ -30,6 +43,32 @@ public:
     void setSkin(const sf::IndexedMesh& mesh);
     void clearSkin();
     bool hasSkin() const;
+
+    // The skin's vertices moved (one position per vertex of the mesh given to setSkin; other
+    // sizes are ignored). The per-frame path: it writes into the arrays already drawn,
+    // recomputes the normals there, and allocates nothing. The camera stays.
+    void updateSkinPositions(const std::vector<Eigen::Vector3d>& positions);
+
+    // The coarse grid as a wireframe of its cells' edges over the skin, with `fixedNodes`
+    // (node indices) as dots; the parts hidden by the skin show through it faintly. Replaces
+    // any previous grid; the camera stays.
+    void setGrid(const sf::HexGrid& grid, const std::vector<int>& fixedNodes);
+    void clearGrid();
+    // Whether a grid with cells is set, shown or not.
+    bool hasGrid() const;
+    void setGridVisible(bool visible);
+    // Moves the grid's nodes: x, y, z per node, in node order (other sizes are ignored). Like
+    // updateSkinPositions, it allocates nothing.
+    void updateGridNodes(const Eigen::VectorXd& positions);
+
+    // The probe, drawn as a translucent sphere (hidden when `radius` is not positive).
+    void setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible);
+
+    // The skin under `widgetPos` (logical pixels), or nullopt where no skin shows.
+    std::optional<SurfacePick> pickSkin(const QPoint& widgetPos) const;
+    // Where `world` appears, in logical pixels (the pixel QPoint(x, y) spans [x, x + 1) and
+    // [y, y + 1)); nullopt when it is not in front of the camera.
+    std::optional<QPointF> projectToWidget(const Eigen::Vector3d& world) const;
 
     void setSkinVisible(bool visible);
     void setEdgesVisible(bool visible);

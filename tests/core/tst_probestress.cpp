@@ -1,0 +1,162 @@
+// Stress cases of the probe against the coarse model (the list): a fast
+// probe (10 m/s), a probe that teleports into the object, a press to 90% of the
+// thickness. In each: positions stay finite, the energy stays bounded, and the
+// object returns to rest after the tool has left.
+#include "mesh/MeshRepair.h"
+#include "mesh/Voxeliser.h"
+#include "sim/ProbeSimulation.h"
+#include "sim/Supports.h"
+#include "train/Trajectory.h"
+
+#include <QtTest>
+
+using namespace sf;
+
+namespace {
+
+// A 0.2 x 0.1 x 0.1 m block (a hand-sized, soft object), its bottom fixed. The
+// skin is finely tessellated: the probe collides with the skin's vertices.
+IndexedMesh fineBoxSkin(const Eigen::Vector3d& size, int n) {
+    IndexedMesh soup;
+    auto quad = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                const Eigen::Vector3d p = o + u * i / n + v * j / n;
+                const int b = static_cast<int>(soup.positions.size());
+                soup.positions.insert(soup.positions.end(),
+                                      {p, p + u / n, p + u / n + v / n, p + v / n});
+                soup.triangles.push_back({b, b + 1, b + 2});
+                soup.triangles.push_back({b, b + 2, b + 3});
+            }
+    };
+    const Eigen::Vector3d x(size.x(), 0, 0), y(0, size.y(), 0), z(0, 0, size.z());
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    quad(zero, y, x);     // bottom, facing -z
+    quad(z, x, y);        // top
+    quad(zero, x, z);     // front, -y
+    quad(y, z, x);        // back
+    quad(zero, z, y);     // left, -x
+    quad(x, y, z);        // right
+    RepairReport report;
+    return repairMesh(soup, report);
+}
+
+struct Block {
+    IndexedMesh skin = fineBoxSkin({0.2, 0.1, 0.1}, 16);
+    HexGrid grid;
+    CoarseSettings settings;
+    Block() {
+        HexGridOptions options;
+        options.cellsAlongLongestAxis = 8;
+        grid = buildHexGrid(skin, options).grid;
+        settings.fixedNodes =
+            fixedNodes(grid.nodes, {halfSpaceSupport({0, 0, 0.001}, {0, 0, 1})}, 1e-9);
+        settings.timeStep = 0.005;
+    }
+};
+
+struct Outcome {
+    bool finite = true;
+    double maxEnergy = 0.0;       // kinetic + elastic, J
+    double restDisplacement = 0.0; // after settling, m
+    double peakDisplacement = 0.0; // the case really loaded the object
+    int contactFrames = 0;
+};
+
+// Runs `poses`, then `settleSeconds` with the tool parked far away.
+Outcome run(const Block& block, const std::vector<ToolPose>& poses, double radius,
+            double settleSeconds, double youngsModulus = 3e4) {
+    CoarseSettings settings = block.settings;
+    settings.material.youngsModulus = youngsModulus;
+    ProbeSimulation sim(block.grid, settings, block.skin, radius);
+    Outcome out;
+    auto track = [&](const ProbeFrame& f) {
+        out.finite = out.finite && f.finite;
+        out.maxEnergy = std::max(out.maxEnergy, sim.model().kineticEnergy() + sim.model().elasticEnergy());
+        out.restDisplacement = f.maxDisplacement;
+        out.peakDisplacement = std::max(out.peakDisplacement, f.maxDisplacement);
+        out.contactFrames += f.contactVertices > 0;
+    };
+    for (const ToolPose& p : poses)
+        track(sim.advance(p));
+    ToolPose away;
+    away.position = {0.1, 0.05, 10.0};
+    const int settle = static_cast<int>(settleSeconds / settings.timeStep);
+    for (int i = 0; i < settle; ++i)
+        track(sim.advance(away));
+    return out;
+}
+
+// Energy bound: the work a tool could do pressing the whole block flat,
+// E * volume, is far above anything a sane frame produces.
+constexpr double kEnergyBound = 3e4 * 0.2 * 0.1 * 0.1;
+
+} // namespace
+
+class TestProbeStress : public QObject {
+    Q_OBJECT
+
+private slots:
+    void fastProbe();
+    void teleportIntoTheObject();
+    void pressToNinetyPercent_data();
+    void pressToNinetyPercent();
+};
+
+void TestProbeStress::fastProbe() {
+    // 10 m/s across the top, 1 cm deep: 5 cm per 5 ms frame.
+    const Block block;
+    const Trajectory t = lineTrajectory({-0.1, 0.05, 0.1 + 0.02 - 0.01}, {0.3, 0.05, 0.11}, 9);
+    const double speed = (t.poses[1].position - t.poses[0].position).norm() / 0.005;
+    QVERIFY(speed >= 9.9);
+    const Outcome o = run(block, t.poses, 0.02, 2.0);
+    QVERIFY(o.contactFrames >= 3);
+    QVERIFY(o.peakDisplacement > 2e-3);
+    QVERIFY(o.finite);
+    QVERIFY2(o.maxEnergy < kEnergyBound, qPrintable(QString::number(o.maxEnergy)));
+    QVERIFY2(o.restDisplacement < 1e-3, qPrintable(QString::number(o.restDisplacement)));
+}
+
+void TestProbeStress::teleportIntoTheObject() {
+    // The tool appears sunk 3 cm into the top (its centre inside the block),
+    // stays 10 frames, then vanishes.
+    const Block block;
+    ToolPose inside;
+    inside.position = {0.1, 0.05, 0.085};
+    const Outcome o = run(block, std::vector<ToolPose>(10, inside), 0.03, 3.0);
+    QCOMPARE(o.contactFrames, 10);
+    QVERIFY(o.peakDisplacement > 5e-3);
+    QVERIFY(o.finite);
+    QVERIFY2(o.maxEnergy < kEnergyBound, qPrintable(QString::number(o.maxEnergy)));
+    QVERIFY2(o.restDisplacement < 1e-3, qPrintable(QString::number(o.restDisplacement)));
+}
+
+void TestProbeStress::pressToNinetyPercent_data() {
+    QTest::addColumn<double>("youngsModulus");
+    QTest::newRow("soft 1e2 Pa") << 1e2;
+    QTest::newRow("tissue 3e4 Pa") << 3e4;
+    QTest::newRow("stiff 1e7 Pa") << 1e7;
+}
+
+void TestProbeStress::pressToNinetyPercent() {
+    QFETCH(double, youngsModulus);
+    const Block block;
+    PressMove m;
+    m.surfacePoint = {0.1, 0.05, 0.1};
+    m.inwardNormal = {0, 0, -1};
+    m.toolRadius = 0.02;
+    m.depth = 0.09; // 90% of the 10 cm thickness
+    m.framesIn = 60;
+    m.framesHold = 20;
+    m.framesOut = 60;
+    const Outcome o = run(block, pressTrajectory(m).poses, m.toolRadius, 4.0, youngsModulus);
+    QVERIFY2(o.peakDisplacement > 0.05, qPrintable(QString::number(o.peakDisplacement)));
+    QVERIFY(o.finite);
+    QVERIFY2(o.maxEnergy < kEnergyBound * youngsModulus / 3e4,
+             qPrintable(QString::number(o.maxEnergy)));
+    // Back within 1% of the block's size four seconds after the tool left.
+    QVERIFY2(o.restDisplacement < 2e-3, qPrintable(QString::number(o.restDisplacement)));
+}
+
+QTEST_GUILESS_MAIN(TestProbeStress)
+#include "tst_probestress.moc"
