@@ -11,6 +11,8 @@ add_library(stampforge_widgets STATIC
   viewport/ToolSphere.cpp
   panels/WorkflowPanel.cpp
   panels/ProjectSummaryPanel.cpp
+  panels/CoarsePanel.cpp
+  panels/ParameterSpinBox.cpp
 )
 target_include_directories(stampforge_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_widgets

@@ -28,12 +28,8 @@ std::vector<double> numberList(const std::string& option, const std::string& tex
 
 SupportRegion parseSupport(const std::string& text, const HexGrid& grid) {
     const std::string option = "--support";
-    if (text == "bottom") {
-        double lowest = grid.nodes.front().z();
-        for (const auto& n : grid.nodes)
-            lowest = std::min(lowest, n.z());
-        return halfSpaceSupport({0, 0, lowest + 0.25 * grid.cellSize}, {0, 0, 1});
-    }
+    if (text == "bottom")
+        return bottomLayerSupport(grid);
     const auto colon = text.find(':');
     const std::string kind = text.substr(0, colon);
     if (colon == std::string::npos || (kind != "box" && kind != "plane"))

@@ -1,6 +1,7 @@
 # The GUI: a library (so GUI tests drive the real window) and the executable.
 add_library(stampforge_gui STATIC
   MainWindow.cpp
+  CoarseEdit.cpp
   ProjectDocument.cpp
   MeshImportJob.cpp
   RecoveryStore.cpp
@@ -8,7 +9,7 @@ add_library(stampforge_gui STATIC
   PreferencesDialog.cpp
 )
 target_include_directories(stampforge_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stampforge_gui PUBLIC stampforge_widgets stampforge_io Qt6::Widgets)
+target_link_libraries(stampforge_gui PUBLIC stampforge_widgets stampforge_io Qt6::Widgets Qt6::Concurrent)
 set_target_properties(stampforge_gui PROPERTIES AUTOMOC ON)
 stampforge_target_defaults(stampforge_gui)
 

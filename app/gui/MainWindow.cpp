@@ -7,6 +7,7 @@
 #include "Settings.h"
 
 #include "common/Error.h"
+#include "panels/CoarsePanel.h"
 #include "panels/ProjectSummaryPanel.h"
 #include "panels/WorkflowPanel.h"
 #include "viewport/Viewport.h"
@@ -29,6 +30,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QtConcurrent>
 #include <QUndoStack>
 
 namespace sf::gui {
@@ -64,6 +66,25 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(document_, &ProjectDocument::projectReplaced, this, &MainWindow::refreshFromDocument);
     connect(document_, &ProjectDocument::stateChanged, this, &MainWindow::refreshTitle);
+    connect(document_, &ProjectDocument::coarseChanged, this, &MainWindow::refreshCoarse);
+    coarseWatcher_ = new QFutureWatcher<CoarseResult>(this);
+    connect(coarseWatcher_, &QFutureWatcher<CoarseResult>::finished, this, [this] {
+        coarsePanel_->setBusy(false);
+        const CoarseResult result = coarseWatcher_->result();
+        if (!result.setup) {
+            refreshCoarse();
+            showError(tr("Cannot build the coarse grid"), QString::fromStdString(result.error),
+                      tr("The project is unchanged. Change the setting named in the message "
+                         "and build again."));
+            emit coarseBuilt(false);
+            return;
+        }
+        document_->undoStack()->push(new SetCoarseCommand(document_, result.setup));
+        log(tr("Built the coarse grid: %1 elements, %2 nodes")
+                .arg(result.setup->grid.elementCount())
+                .arg(result.setup->grid.nodeCount()));
+        emit coarseBuilt(true);
+    });
     connect(importJob_, &MeshImportJob::finished, this, [this](const Project& project) {
         if (importProgress_)
             importProgress_->reset();
@@ -188,6 +209,16 @@ void MainWindow::createDocks() {
     addDock(tr("Workflow"), "workflowDock", workflow_, Qt::LeftDockWidgetArea);
     summary_ = new widgets::ProjectSummaryPanel(this);
     addDock(tr("Properties"), "propertiesDock", summary_, Qt::RightDockWidgetArea);
+    coarsePanel_ = new widgets::CoarsePanel(this);
+    addDock(tr("Coarse Model"), "coarseDock", coarsePanel_, Qt::RightDockWidgetArea);
+    tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("coarseDock"));
+    connect(coarsePanel_, &widgets::CoarsePanel::buildRequested, this, &MainWindow::buildCoarse);
+    connect(workflow_, &widgets::WorkflowPanel::stageSelected, this,
+            [this](widgets::WorkflowPanel::Stage stage) {
+                const char* dock = stage == widgets::WorkflowPanel::Stage::Coarse ? "coarseDock"
+                                                                                 : "propertiesDock";
+                findChild<QDockWidget*>(dock)->raise();
+            });
     log_ = new QPlainTextEdit(this);
     log_->setObjectName("logView");
     log_->setReadOnly(true);
@@ -231,7 +262,35 @@ void MainWindow::refreshFromDocument() {
             : tr("No project — File ▸ New from Mesh (Ctrl+N), or drop a mesh file here"));
     saveAsAction_->setEnabled(has);
     closeAction_->setEnabled(has);
+    refreshCoarse();
     refreshTitle();
+}
+
+void MainWindow::refreshCoarse() {
+    const bool has = document_->hasProject();
+    const auto& coarse = document_->project().coarse;
+    if (has && coarse)
+        viewport_->setGrid(coarse->grid, coarse->settings.fixedNodes);
+    else
+        viewport_->clearGrid();
+    coarsePanel_->showSetup(has && coarse ? &*coarse : nullptr);
+    coarsePanel_->setEnabled(has);
+    workflow_->setState(widgets::WorkflowPanel::Stage::Coarse,
+                        has && coarse ? widgets::WorkflowPanel::State::Done
+                                      : widgets::WorkflowPanel::State::NotStarted,
+                        has && coarse ? tr("%1 elements").arg(coarse->grid.elementCount())
+                                      : QString());
+}
+
+void MainWindow::buildCoarse() {
+    if (!document_->hasProject() || coarseWatcher_->isRunning())
+        return;
+    CoarseRequest request{document_->project().skin, coarsePanel_->gridOptions(),
+                          coarsePanel_->settings(), coarsePanel_->fixBottom()};
+    coarsePanel_->setBusy(true);
+    log(tr("Building the coarse grid (%1 cells along the longest axis) …")
+            .arg(request.gridOptions.cellsAlongLongestAxis));
+    coarseWatcher_->setFuture(QtConcurrent::run(buildCoarseSetup, std::move(request)));
 }
 
 void MainWindow::refreshTitle() {
@@ -462,6 +521,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         return;
     }
     importJob_->cancel();
+    coarseWatcher_->waitForFinished();
     recovery_->discard();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());

@@ -2,6 +2,9 @@
 // The authoring window: viewport in the middle, workflow on the left,
 // properties on the right, log at the bottom (../shared/design/gui.md).
 
+#include "CoarseEdit.h"
+
+#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QStringList>
 #include <QTimer>
@@ -15,6 +18,7 @@ class QPlainTextEdit;
 class QProgressDialog;
 
 namespace sf::widgets {
+class CoarsePanel;
 class ProjectSummaryPanel;
 class Viewport;
 class WorkflowPanel;
@@ -48,9 +52,14 @@ public:
     void setInteractive(bool interactive) { interactive_ = interactive; }
     QString lastError() const { return lastError_; }
 
+    // Builds the coarse stage from the coarse panel's values, off the GUI thread.
+    void buildCoarse();
+
 signals:
     // A mesh import finished, successfully or not.
     void importFinished(bool ok);
+    // A coarse build finished, successfully or not.
+    void coarseBuilt(bool ok);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -63,6 +72,7 @@ private:
     void createDocks();
     void restoreSettings();
     void refreshFromDocument();
+    void refreshCoarse();
     void refreshTitle();
     void updateRecentMenu();
     void addRecentFile(const QString& path);
@@ -82,6 +92,8 @@ private:
     widgets::Viewport* viewport_;
     widgets::WorkflowPanel* workflow_ = nullptr;
     widgets::ProjectSummaryPanel* summary_ = nullptr;
+    widgets::CoarsePanel* coarsePanel_ = nullptr;
+    QFutureWatcher<CoarseResult>* coarseWatcher_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QLabel* statusCounts_ = nullptr;
     QLabel* statusFrame_ = nullptr;

@@ -47,6 +47,11 @@ void ProjectDocument::open(const QString& path) {
     reset(std::move(loaded), QFileInfo(path).absoluteFilePath());
 }
 
+void ProjectDocument::setCoarse(std::optional<CoarseSetup> coarse) {
+    project_.coarse = std::move(coarse);
+    emit coarseChanged();
+}
+
 void ProjectDocument::saveAs(const QString& path) {
     saveProject(project_, path.toStdString());
     filePath_ = QFileInfo(path).absoluteFilePath();

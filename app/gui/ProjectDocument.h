@@ -29,12 +29,16 @@ public:
     // Throws sf::Error naming the file; the document is unchanged on failure.
     void open(const QString& path);
     void saveAs(const QString& path);
+    // Through SetCoarseCommand only, so that it can be undone.
+    void setCoarse(std::optional<CoarseSetup> coarse);
 
 signals:
     // The project was replaced (opened, created, closed).
     void projectReplaced();
     // Modified state, file path or name changed.
     void stateChanged();
+    // The coarse stage was built, changed or removed.
+    void coarseChanged();
 
 private:
     Project project_;

@@ -2,6 +2,7 @@
 
 #include "common/Error.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace sf {
@@ -38,6 +39,16 @@ SupportRegion halfSpaceSupport(const Eigen::Vector3d& point, const Eigen::Vector
     if (!point.allFinite() || !outwardNormal.allFinite() || !(outwardNormal.norm() > 0.0))
         throw InvalidParameter("supports", "a half-space needs a point and a non-zero normal");
     return {SupportRegion::Kind::HalfSpace, point, outwardNormal};
+}
+
+SupportRegion bottomLayerSupport(const HexGrid& grid) {
+    if (grid.nodes.empty())
+        throw InvalidParameter("supports", "the grid has no nodes to hold");
+    double lowest = grid.nodes.front().z();
+    for (const Eigen::Vector3d& n : grid.nodes)
+        lowest = std::min(lowest, n.z());
+    // A quarter cell above the lowest layer: that layer, and nothing of the next.
+    return halfSpaceSupport({0, 0, lowest + 0.25 * grid.cellSize}, {0, 0, 1});
 }
 
 std::vector<int> fixedNodes(const std::vector<Eigen::Vector3d>& nodes,

@@ -3,6 +3,8 @@
 // conditions of both the coarse and the accurate model). A region is a box or
 // a half-space; painted node sets come later with the GUI's paint tool.
 
+#include "mesh/HexGrid.h"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -25,6 +27,8 @@ struct SupportRegion {
 
 SupportRegion boxSupport(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
 SupportRegion halfSpaceSupport(const Eigen::Vector3d& point, const Eigen::Vector3d& outwardNormal);
+// The half-space holding the grid's lowest node layer (along z): "fix the bottom".
+SupportRegion bottomLayerSupport(const HexGrid& grid);
 
 // The sorted indices of the nodes inside any region. `tolerance` (absolute, e.g.
 // a small fraction of the cell size) keeps nodes lying on a region's boundary.

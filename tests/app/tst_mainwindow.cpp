@@ -13,6 +13,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -85,6 +87,8 @@ private slots:
     void importMeshRunsInAHelperProcess();
     void importOfACrashingFileLeavesWorkIntact();
     void recoveryFindsACrashedSession();
+    void buildCoarseGridIsUndoable();
+    void coarseBuildErrorLeavesProjectIntact();
 };
 
 void TestMainWindow::init() {
@@ -220,6 +224,57 @@ void TestMainWindow::recoveryFindsACrashedSession() {
     QVERIFY(store.hasOwnRecovery());
     store.discard();
     QVERIFY(!store.hasOwnRecovery());
+}
+
+void TestMainWindow::buildCoarseGridIsUndoable() {
+    QVERIFY(window_->openProject(projectFile("coarse")));
+    const QImage before = frame();
+    auto* cells = window_->findChild<QSpinBox*>("cells");
+    QVERIFY(cells);
+    cells->setValue(4);
+    QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
+    QTest::mouseClick(window_->findChild<QPushButton*>("buildGrid"), Qt::LeftButton);
+    QVERIFY(built.wait(30000));
+    QCOMPARE(built.first().first().toBool(), true);
+    const auto& coarse = window_->document()->project().coarse;
+    QVERIFY(coarse);
+    QVERIFY(coarse->grid.elementCount() > 0);
+    QVERIFY(!coarse->settings.fixedNodes.empty()); // "fix the bottom" is on by default
+    QVERIFY(window_->viewport()->hasGrid());
+    QVERIFY(window_->document()->isModified());
+    auto* workflow = window_->findChild<widgets::WorkflowPanel*>();
+    QCOMPARE(workflow->state(widgets::WorkflowPanel::Stage::Coarse),
+             widgets::WorkflowPanel::State::Done);
+    QVERIFY(imageDifference(before, frame()) > 0.001); // the grid is drawn
+    window_->document()->undoStack()->undo();
+    QVERIFY(!window_->document()->project().coarse);
+    QVERIFY(!window_->viewport()->hasGrid());
+    QVERIFY(!window_->document()->isModified());
+    QCOMPARE(workflow->state(widgets::WorkflowPanel::Stage::Coarse),
+             widgets::WorkflowPanel::State::NotStarted);
+    window_->document()->undoStack()->redo();
+    QVERIFY(window_->document()->project().coarse);
+    // Saved and reopened, the coarse stage is the same.
+    const QString saved = dir_.filePath("coarse-saved.sfproj");
+    QVERIFY(window_->saveProjectAs(saved));
+    QVERIFY(loadProject(saved.toStdString()).coarse == window_->document()->project().coarse);
+}
+
+void TestMainWindow::coarseBuildErrorLeavesProjectIntact() {
+    // An open sheet encloses no volume: the build fails with a message.
+    Project sheet = boxProject("sheet");
+    sheet.skin.triangles.resize(2);
+    const QString path = dir_.filePath("sheet.sfproj");
+    saveProject(sheet, path.toStdString());
+    QVERIFY(window_->openProject(path));
+    const Project before = window_->document()->project();
+    QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
+    window_->buildCoarse();
+    QVERIFY(built.wait(30000));
+    QCOMPARE(built.first().first().toBool(), false);
+    QVERIFY2(window_->lastError().contains("encloses no volume"), qPrintable(window_->lastError()));
+    QVERIFY(window_->document()->project() == before);
+    QCOMPARE(window_->document()->undoStack()->count(), 0);
 }
 
 int main(int argc, char** argv) {

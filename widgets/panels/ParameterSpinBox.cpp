@@ -1,0 +1,33 @@
+#include "ParameterSpinBox.h"
+
+#include <cmath>
+#include <limits>
+
+namespace sf::widgets {
+
+ParameterSpinBox::ParameterSpinBox(const ParameterInfo& info, QWidget* parent)
+    : QDoubleSpinBox(parent), info_(info) {
+    setObjectName(info.key);
+    // Moduli in pascals read best whole; ratios, damping and steps with four places.
+    setDecimals(info.maximum > 1e4 ? 0 : 4);
+    // An open bound is approached by the smallest step the box can show.
+    const double step = std::pow(10.0, -decimals());
+    setRange(info.minimumIncluded ? info.minimum : info.minimum + step,
+             info.maximumIncluded ? std::min(info.maximum, 1e15)
+                                  : std::min(info.maximum - step, 1e15));
+    setValue(info.defaultValue);
+    if (*info.unit)
+        setSuffix(QString(" ") + info.unit);
+    setToolTip(QString("%1\n(%2)").arg(tr(info.tooltip), info.key));
+    setKeyboardTracking(false);
+}
+
+void ParameterSpinBox::stepBy(int steps) {
+    // Quantities that span decades (moduli, damping) step by +-10%.
+    if (info_.maximum / std::max(std::abs(info_.minimum), 1e-12) > 1e4 && value() > 0)
+        setValue(value() * std::pow(1.1, steps));
+    else
+        QDoubleSpinBox::stepBy(steps);
+}
+
+} // namespace sf::widgets
