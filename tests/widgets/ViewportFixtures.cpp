@@ -2,12 +2,34 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
 
 namespace sf::test {
+
+ViewportHarness::ViewportHarness() {
+    auto* layout = new QVBoxLayout(&window);
+    layout->setContentsMargins(0, 0, 0, 0);
+    viewport = new widgets::Viewport(&window);
+    layout->addWidget(viewport);
+    viewport->setAxesVisible(false);
+    window.resize(400, 300);
+    window.show();
+}
+
+QImage ViewportHarness::grab() const {
+    return viewport->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+}
+
+QImage ViewportHarness::grabBackground() const {
+    viewport->setSkinVisible(false);
+    const QImage background = grab();
+    viewport->setSkinVisible(true);
+    return background;
+}
 
 IndexedMesh makeEllipsoid(const Eigen::Vector3d& radii, const Eigen::Vector3d& centre,
                           int subdivisions) {

@@ -1,14 +1,29 @@
 #pragma once
-// What the viewport's render tests share: meshes to show, and structural comparisons of
-// grabbed images (never exact pixels: llvmpipe output varies).
+// What the viewport's render tests share: the window holding the viewport, meshes to show,
+// and structural comparisons of grabbed images (never exact pixels: llvmpipe output varies).
 
 #include "mesh/IndexedMesh.h"
+#include "viewport/Viewport.h"
 
 #include <QImage>
 #include <QRect>
 #include <QTest>
+#include <QWidget>
 
 namespace sf::test {
+
+// A shown 400 x 300 top-level window filled by a viewport with its axes marker hidden (the
+// corner marker would spoil background checks). Wait for it to be exposed before grabbing.
+class ViewportHarness {
+public:
+    ViewportHarness();
+
+    QImage grab() const;
+    QImage grabBackground() const; // the view with the skin hidden
+
+    QWidget window;
+    widgets::Viewport* viewport = nullptr; // owned by `window`
+};
 
 // An icosphere scaled into an ellipsoid: smooth (so shading is visible) and with three
 // different extents (so rotations and standard views change the silhouette).

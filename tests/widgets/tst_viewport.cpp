@@ -55,37 +55,24 @@ private slots:
     void testDestroyNeverShown();
 
 private:
-    QImage grab() { return viewport->grabFramebuffer().convertToFormat(QImage::Format_RGB32); }
-    QImage grabBackground();
+    QImage grab() { return harness->grab(); }
+    QImage grabBackground() { return harness->grabBackground(); }
     void drag(QPoint from, QPoint to, Qt::MouseButton button = Qt::LeftButton);
     void wheel(int notches);
 
-    std::unique_ptr<QWidget> window;
-    Viewport* viewport = nullptr;
+    std::unique_ptr<ViewportHarness> harness;
+    Viewport* viewport = nullptr; // harness->viewport
 };
 
 void TestViewport::init() {
-    window = std::make_unique<QWidget>();
-    auto* layout = new QVBoxLayout(window.get());
-    layout->setContentsMargins(0, 0, 0, 0);
-    viewport = new Viewport(window.get());
-    layout->addWidget(viewport);
-    viewport->setAxesVisible(false); // the corner marker would spoil background checks
-    window->resize(400, 300);
-    window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    harness = std::make_unique<ViewportHarness>();
+    viewport = harness->viewport;
+    QVERIFY(QTest::qWaitForWindowExposed(&harness->window));
 }
 
 void TestViewport::cleanup() {
-    window.reset();
+    harness.reset();
     viewport = nullptr;
-}
-
-QImage TestViewport::grabBackground() {
-    viewport->setSkinVisible(false);
-    const QImage background = grab();
-    viewport->setSkinVisible(true);
-    return background;
 }
 
 void TestViewport::drag(QPoint from, QPoint to, Qt::MouseButton button) {
@@ -184,7 +171,7 @@ void TestViewport::testResizeKeepsSkinCentred() {
     viewport->setSkin(defaultMesh());
     grab();
     // Until the user moves the camera, a resize refits: the skin stays centred and whole.
-    window->resize(280, 420);
+    harness->window.resize(280, 420);
     QTRY_COMPARE(viewport->size(), QSize(280, 420));
     QImage background = grabBackground();
     QImage image = grab();
@@ -198,7 +185,7 @@ void TestViewport::testResizeKeepsSkinCentred() {
     // After the user zooms, a resize keeps the camera: still centred, size unchanged.
     wheel(-2);
     const Coverage zoomed = coverage(grab(), background);
-    window->resize(280, 300);
+    harness->window.resize(280, 300);
     QTRY_COMPARE(viewport->size(), QSize(280, 300));
     background = grabBackground();
     image = grab();
@@ -232,7 +219,7 @@ void TestViewport::testKeysFitAndReset() {
     // VTK's own key bindings ('w' wireframe, 'e' exit) never reach its interactor style.
     QTest::keyClick(viewport, Qt::Key_W);
     QTest::keyClick(viewport, Qt::Key_E);
-    QVERIFY(window->isVisible());
+    QVERIFY(harness->window.isVisible());
     VERIFY_IMAGE(pixelDifference(reset, grab()) < 0.01, reset, "key-w");
 }
 
@@ -312,7 +299,7 @@ void TestViewport::testReplaceAndClearSkin() {
         VERIFY_IMAGE(shorterSpan(c, image) > 0.75, image, "replaced");
         VERIFY_IMAGE(offset.manhattanLength() < 0.06 * image.height(), image, "replaced");
     }
-    window.reset(); // destroying the shown widget releases VTK's GL objects cleanly
+    harness.reset(); // destroying the shown widget releases VTK's GL objects cleanly
     viewport = nullptr;
 }
 
@@ -339,7 +326,7 @@ void TestViewport::testReparentToNewWindow() {
     QVERIFY(QTest::qWaitForWindowExposed(&other));
     const QImage after = grab();
     VERIFY_IMAGE(pixelDifference(before, after) < 0.02, after, "reparented");
-    window->layout()->addWidget(viewport); // back, so cleanup() destroys it
+    harness->window.layout()->addWidget(viewport); // back, so cleanup() destroys it
 }
 
 void TestViewport::testDestroyNeverShown() {

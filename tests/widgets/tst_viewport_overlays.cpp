@@ -10,7 +10,6 @@
 #include <Eigen/Geometry>
 #include <QApplication>
 #include <QTest>
-#include <QVBoxLayout>
 #include <atomic>
 #include <cstdlib>
 #include <malloc.h>
@@ -169,36 +168,23 @@ private slots:
     void testToolSphere();
 
 private:
-    QImage grab() { return viewport->grabFramebuffer().convertToFormat(QImage::Format_RGB32); }
-    QImage grabBackground();
+    QImage grab() { return harness->grab(); }
+    QImage grabBackground() { return harness->grabBackground(); }
     QPoint pixelOf(const Eigen::Vector3d& world);
 
-    std::unique_ptr<QWidget> window;
-    Viewport* viewport = nullptr;
+    std::unique_ptr<ViewportHarness> harness;
+    Viewport* viewport = nullptr; // harness->viewport
 };
 
 void TestViewportOverlays::init() {
-    window = std::make_unique<QWidget>();
-    auto* layout = new QVBoxLayout(window.get());
-    layout->setContentsMargins(0, 0, 0, 0);
-    viewport = new Viewport(window.get());
-    layout->addWidget(viewport);
-    viewport->setAxesVisible(false); // the corner marker would spoil background checks
-    window->resize(400, 300);
-    window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    harness = std::make_unique<ViewportHarness>();
+    viewport = harness->viewport;
+    QVERIFY(QTest::qWaitForWindowExposed(&harness->window));
 }
 
 void TestViewportOverlays::cleanup() {
-    window.reset();
+    harness.reset();
     viewport = nullptr;
-}
-
-QImage TestViewportOverlays::grabBackground() {
-    viewport->setSkinVisible(false);
-    const QImage background = grab();
-    viewport->setSkinVisible(true);
-    return background;
 }
 
 QPoint TestViewportOverlays::pixelOf(const Eigen::Vector3d& world) {
