@@ -30,51 +30,60 @@ class CorotationalHexes;
 class RestPreconditioner;
 
 inline constexpr ParameterInfo kTimeStep{
-    "time_step", "Time step", "s",
-    0.0,         1.0,         false,
-    true,        0.01,        "Simulated time per coarse step (backward Euler)."};
+    .key = "time_step",
+    .label = "Time step",
+    .unit = "s",
+    .minimum = 0.0,
+    .maximum = 1.0,
+    .minimumIncluded = false,
+    .maximumIncluded = true,
+    .defaultValue = 0.01,
+    .tooltip = "Simulated time per coarse step (backward Euler); changing it refactorises the rest "
+               "system."};
 // 1e-6 of the right-hand side: below what is visible, and what the tests need;
 // the warm start and the rest preconditioner make it cost a few iterations.
 inline constexpr ParameterInfo kSolverTolerance{
-    "solver_tolerance",
-    "Solver tolerance",
-    "",
-    0.0,
-    0.1,
-    false,
-    true,
-    1e-6,
-    "Relative residual at which the conjugate gradients stop."};
+    .key = "solver_tolerance",
+    .label = "Solver tolerance",
+    .unit = "",
+    .minimum = 0.0,
+    .maximum = 0.1,
+    .minimumIncluded = false,
+    .maximumIncluded = true,
+    .defaultValue = 1e-6,
+    .tooltip = "Relative residual at which the conjugate gradients stop."};
 inline constexpr ParameterInfo kSolverMaxIterations{
-    "solver_max_iterations",
-    "Solver iterations (max)",
-    "",
-    1.0,
-    1e5,
-    true,
-    true,
-    200.0,
-    "Upper bound on conjugate-gradient iterations per step."};
+    .key = "solver_max_iterations",
+    .label = "Solver iterations (max)",
+    .unit = "",
+    .minimum = 1.0,
+    .maximum = 1e5,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 200.0,
+    .tooltip = "Upper bound on conjugate-gradient iterations per step."};
 inline constexpr ParameterInfo kSleepSpeed{
-    "sleep_speed",
-    "Sleep speed",
-    "1/s",
-    0.0,
-    1.0,
-    true,
-    true,
-    1e-4,
-    "The model sleeps when every node moves slower than this many object sizes per "
-    "second; 0 never sleeps."};
-inline constexpr ParameterInfo kSleepFrames{"sleep_frames",
-                                            "Sleep after",
-                                            "steps",
-                                            1.0,
-                                            1e6,
-                                            true,
-                                            true,
-                                            10.0,
-                                            "Steps at rest before the model sleeps."};
+    .key = "sleep_speed",
+    .label = "Sleep speed",
+    .unit = "1/s",
+    .minimum = 0.0,
+    .maximum = 1.0,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 1e-4,
+    .tooltip = "The model sleeps when every node moves slower than this many object sizes per "
+               "second; 0 never sleeps."};
+inline constexpr ParameterInfo kSleepFrames{
+    .key = "sleep_frames",
+    .label = "Sleep after",
+    .unit = "steps",
+    .minimum = 1.0,
+    .maximum = 1e6,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 10.0,
+    .tooltip = "Consecutive steps at rest before the model sleeps: it then skips its steps until a "
+               "load, a prescription or the state changes."};
 
 struct CoarseSettings {
     ElasticMaterial material;

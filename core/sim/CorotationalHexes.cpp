@@ -26,7 +26,7 @@ void checkYoungsModuli(const std::vector<double>& moduli, std::size_t elementCou
 
 CorotationalHexes::CorotationalHexes(const HexGrid& grid, const ElasticMaterial& material,
                                      const std::vector<double>& youngsModuli)
-    : elements_(grid.elements), restNodes_(grid.nodes), poissonRatio_(material.poissonRatio) {
+    : elements_(grid.elements), restNodes_(grid.nodes) {
     ElasticMaterial unit = material;
     unit.youngsModulus = 1.0;
     shapeOf_.reserve(elements_.size());

@@ -75,7 +75,6 @@ private:
     std::vector<int> nodeElementStart_, nodeElements_; // node -> elements, CSR
     std::vector<Eigen::Matrix3d> nodeRotations_;
     std::vector<Eigen::Quaterniond> nodeQuaternions_;
-    double poissonRatio_ = 0.0;
 };
 
 } // namespace sf

@@ -123,7 +123,7 @@ void RestPreconditioner::factorize(const Eigen::SparseMatrix<double>& A,
     entries_ = envelope_ ? envelope : sparse;
     bool ok = false;
     if (envelope_) {
-        ok = profile_.factorize(Aprofile, largestRowSum(Aprofile) < 1e6 * smallestEigenvalue);
+        ok = profile_.factorize(Aprofile, largestRowSum(Aprofile) < 1e7 * smallestEigenvalue);
     } else {
         sparse_.compute(Aamd);
         ok = sparse_.info() == Eigen::Success;

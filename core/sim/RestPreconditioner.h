@@ -27,9 +27,11 @@ public:
     // DOFs with eliminated[dof] == false. Throws Error if A is singular there.
     // `smallestEigenvalue` is a lower bound of A's spectrum (the mass term's
     // (1 + h alpha) min m, as K0 is positive semi-definite), 0 if unknown: when
-    // the resulting condition bound is below 1e6 the envelope factor is stored in
-    // float (its rounding then changes A0^-1 A by < 0.06). `factor` forces one
-    // of the two factors (for tests).
+    // the resulting condition bound (Gershgorin over it, some 10 times the true
+    // condition number here) is below 1e7, the envelope factor is stored in float.
+    // L D L^T stays positive definite whatever the rounding (D > 0 is kept in
+    // double); at that condition it costs no extra CG iterations (measured on the
+    // benchmark's beams). `factor` forces one of the two factors (for tests).
     void factorize(const Eigen::SparseMatrix<double>& A, const std::vector<bool>& eliminated,
                    double smallestEigenvalue = 0.0, Factor factor = Factor::Automatic);
     bool factorized() const { return factorized_; }

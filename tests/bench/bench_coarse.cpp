@@ -3,7 +3,8 @@
 // its own weight, sin(2 pi t / 0.5 s), per grid size. Prints elements, nodes,
 // free DOFs, Young's modulus, the median and max step time, the median and max
 // CG iterations (sleep disabled), and the set-up (first step, with the
-// factorisation of the rest system). Usage: bench_coarse [steps]
+// factorisation of the rest system). "med ms" is wall time (StepStats), "cpu ms"
+// the thread's CPU time. Usage: bench_coarse [steps]
 #include "../core/BoxGrid.h"
 #include "sim/CoarseModel.h"
 
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 using namespace sf;
@@ -21,6 +23,14 @@ namespace {
 struct Case {
     int length, width, height; // cells along x (clamped at x = 0), y, z
 };
+
+// This thread's CPU time: on a shared machine the wall clock also counts the
+// time other processes ran.
+double threadMilliseconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
 
 template <typename T> T median(std::vector<T> values) {
     std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
@@ -58,18 +68,20 @@ void run(const Case& c, double sag, int steps) {
     model.step(); // factorises the rest system
     const double setup =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     std::vector<int> iterations;
     for (int s = 0; s < steps; ++s) {
         shake(s + 1);
+        const double cpu0 = threadMilliseconds();
         const StepStats stats = model.step();
+        cpu.push_back(threadMilliseconds() - cpu0);
         ms.push_back(stats.milliseconds);
         iterations.push_back(stats.solverIterations);
     }
     const int dofs = 3 * (grid.nodeCount() - int(settings.fixedNodes.size()));
-    std::printf("%6d %6d %6d %5.0e %8.3f %8.3f %5d %5d %9.1f\n", grid.elementCount(),
+    std::printf("%6d %6d %6d %5.0e %8.3f %8.3f %8.3f %5d %5d %9.1f\n", grid.elementCount(),
                 grid.nodeCount(), dofs, settings.material.youngsModulus, median(ms),
-                *std::max_element(ms.begin(), ms.end()), median(iterations),
+                *std::max_element(ms.begin(), ms.end()), median(cpu), median(iterations),
                 *std::max_element(iterations.begin(), iterations.end()), setup);
 }
 
@@ -82,8 +94,8 @@ int main(int argc, char** argv) {
                 kTimeStep.defaultValue, kSolverTolerance.defaultValue, steps);
     for (double sag : {0.1, 0.5}) {
         std::printf("\nE chosen for a static tip sag under gravity of %g x length\n", sag);
-        std::printf("%6s %6s %6s %5s %8s %8s %5s %5s %9s\n", "elems", "nodes", "DOFs", "E",
-                    "med ms", "max ms", "itMed", "itMax", "setup ms");
+        std::printf("%6s %6s %6s %5s %8s %8s %8s %5s %5s %9s\n", "elems", "nodes", "DOFs", "E",
+                    "med ms", "max ms", "cpu ms", "itMed", "itMax", "setup ms");
         for (const Case& c : cases)
             run(c, sag, steps);
     }

@@ -4,6 +4,8 @@
 #include "mesh/HexGrid.h"
 
 #include <Eigen/Core>
+#include <array>
+#include <cmath>
 #include <vector>
 
 namespace sf::test {

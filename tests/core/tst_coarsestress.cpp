@@ -8,7 +8,8 @@
 //    backward Euler only dissipates, and the bounds would be 1 and 1. The
 //    co-rotated force -R K (R^T x - x0) is not the exact gradient of the
 //    co-rotated energy, which makes the energy exceed the work under extreme
-//    strain: measured worst cases 41 and 6.7, with nu = 0.49 and h = 0.05 s.);
+//    strain: measured worst cases 37 and 1.06 here, and 41 and 6.7 on a
+//    6 x 3 x 3 beam, all with nu = 0.49 and h = 0.05 s.);
 //  * after the release the object returns to rest: the largest nodal
 //    displacement from the rest shape is below 1% of the object's size (its
 //    bounding-box diagonal) at the end of the stated settling time, and the
@@ -153,25 +154,30 @@ void TestCoarseStress::gravityAndTipLoad_data() {
     addSweep();
 }
 
-// A 6 x 3 x 3 cm cantilever under gravity and a sideways tip load of its own
-// weight for 1 s (E = 100 Pa folds it down over itself), then released.
-// Settling: 40 s (E = 100 Pa: the slowest mode has omega ~ 3 rad/s and a
-// damping ratio ~ 0.1, a decay time of ~ 4 s).
+// A 4 x 3 x 3 cm cantilever under gravity and a sideways tip load of its own
+// weight for 1 s (E = 100 Pa stretches it down to several times its length),
+// then released. Settling: 30 s (E = 100 Pa: the slowest mode has omega ~ 4
+// rad/s and a damping ratio ~ 0.08, a decay time of ~ 3 s).
+// A limitation found here: a beam only 2 cells thick, folded into a hairpin
+// (E = 100 Pa, h = 0.05 s), can stay folded after the release: one rotation per
+// element sees the kinked root element as only mildly strained, a spurious
+// equilibrium of co-rotation (measured: 4 x 2 x 2 cells, 1.2 sizes off rest).
+// With 3 cells across it always unfolds.
 void TestCoarseStress::gravityAndTipLoad() {
     QFETCH(double, h);
     QFETCH(double, E);
     QFETCH(double, nu);
-    const HexGrid grid = boxGrid(6, 3, 3, 0.01);
+    const HexGrid grid = boxGrid(4, 3, 3, 0.01);
     CoarseSettings settings = settingsFor(E, nu);
     settings.gravityEnabled = true;
     settings.fixedNodes = nodesAt(grid, 0, 0.0);
     CoarseModel model(grid, settings);
-    const std::vector<int> tip = nodesAt(grid, 0, 0.06);
+    const std::vector<int> tip = nodesAt(grid, 0, 0.04);
     const double weight = model.lumpedMass().sum() / 3.0 * 9.81;
     Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * grid.nodeCount());
     for (int node : tip)
         f[3 * node + 1] = weight / double(tip.size());
-    const double settle = 40.0;
+    const double settle = 30.0;
     check(run(model, h, 1.0, settle, [&](CoarseModel& m, double) { m.setExternalForces(f); }),
           settle);
 }
@@ -186,27 +192,27 @@ void TestCoarseStress::pushedThroughInversion_data() {
                 QTest::addRow("h=%g E=%g nu=%g", h, E, nu) << h << E << nu;
 }
 
-// A 4 cm cube on a fixed base: its top face is driven down through the base to
+// A 3 cm cube on a fixed base: its top face is driven down through the base to
 // half its height below it in 0.2 s (every element between inverts), held for
-// 0.1 s, then released. Settling: 10 s.
+// 0.1 s, then released. Settling: 5 s.
 void TestCoarseStress::pushedThroughInversion() {
     QFETCH(double, h);
     QFETCH(double, E);
     QFETCH(double, nu);
-    const HexGrid grid = boxGrid(4, 4, 4, 0.01);
+    const HexGrid grid = boxGrid(3, 3, 3, 0.01);
     CoarseSettings settings = settingsFor(E, nu);
     settings.fixedNodes = nodesAt(grid, 2, 0.0);
     CoarseModel model(grid, settings);
-    const std::vector<int> top = nodesAt(grid, 2, 0.04);
+    const std::vector<int> top = nodesAt(grid, 2, 0.03);
     const Eigen::VectorXd x0 = model.restPositions();
     bool inverted = false;
     const auto press = [&](CoarseModel& m, double t) {
-        const double depth = std::min(t + h, 0.2) / 0.2 * 0.06; // top from z = 0.04 to -0.02
+        const double depth = std::min(t + h, 0.2) / 0.2 * 0.045; // top: z = 0.03 to -0.015
         for (int node : top)
             m.prescribe(node, x0.segment<3>(3 * node) - Eigen::Vector3d(0, 0, depth));
         inverted = inverted || m.positions()[3 * top[0] + 2] < 0.0;
     };
-    const double settle = 10.0;
+    const double settle = 5.0;
     check(run(model, h, 0.3, settle, press), settle);
     QVERIFY(inverted);
 }
@@ -216,19 +222,19 @@ void TestCoarseStress::largeSuddenForce_data() {
 }
 
 // The same cube, free at the top: one top corner is hit by 1000 times the
-// cube's weight, sideways and down, for 0.05 s. Settling: 10 s.
+// cube's weight, sideways and down, for 0.05 s. Settling: 5 s.
 void TestCoarseStress::largeSuddenForce() {
     QFETCH(double, h);
     QFETCH(double, E);
     QFETCH(double, nu);
-    const HexGrid grid = boxGrid(4, 4, 4, 0.01);
+    const HexGrid grid = boxGrid(3, 3, 3, 0.01);
     CoarseSettings settings = settingsFor(E, nu);
     settings.fixedNodes = nodesAt(grid, 2, 0.0);
     CoarseModel model(grid, settings);
     const double weight = model.lumpedMass().sum() / 3.0 * 9.81;
     Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * grid.nodeCount());
     f.tail<3>() = 1000.0 * weight * Eigen::Vector3d(1.0, 0.5, -1.0).normalized();
-    const double settle = 10.0;
+    const double settle = 5.0;
     check(run(model, h, 0.05, settle, [&](CoarseModel& m, double) { m.setExternalForces(f); }),
           settle);
 }
