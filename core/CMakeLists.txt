@@ -48,3 +48,9 @@ add_library(stampforge_io STATIC
 )
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
 stampforge_target_defaults(stampforge_io)
+
+# The accurate model (method.md, pre-computation step 3).
+target_sources(stampforge_core PRIVATE
+  sim/StableNeoHookean.cpp
+  sim/NeoHookeanHex.cpp
+)

@@ -1,0 +1,107 @@
+#include "sim/NeoHookeanHex.h"
+
+#include "mesh/HexGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sf {
+namespace {
+
+Eigen::Vector3d gaussPoint(int a) {
+    const double g = 1.0 / std::sqrt(3.0);
+    const auto& c = kHexCorners[std::size_t(a)];
+    return {g * (2 * c[0] - 1), g * (2 * c[1] - 1), g * (2 * c[2] - 1)};
+}
+
+// out.gradient += w B^T vec(P), B the map vec(x) -> vec(F) = vec(x G^T):
+// dE/dx_ia = sum_j P_ij G_ja.
+void addGradient(const Eigen::Matrix3d& P, const HexGradients& G, double w, HexVector& gradient) {
+    Eigen::Map<HexNodes>(gradient.data()) += w * P * G;
+}
+
+// out += w B^T A B, with B(3 j + i, 3 a + i) = G(j, a) applied as loops over its
+// three non-zeros per column (a dense 9 x 24 product would cost three times more).
+void addHessian(const Matrix9d& A, const HexGradients& G, double w, HexStiffness& K) {
+    Eigen::Matrix<double, 9, 24> AB;
+    for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i)
+            AB.col(3 * a + i) =
+                A.col(i) * G(0, a) + A.col(3 + i) * G(1, a) + A.col(6 + i) * G(2, a);
+    for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i)
+            K.row(3 * a + i) +=
+                w * (G(0, a) * AB.row(i) + G(1, a) * AB.row(3 + i) + G(2, a) * AB.row(6 + i));
+}
+
+Matrix9d formHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool project) {
+    return project ? projectedFHessian(F, form) : fHessian(F, form);
+}
+
+} // namespace
+
+HexQuadrature hexQuadrature(const HexNodes& rest) {
+    HexQuadrature q;
+    for (int p = 0; p < 8; ++p) {
+        double detJ = 0.0;
+        q.gradients[std::size_t(p)] = hexShapeGradients(rest, gaussPoint(p), &detJ);
+        q.weights[std::size_t(p)] = detJ; // Gauss weight 1
+    }
+    double detJ = 0.0;
+    q.centreGradients = hexShapeGradients(rest, Eigen::Vector3d::Zero(), &detJ);
+    q.centreWeight = 8.0 * detJ;
+    return q;
+}
+
+double hexEnergy(const HexNodes& x, const HexQuadrature& q, const HexMaterialPoint& m,
+                 VolumeIntegration integration, double* minDetF) {
+    const bool full = integration == VolumeIntegration::Full;
+    double energy = 0.0;
+    double minJ = std::numeric_limits<double>::infinity();
+    for (std::size_t p = 0; p < 8; ++p) {
+        const Eigen::Matrix3d F = x * q.gradients[p].transpose();
+        energy += q.weights[p] * isochoricEnergy(F, m.mu);
+        if (full)
+            energy += q.weights[p] * volumetricEnergy(F, m.lambda);
+        minJ = std::min(minJ, F.determinant());
+    }
+    if (!full) {
+        const Eigen::Matrix3d F = x * q.centreGradients.transpose();
+        energy += q.centreWeight * volumetricEnergy(F, m.lambda);
+        minJ = std::min(minJ, F.determinant());
+    }
+    if (minDetF)
+        *minDetF = minJ;
+    return energy;
+}
+
+void hexDerivatives(const HexNodes& x, const HexQuadrature& q, const HexMaterialPoint& m,
+                    VolumeIntegration integration, bool projectHessian, HexDerivatives& out) {
+    const bool full = integration == VolumeIntegration::Full;
+    out.gradient.setZero();
+    out.hessian.setZero();
+    out.energy = hexEnergy(x, q, m, integration, &out.minDetF);
+    for (std::size_t p = 0; p < 8; ++p) {
+        const Eigen::Matrix3d F = x * q.gradients[p].transpose();
+        Eigen::Matrix3d P = isochoricStress(F, m.mu);
+        FHessianForm form = isochoricHessianForm(m.mu);
+        if (full) {
+            P += volumetricStress(F, m.lambda);
+            const FHessianForm vol = volumetricHessianForm(F, m.lambda);
+            form = {form.a + vol.a, form.b + vol.b, form.c + vol.c};
+        }
+        addGradient(P, q.gradients[p], q.weights[p], out.gradient);
+        addHessian(formHessian(F, form, projectHessian), q.gradients[p], q.weights[p],
+                   out.hessian);
+    }
+    if (!full) {
+        const Eigen::Matrix3d F = x * q.centreGradients.transpose();
+        addGradient(volumetricStress(F, m.lambda), q.centreGradients, q.centreWeight,
+                    out.gradient);
+        addHessian(formHessian(F, volumetricHessianForm(F, m.lambda), projectHessian),
+                   q.centreGradients, q.centreWeight, out.hessian);
+    }
+}
+
+} // namespace sf
