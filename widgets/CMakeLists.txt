@@ -2,6 +2,7 @@
 # no header of widgets/ includes a VTK header.
 add_library(stampforge_widgets STATIC
   viewport/Viewport.cpp
+  viewport/ViewportEvents.cpp
   viewport/CameraFit.cpp
   viewport/SkinGeometry.cpp
   viewport/GlSurface.cpp

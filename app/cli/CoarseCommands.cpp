@@ -114,8 +114,7 @@ int runSimulate(const Args& argv) {
     const CoarseSetup& coarse = *project.coarse;
     const CoarseSettings settings = settingsFrom(args, coarse.settings);
     const double diagonal = project.skin.bounds().diagonal();
-    const double radius = args.parameter(kToolRadius, project.probe.radius > 0 ? project.probe.radius
-                                                                             : 0.08 * diagonal);
+    const double radius = args.parameter(kToolRadius, project.probe.radiusFor(project.skin));
     ContactSettings contact = project.probe.contact;
     contact.friction = args.parameter(kFriction, contact.friction);
     const Trajectory trajectory = chooseTrajectory(project, args, radius, settings.timeStep);

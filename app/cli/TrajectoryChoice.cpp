@@ -44,7 +44,7 @@ Trajectory chooseTrajectory(const Project& project, const CliArgs& args, double 
                             double frameSeconds) {
     const std::string choice = args.value("trajectory").value_or("press");
     const int frames = static_cast<int>(args.number("frames", 120, 4, 1e7));
-    const double depth = args.number("depth", 0.2, 1e-6, 0.99);
+    const double depth = args.parameter(kPressDepth, kPressDepth.defaultValue);
     if (choice == "press" || choice == "slide") {
         Trajectory t = generatedTrajectory(
             project.skin, choice == "press" ? GeneratedMove::Press : GeneratedMove::Slide, depth,

@@ -2,6 +2,9 @@
 add_library(stampforge_gui STATIC
   MainWindow.cpp
   CoarseEdit.cpp
+  CoarseTools.cpp
+  InteractiveProbe.cpp
+  ProbeWorker.cpp
   ProjectDocument.cpp
   MeshImportJob.cpp
   RecoveryStore.cpp

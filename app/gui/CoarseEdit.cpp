@@ -14,11 +14,18 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request) {
         CoarseSetup setup;
         setup.gridOptions = request.gridOptions;
         setup.grid = buildHexGrid(request.skin, request.gridOptions).grid;
+        if (request.previous) {
+            const SupportRegion oldBottom = bottomLayerSupport(request.previous->grid);
+            for (const SupportRegion& r : request.previous->supports)
+                if (!(r == oldBottom))
+                    setup.supports.push_back(r);
+        }
         if (request.fixBottom)
-            setup.supports = {bottomLayerSupport(setup.grid)};
+            setup.supports.insert(setup.supports.begin(), bottomLayerSupport(setup.grid));
         setup.settings = request.settings;
-        setup.settings.fixedNodes =
-            fixedNodes(setup.grid.nodes, setup.supports, 1e-6 * setup.grid.cellSize);
+        if (request.previous && request.previous->grid == setup.grid)
+            setup.settings.youngsModuli = request.previous->settings.youngsModuli;
+        resolveSupports(setup);
         setup.settings.validate(setup.grid);
         result.setup = std::move(setup);
     } catch (const Error& e) {
@@ -27,10 +34,21 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request) {
     return result;
 }
 
-SetCoarseCommand::SetCoarseCommand(ProjectDocument* document, std::optional<CoarseSetup> setup)
+void resolveSupports(CoarseSetup& setup) {
+    // A millionth of a cell: nodes on a region's boundary count as inside.
+    setup.settings.fixedNodes =
+        fixedNodes(setup.grid.nodes, setup.supports, 1e-6 * setup.grid.cellSize);
+}
+
+SetCoarseCommand::SetCoarseCommand(ProjectDocument* document, std::optional<CoarseSetup> setup,
+                                   const QString& text)
     : document_(document), before_(document->project().coarse), after_(std::move(setup)) {
-    setText(after_ ? QObject::tr("Build coarse grid (%1 elements)").arg(after_->grid.elementCount())
-                   : QObject::tr("Remove coarse grid"));
+    if (!text.isEmpty())
+        setText(text);
+    else
+        setText(after_ ? QObject::tr("Build coarse grid (%1 elements)")
+                             .arg(after_->grid.elementCount())
+                       : QObject::tr("Remove coarse grid"));
 }
 
 void SetCoarseCommand::undo() { document_->setCoarse(before_); }

@@ -18,6 +18,10 @@ struct CoarseRequest {
     HexGridOptions gridOptions;
     CoarseSettings settings;
     bool fixBottom = true;
+    // What the current coarse stage has that a rebuild keeps: its supports (boxes and
+    // planes are in world space, so they carry over to any grid), and the per-element
+    // moduli when the new grid has the same elements.
+    std::optional<CoarseSetup> previous;
 };
 
 struct CoarseResult {
@@ -28,9 +32,15 @@ struct CoarseResult {
 // Voxelises, resolves the supports and validates; runs on a worker thread.
 CoarseResult buildCoarseSetup(const CoarseRequest& request);
 
+// The fixed nodes of `setup`'s supports, resolved on its grid. Throws
+// InvalidParameter for a support that holds nothing or one that holds everything.
+void resolveSupports(CoarseSetup& setup);
+
 class SetCoarseCommand : public QUndoCommand {
 public:
-    SetCoarseCommand(ProjectDocument* document, std::optional<CoarseSetup> setup);
+    // `text` names the edit in the Edit menu; empty: "Build coarse grid (N elements)".
+    SetCoarseCommand(ProjectDocument* document, std::optional<CoarseSetup> setup,
+                     const QString& text = {});
     void undo() override;
     void redo() override;
 

@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "CoarseTools.h"
+#include "InteractiveProbe.h"
 #include "MeshImportJob.h"
 #include "PreferencesDialog.h"
 #include "ProjectDocument.h"
@@ -27,6 +29,7 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QProgressDialog>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -56,11 +59,25 @@ MainWindow::MainWindow(QWidget* parent)
     setAcceptDrops(true);
     createActions();
     createDocks();
+    coarseTools_ = new CoarseTools(document_, viewport_, coarsePanel_, this);
     createMenus();
     statusCounts_ = new QLabel(this);
+    statusProbe_ = new QLabel(this);
     statusFrame_ = new QLabel(this);
     statusBar()->addWidget(statusCounts_, 1);
+    statusBar()->addPermanentWidget(statusProbe_);
     statusBar()->addPermanentWidget(statusFrame_);
+    connect(coarseTools_, &CoarseTools::logged, this, &MainWindow::log);
+    connect(coarseTools_, &CoarseTools::failed, this, [this](const QString& title, const QString& m) {
+        showError(title, m, tr("The project is unchanged."));
+    });
+    connect(coarseTools_->probe(), &InteractiveProbe::frameShown, this, [this](const ProbeFrame& f) {
+        statusProbe_->setText(f.step.asleep ? tr("coarse: at rest")
+                                            : tr("coarse step %1 ms · %2 in contact · force %3 N")
+                                                  .arg(f.milliseconds, 0, 'f', 2)
+                                                  .arg(f.contactVertices)
+                                                  .arg(f.toolForce.norm(), 0, 'g', 3));
+    });
     connect(viewport_, &widgets::Viewport::frameRendered, this, [this](double ms) {
         statusFrame_->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1));
     });
@@ -180,6 +197,11 @@ void MainWindow::createMenus() {
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         viewMenu_->addAction(dock->toggleViewAction());
 
+    QMenu* toolsMenu = menuBar()->addMenu(tr("&Tools"));
+    const QList<QAction*> coarseActions = {coarseTools_->probeAction(), coarseTools_->fixBoxAction(),
+                                           coarseTools_->stiffnessBoxAction()};
+    toolsMenu->addActions(coarseActions);
+
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About StampForge"), this, [this] {
         QMessageBox::about(this, tr("About StampForge"),
@@ -194,6 +216,8 @@ void MainWindow::createMenus() {
     tools->addActions({newAction, openAction, saveAction_});
     tools->addSeparator();
     tools->addActions({reset, fit});
+    tools->addSeparator();
+    tools->addActions(coarseActions);
     updateRecentMenu();
 }
 
@@ -210,7 +234,11 @@ void MainWindow::createDocks() {
     summary_ = new widgets::ProjectSummaryPanel(this);
     addDock(tr("Properties"), "propertiesDock", summary_, Qt::RightDockWidgetArea);
     coarsePanel_ = new widgets::CoarsePanel(this);
-    addDock(tr("Coarse Model"), "coarseDock", coarsePanel_, Qt::RightDockWidgetArea);
+    auto* coarseScroll = new QScrollArea(this);
+    coarseScroll->setWidget(coarsePanel_);
+    coarseScroll->setWidgetResizable(true);
+    coarseScroll->setFrameShape(QFrame::NoFrame);
+    addDock(tr("Coarse Model"), "coarseDock", coarseScroll, Qt::RightDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("coarseDock"));
     connect(coarsePanel_, &widgets::CoarsePanel::buildRequested, this, &MainWindow::buildCoarse);
     connect(workflow_, &widgets::WorkflowPanel::stageSelected, this,
@@ -245,6 +273,8 @@ void MainWindow::restoreSettings() {
 }
 
 void MainWindow::refreshFromDocument() {
+    // Before the skin is replaced: the probe puts the old one back at rest.
+    coarseTools_->probe()->stop();
     const bool has = document_->hasProject();
     if (has)
         viewport_->setSkin(document_->project().skin);
@@ -269,12 +299,16 @@ void MainWindow::refreshFromDocument() {
 void MainWindow::refreshCoarse() {
     const bool has = document_->hasProject();
     const auto& coarse = document_->project().coarse;
+    // First, while the viewport still shows the grid the probe ran on.
+    coarseTools_->refresh();
     if (has && coarse)
         viewport_->setGrid(coarse->grid, coarse->settings.fixedNodes);
     else
         viewport_->clearGrid();
     coarsePanel_->showSetup(has && coarse ? &*coarse : nullptr);
     coarsePanel_->setEnabled(has);
+    if (!coarseTools_->probe()->running())
+        statusProbe_->clear();
     workflow_->setState(widgets::WorkflowPanel::Stage::Coarse,
                         has && coarse ? widgets::WorkflowPanel::State::Done
                                       : widgets::WorkflowPanel::State::NotStarted,
@@ -286,7 +320,8 @@ void MainWindow::buildCoarse() {
     if (!document_->hasProject() || coarseWatcher_->isRunning())
         return;
     CoarseRequest request{document_->project().skin, coarsePanel_->gridOptions(),
-                          coarsePanel_->settings(), coarsePanel_->fixBottom()};
+                          coarsePanel_->settings(), coarsePanel_->fixBottom(),
+                          document_->project().coarse};
     coarsePanel_->setBusy(true);
     log(tr("Building the coarse grid (%1 cells along the longest axis) …")
             .arg(request.gridOptions.cellsAlongLongestAxis));
@@ -522,6 +557,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     }
     importJob_->cancel();
     coarseWatcher_->waitForFinished();
+    coarseTools_->probe()->stop();
     recovery_->discard();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());

@@ -26,6 +26,7 @@ class WorkflowPanel;
 
 namespace sf::gui {
 
+class CoarseTools;
 class MeshImportJob;
 class ProjectDocument;
 class RecoveryStore;
@@ -39,6 +40,7 @@ public:
     ProjectDocument* document() const { return document_; }
     widgets::Viewport* viewport() const { return viewport_; }
     RecoveryStore* recovery() const { return recovery_.get(); }
+    CoarseTools* coarseTools() const { return coarseTools_; }
 
     // Opens a project or imports a mesh, by extension. Errors are shown in a
     // dialog (unless `quiet`, then only logged); returns whether it worked.
@@ -94,6 +96,8 @@ private:
     widgets::ProjectSummaryPanel* summary_ = nullptr;
     widgets::CoarsePanel* coarsePanel_ = nullptr;
     QFutureWatcher<CoarseResult>* coarseWatcher_ = nullptr;
+    CoarseTools* coarseTools_ = nullptr;
+    QLabel* statusProbe_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QLabel* statusCounts_ = nullptr;
     QLabel* statusFrame_ = nullptr;

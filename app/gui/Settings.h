@@ -28,6 +28,9 @@ int value(const IntSetting& setting);
 void setValue(const IntSetting& setting, int value);
 
 inline int autosaveIntervalSeconds() { return value(kAutosaveInterval); }
+// The interactive probe's press depth (core's kPressDepth), as last set.
+double pressDepth();
+void setPressDepth(double fraction);
 inline int importTimeoutSeconds() { return value(kImportTimeout); }
 
 } // namespace sf::gui::settings

@@ -44,6 +44,10 @@ struct ProbeSetup {
     double radius = kToolRadius.defaultValue; // 0: derived from the skin's size
     ContactSettings contact;
 
+    // The radius in use: the stored one, or 8% of the skin's bounding-box diagonal.
+    double radiusFor(const IndexedMesh& skin) const {
+        return radius > 0.0 ? radius : 0.08 * skin.bounds().diagonal();
+    }
     bool operator==(const ProbeSetup&) const = default;
 };
 

@@ -41,6 +41,17 @@ SupportRegion halfSpaceSupport(const Eigen::Vector3d& point, const Eigen::Vector
     return {SupportRegion::Kind::HalfSpace, point, outwardNormal};
 }
 
+SupportRegion boxAround(const std::vector<Eigen::Vector3d>& points, double margin) {
+    if (points.empty())
+        throw InvalidParameter("supports", "the box holds no node");
+    Eigen::Vector3d min = points.front(), max = points.front();
+    for (const Eigen::Vector3d& p : points) {
+        min = min.cwiseMin(p);
+        max = max.cwiseMax(p);
+    }
+    return boxSupport(min.array() - margin, max.array() + margin);
+}
+
 SupportRegion bottomLayerSupport(const HexGrid& grid) {
     if (grid.nodes.empty())
         throw InvalidParameter("supports", "the grid has no nodes to hold");

@@ -27,6 +27,10 @@ struct SupportRegion {
 
 SupportRegion boxSupport(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
 SupportRegion halfSpaceSupport(const Eigen::Vector3d& point, const Eigen::Vector3d& outwardNormal);
+// The smallest box holding `points`, grown by `margin` on every side (a box picked
+// on screen: the nodes the user framed, through the whole depth). Throws
+// InvalidParameter for no points.
+SupportRegion boxAround(const std::vector<Eigen::Vector3d>& points, double margin);
 // The half-space holding the grid's lowest node layer (along z): "fix the bottom".
 SupportRegion bottomLayerSupport(const HexGrid& grid);
 

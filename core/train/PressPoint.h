@@ -3,10 +3,25 @@
 // highest along +z, pressed along its inward normal (cli.md), with the depth a
 // fraction of the object's thickness there.
 
+#include "common/Parameter.h"
 #include "mesh/IndexedMesh.h"
 #include "train/Trajectory.h"
 
 namespace sf {
+
+// 0.2 of the thickness: a firm press that bulges a soft object without
+// driving the tool through it.
+inline constexpr ParameterInfo kPressDepth{
+    .key = "depth",
+    .label = "Press depth",
+    .unit = "of thickness",
+    .minimum = 0.0,
+    .maximum = 0.99,
+    .minimumIncluded = false,
+    .maximumIncluded = true,
+    .defaultValue = 0.2,
+    .tooltip = "How far the probe presses in, as a fraction of the object's thickness under the "
+               "press point."};
 
 struct PressPoint {
     int vertex = -1;

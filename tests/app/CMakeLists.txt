@@ -13,3 +13,8 @@ stampforge_add_test(tst_cli_coarse
   SOURCES tst_cli_coarse.cpp ../core/MeshFixtures.cpp
   LABEL app)
 add_dependencies(tst_cli_coarse stampforge-cli)
+
+stampforge_add_test(tst_coarsetools
+  SOURCES tst_coarsetools.cpp ../core/ShapeFixtures.cpp
+  LIBS stampforge_gui
+  LABEL app)

@@ -9,4 +9,5 @@ stampforge_add_test(tst_coarsemodel SOURCES tst_coarsemodel.cpp LIBS stampforge_
 stampforge_add_test(tst_coarsestress SOURCES tst_coarsestress.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_hexgrid SOURCES tst_hexgrid.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_probestress SOURCES tst_probestress.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_triplebuffer SOURCES tst_triplebuffer.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_neohookean SOURCES tst_neohookean.cpp LIBS stampforge_core LABEL core)

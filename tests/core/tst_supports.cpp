@@ -29,6 +29,7 @@ private slots:
     void emptyRegionIsRefused();
     void everythingFixedIsRefused();
     void badRegionsAreRefused();
+    void boxAroundHoldsItsPoints();
 };
 
 void TestSupports::boxSelectsItsNodes() {
@@ -84,6 +85,17 @@ void TestSupports::badRegionsAreRefused() {
     QVERIFY_THROWS_EXCEPTION(InvalidParameter, halfSpaceSupport({0, 0, 0}, {0, 0, 0}));
     QVERIFY_THROWS_EXCEPTION(
         InvalidParameter, boxSupport({0, 0, 0}, {std::numeric_limits<double>::infinity(), 1, 1}));
+}
+
+void TestSupports::boxAroundHoldsItsPoints() {
+    const std::vector<Eigen::Vector3d> picked = {{0, 1, 2}, {1, 1, 2}, {0, 2, 2}};
+    const SupportRegion box = boxAround(picked, 0.1);
+    QCOMPARE(box.kind, SupportRegion::Kind::Box);
+    QCOMPARE(box.a, Eigen::Vector3d(-0.1, 0.9, 1.9));
+    QCOMPARE(box.b, Eigen::Vector3d(1.1, 2.1, 2.1));
+    const auto fixed = fixedNodes(lattice(), {box}, 0);
+    QCOMPARE(fixed.size(), std::size_t(4)); // the 2x2 square the points span at z = 2
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, boxAround({}, 0.1));
 }
 
 QTEST_GUILESS_MAIN(TestSupports)

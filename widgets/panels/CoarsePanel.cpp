@@ -3,12 +3,18 @@
 #include "ParameterSpinBox.h"
 
 #include "project/Project.h"
+#include "train/PressPoint.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSpinBox>
+
+#include <algorithm>
 
 namespace sf::widgets {
 namespace {
@@ -16,6 +22,21 @@ namespace {
 const ParameterInfo* const kPanelParameters[] = {&kYoungsModulus,    &kPoissonRatio, &kDensity,
                                                  &kMassDamping,      &kStiffnessDamping,
                                                  &kTimeStep};
+
+QLabel* sectionLabel(const QString& text, QWidget* parent) {
+    auto* label = new QLabel("<b>" + text + "</b>", parent);
+    label->setContentsMargins(0, 8, 0, 0);
+    return label;
+}
+
+QWidget* buttonRow(std::initializer_list<QPushButton*> buttons, QWidget* parent) {
+    auto* row = new QWidget(parent);
+    auto* layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    for (QPushButton* b : buttons)
+        layout->addWidget(b);
+    return row;
+}
 
 QCheckBox* checkBox(const QString& text, const QString& tooltip, bool on, QWidget* parent) {
     auto* box = new QCheckBox(text, parent);
@@ -64,8 +85,84 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
     summary_->setWordWrap(true);
     form->addRow(summary_);
     connect(build_, &QPushButton::clicked, this, &CoarsePanel::buildRequested);
+    addSupportRows(form);
+    addStiffnessRows(form);
+    addProbeRows(form);
     showSetup(nullptr);
 }
+
+void CoarsePanel::addSupportRows(QFormLayout* form) {
+    form->addRow(sectionLabel(tr("Supports"), this));
+    supports_ = new QListWidget(this);
+    supports_->setObjectName("supports");
+    supports_->setToolTip(tr("The regions whose grid nodes are held in place"));
+    supports_->setMaximumHeight(90);
+    form->addRow(supports_);
+    fixBox_ = new QPushButton(this);
+    removeSupport_ = new QPushButton(tr("Remove"), this);
+    removeSupport_->setObjectName("removeSupport");
+    removeSupport_->setToolTip(tr("Remove the selected support (undoable)"));
+    form->addRow(buttonRow({fixBox_, removeSupport_}, this));
+    connect(removeSupport_, &QPushButton::clicked, this, [this] {
+        if (selectedSupport() >= 0)
+            emit removeSupportRequested(selectedSupport());
+    });
+}
+
+void CoarsePanel::addStiffnessRows(QFormLayout* form) {
+    form->addRow(sectionLabel(tr("Stiffness regions"), this));
+    regionModulus_ = new ParameterSpinBox(kYoungsModulus, this);
+    regionModulus_->setObjectName("regionModulus");
+    regionModulus_->setValue(10.0 * kYoungsModulus.defaultValue);
+    regionModulus_->setToolTip(tr("Young's modulus given to the elements framed with “Set "
+                                  "Stiffness in Box”"));
+    form->addRow(tr("Region modulus"), regionModulus_);
+    stiffnessBox_ = new QPushButton(this);
+    resetStiffness_ = new QPushButton(tr("Reset"), this);
+    resetStiffness_->setObjectName("resetStiffness");
+    resetStiffness_->setToolTip(tr("Every element back to the material's modulus (undoable)"));
+    form->addRow(buttonRow({stiffnessBox_, resetStiffness_}, this));
+    stiffnessSummary_ = new QLabel(this);
+    stiffnessSummary_->setObjectName("stiffnessSummary");
+    form->addRow(stiffnessSummary_);
+    connect(resetStiffness_, &QPushButton::clicked, this, &CoarsePanel::resetStiffnessRequested);
+}
+
+void CoarsePanel::addProbeRows(QFormLayout* form) {
+    form->addRow(sectionLabel(tr("Interactive probe"), this));
+    pressDepth_ = new ParameterSpinBox(kPressDepth, this);
+    pressDepth_->setObjectName("pressDepth");
+    form->addRow(tr(kPressDepth.label), pressDepth_);
+    probe_ = new QPushButton(this);
+    form->addRow(probe_);
+    connect(pressDepth_, &QDoubleSpinBox::valueChanged, this, &CoarsePanel::pressDepthChanged);
+}
+
+void CoarsePanel::setToolActions(QAction* probe, QAction* fixBox, QAction* stiffnessBox) {
+    // A checkable button that mirrors its action both ways.
+    auto mirror = [](QPushButton* button, QAction* action) {
+        button->setText(action->text().remove('&'));
+        button->setToolTip(action->toolTip());
+        button->setCheckable(true);
+        button->setChecked(action->isChecked());
+        button->setEnabled(action->isEnabled());
+        connect(button, &QPushButton::clicked, action, &QAction::trigger);
+        connect(action, &QAction::toggled, button, &QPushButton::setChecked);
+        connect(action, &QAction::changed, button,
+                [button, action] { button->setEnabled(action->isEnabled()); });
+    };
+    mirror(probe_, probe);
+    mirror(fixBox_, fixBox);
+    mirror(stiffnessBox_, stiffnessBox);
+}
+
+double CoarsePanel::regionModulus() const { return regionModulus_->value(); }
+
+double CoarsePanel::pressDepth() const { return pressDepth_->value(); }
+
+void CoarsePanel::setPressDepth(double fraction) { pressDepth_->setValue(fraction); }
+
+int CoarsePanel::selectedSupport() const { return supports_->currentRow(); }
 
 void CoarsePanel::showSetup(const CoarseSetup* setup) {
     const CoarseSetup defaults;
@@ -84,6 +181,15 @@ void CoarsePanel::showSetup(const CoarseSetup* setup) {
                                   .arg(s.grid.nodeCount())
                                   .arg(s.settings.fixedNodes.size())
                             : tr("No coarse grid yet."));
+    supports_->clear();
+    for (const SupportRegion& region : s.supports)
+        supports_->addItem(QString::fromStdString(region.describe()));
+    removeSupport_->setEnabled(setup && !s.supports.empty());
+    const auto own = std::count_if(s.settings.youngsModuli.begin(), s.settings.youngsModuli.end(),
+                                   [&](double e) { return e != s.settings.material.youngsModulus; });
+    stiffnessSummary_->setText(setup ? tr("%1 elements with their own modulus").arg(own)
+                                     : QString());
+    resetStiffness_->setEnabled(setup && !s.settings.youngsModuli.empty());
 }
 
 HexGridOptions CoarsePanel::gridOptions() const {

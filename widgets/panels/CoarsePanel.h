@@ -1,8 +1,9 @@
 #pragma once
 // The properties of the coarse stage: grid resolution, supports, material and
-// time step, and the grid's counts once built. The panel only edits values;
-// the window builds the grid off the GUI thread and applies it as an undoable
-// edit of the project.
+// time step, and the grid's counts once built; then the tools that work on the
+// built grid (supports picked in a box, stiffer or softer regions, the
+// interactive probe). The panel only edits values; the window builds the grid
+// off the GUI thread and applies every change as an undoable edit.
 
 #include "mesh/Voxeliser.h"
 #include "sim/CoarseModel.h"
@@ -11,8 +12,11 @@
 
 #include <vector>
 
+class QAction;
 class QCheckBox;
+class QFormLayout;
 class QLabel;
+class QListWidget;
 class QPushButton;
 class QSpinBox;
 
@@ -38,10 +42,27 @@ public:
     // The summary line shown under the button (for tests).
     QString summary() const;
 
+    // The window's tool actions, shown as buttons here: probe the model, fix the nodes
+    // in a box, set the stiffness of the elements in a box.
+    void setToolActions(QAction* probe, QAction* fixBox, QAction* stiffnessBox);
+    // The modulus that "set stiffness in a box" gives the framed elements.
+    double regionModulus() const;
+    double pressDepth() const; // fraction of the thickness
+    void setPressDepth(double fraction);
+    // The support selected in the list, or -1.
+    int selectedSupport() const;
+
 signals:
     void buildRequested();
+    void removeSupportRequested(int index);
+    void resetStiffnessRequested();
+    void pressDepthChanged(double fraction);
 
 private:
+    void addSupportRows(QFormLayout* form);
+    void addStiffnessRows(QFormLayout* form);
+    void addProbeRows(QFormLayout* form);
+
     QSpinBox* cells_;
     QCheckBox* surfaceCells_;
     QCheckBox* dropWeak_;
@@ -50,6 +71,15 @@ private:
     std::vector<ParameterSpinBox*> parameters_;
     QPushButton* build_;
     QLabel* summary_;
+    QListWidget* supports_;
+    QPushButton* removeSupport_;
+    QPushButton* fixBox_;
+    ParameterSpinBox* regionModulus_;
+    QPushButton* stiffnessBox_;
+    QPushButton* resetStiffness_;
+    QLabel* stiffnessSummary_;
+    ParameterSpinBox* pressDepth_;
+    QPushButton* probe_;
 };
 
 } // namespace sf::widgets

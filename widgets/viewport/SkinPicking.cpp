@@ -55,4 +55,18 @@ std::optional<QPointF> projectToWidget(vtkRenderer* renderer, const Eigen::Vecto
     return QPointF(display[0] / pixelRatio, (windowHeight(renderer) - display[1]) / pixelRatio);
 }
 
+ViewRay viewRay(vtkRenderer* renderer, const QPointF& widgetPos, double pixelRatio) {
+    const double x = widgetPos.x() * pixelRatio;
+    const double y = windowHeight(renderer) - widgetPos.y() * pixelRatio;
+    auto unproject = [&](double depth) {
+        renderer->SetDisplayPoint(x, y, depth);
+        renderer->DisplayToWorld();
+        const double* w = renderer->GetWorldPoint();
+        return Eigen::Vector3d(w[0] / w[3], w[1] / w[3], w[2] / w[3]);
+    };
+    const Eigen::Vector3d nearPoint = unproject(0.0);
+    const Eigen::Vector3d farPoint = unproject(1.0);
+    return {nearPoint, (farPoint - nearPoint).normalized()};
+}
+
 } // namespace sf::widgets

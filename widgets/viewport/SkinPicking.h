@@ -25,4 +25,7 @@ std::optional<SurfacePick> pickSurface(vtkRenderer* renderer, vtkActor* skin,
 std::optional<QPointF> projectToWidget(vtkRenderer* renderer, const Eigen::Vector3d& world,
                                        double pixelRatio);
 
+// The line of sight through `widgetPos`, from the near to the far clipping plane.
+ViewRay viewRay(vtkRenderer* renderer, const QPointF& widgetPos, double pixelRatio);
+
 } // namespace sf::widgets

@@ -1,42 +1,24 @@
 #include "viewport/Viewport.h"
 
 #include "mesh/IndexedMesh.h"
-#include "viewport/CameraFit.h"
 #include "viewport/GlSurface.h"
-#include "viewport/GridOverlay.h"
 #include "viewport/SceneStyle.h"
-#include "viewport/SkinGeometry.h"
 #include "viewport/SkinPicking.h"
-#include "viewport/ToolSphere.h"
+#include "viewport/ViewportImpl.h"
 
 #include <Eigen/Core>
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QKeyEvent>
-#include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
-#include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vtkActor.h>
-#include <vtkAxesActor.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkGenericRenderWindowInteractor.h>
-#include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkLightKit.h>
-#include <vtkNew.h>
 #include <vtkOpenGLState.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
-#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 namespace sf::widgets {
@@ -45,8 +27,6 @@ namespace {
 
 // The side of the orientation axes' corner, in logical pixels.
 constexpr double kAxesSide = 120.0;
-// Qt reports wheel rotation in eighths of a degree; one notch is 15 degrees.
-constexpr int kWheelNotch = 120;
 
 Eigen::Vector3d toEigen(const double* v) {
     return Eigen::Vector3d(v[0], v[1], v[2]);
@@ -54,64 +34,6 @@ Eigen::Vector3d toEigen(const double* v) {
 
 } // namespace
 
-struct Viewport::Impl {
-    explicit Impl(Viewport* owner);
-
-    void setUpWindow();
-    void setUpScene();
-    void setUpXray();
-    void setUpAxes();
-    void setUpFrameTimeText();
-    void observe(unsigned long event);
-    static void onWindowEvent(vtkObject* caller, unsigned long event, void* clientData,
-                              void* callData);
-
-    void initializeGraphics();
-    void releaseGraphics();
-    void syncSize();
-    void syncAxesCamera();
-    void updateFrameTimeText();
-    void render();
-
-    void setDirection(const ViewDirection& direction);
-    void requestFit();
-    void applyPendingFit();
-    void prepareCamera();
-    ViewFrame viewFrame() const;
-
-    void setEventPosition(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
-    void updateSkinActor();
-
-    Viewport* q;
-    vtkNew<vtkGenericOpenGLRenderWindow> window;
-    vtkNew<vtkGenericRenderWindowInteractor> interactor;
-    vtkNew<vtkInteractorStyleTrackballCamera> style;
-    vtkNew<vtkRenderer> renderer;
-    vtkNew<vtkLightKit> lights;
-    vtkNew<vtkPolyData> skin;
-    vtkNew<vtkPolyDataMapper> mapper;
-    vtkNew<vtkActor> skinActor;
-    SkinTopology skinTopology;
-    // Layered over `renderer`, sharing its camera: overlays that show through the skin.
-    vtkNew<vtkRenderer> xrayRenderer;
-    GridOverlay grid{renderer, xrayRenderer};
-    ToolSphere tool{renderer};
-    vtkNew<vtkRenderer> axesRenderer;
-    vtkNew<vtkAxesActor> axes;
-    vtkNew<vtkTextActor> frameTimeText;
-    vtkNew<vtkCallbackCommand> windowCallback;
-    QMetaObject::Connection contextConnection;
-
-    bool glReady = false;
-    bool painting = false;
-    bool skinLoaded = false;
-    bool skinVisible = true;
-    bool fitPending = false;
-    // True from a fit until the user moves the camera: while it holds, a resize refits.
-    bool fitted = false;
-    int wheelRemainder = 0;
-    double lastFrameMs = 0.0;
-};
 
 Viewport::Impl::Impl(Viewport* owner) : q(owner) {
     setUpWindow();
@@ -439,6 +361,29 @@ std::optional<QPointF> Viewport::projectToWidget(const Eigen::Vector3d& world) c
     return sf::widgets::projectToWidget(d->renderer, world, devicePixelRatioF());
 }
 
+ViewRay Viewport::viewRay(const QPointF& widgetPos) const {
+    d->prepareCamera();
+    return sf::widgets::viewRay(d->renderer, widgetPos, devicePixelRatioF());
+}
+
+Eigen::Vector3d Viewport::cameraDirection() const {
+    return toEigen(d->renderer->GetActiveCamera()->GetDirectionOfProjection()).normalized();
+}
+
+void Viewport::setInteraction(Interaction mode) {
+    if (d->leftToMode && mode != d->interaction && d->interaction == Interaction::Probe)
+        emit probeReleased();
+    d->leftToMode = false;
+    if (d->band)
+        d->band->hide();
+    d->interaction = mode;
+    setCursor(mode == Interaction::Camera ? Qt::ArrowCursor : Qt::CrossCursor);
+}
+
+Viewport::Interaction Viewport::interaction() const {
+    return d->interaction;
+}
+
 void Viewport::setSkinVisible(bool visible) {
     d->skinVisible = visible;
     d->updateSkinActor();
@@ -498,102 +443,6 @@ void Viewport::paintGL() {
     d->render();
     d->lastFrameMs = static_cast<double>(timer.nsecsElapsed()) / 1.0e6;
     emit frameRendered(d->lastFrameMs);
-}
-
-namespace {
-
-struct ButtonEvents {
-    unsigned long press = vtkCommand::NoEvent;
-    unsigned long release = vtkCommand::NoEvent;
-};
-
-ButtonEvents buttonEvents(Qt::MouseButton button) {
-    switch (button) {
-    case Qt::LeftButton:
-        return {vtkCommand::LeftButtonPressEvent, vtkCommand::LeftButtonReleaseEvent};
-    case Qt::MiddleButton:
-        return {vtkCommand::MiddleButtonPressEvent, vtkCommand::MiddleButtonReleaseEvent};
-    case Qt::RightButton:
-        return {vtkCommand::RightButtonPressEvent, vtkCommand::RightButtonReleaseEvent};
-    default:
-        return {};
-    }
-}
-
-} // namespace
-
-void Viewport::mousePressEvent(QMouseEvent* event) {
-    const ButtonEvents events = buttonEvents(event->button());
-    if (events.press == vtkCommand::NoEvent)
-        return QOpenGLWidget::mousePressEvent(event);
-    d->applyPendingFit();
-    d->fitted = false;
-    const int repeat = event->type() == QEvent::MouseButtonDblClick ? 1 : 0;
-    d->setEventPosition(event->position(), event->modifiers(), repeat);
-    d->interactor->InvokeEvent(events.press, event);
-    event->accept();
-    update();
-}
-
-void Viewport::mouseReleaseEvent(QMouseEvent* event) {
-    const ButtonEvents events = buttonEvents(event->button());
-    if (events.release == vtkCommand::NoEvent)
-        return QOpenGLWidget::mouseReleaseEvent(event);
-    d->setEventPosition(event->position(), event->modifiers());
-    d->interactor->InvokeEvent(events.release, event);
-    event->accept();
-    update();
-}
-
-void Viewport::mouseMoveEvent(QMouseEvent* event) {
-    d->setEventPosition(event->position(), event->modifiers());
-    d->interactor->InvokeEvent(vtkCommand::MouseMoveEvent, event);
-    event->accept();
-    if (event->buttons() != Qt::NoButton)
-        update();
-}
-
-void Viewport::wheelEvent(QWheelEvent* event) {
-    d->applyPendingFit();
-    d->fitted = false;
-    d->setEventPosition(event->position(), event->modifiers());
-    // Accumulate so that high-resolution wheels and touchpads zoom by whole notches.
-    d->wheelRemainder += event->angleDelta().y();
-    for (; d->wheelRemainder >= kWheelNotch; d->wheelRemainder -= kWheelNotch)
-        d->interactor->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);
-    for (; d->wheelRemainder <= -kWheelNotch; d->wheelRemainder += kWheelNotch)
-        d->interactor->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, event);
-    event->accept();
-    update();
-}
-
-// Keys never reach VTK's interactor style: its defaults ('e' quits, 'w' wireframe, 's',
-// '3' stereo, ...) would bypass the application. Only F and R mean something here.
-void Viewport::keyPressEvent(QKeyEvent* event) {
-    const bool plain = (event->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier;
-    if (plain && event->key() == Qt::Key_F) {
-        fitView();
-        event->accept();
-    } else if (plain && event->key() == Qt::Key_R) {
-        resetCamera();
-        event->accept();
-    } else {
-        QOpenGLWidget::keyPressEvent(event);
-    }
-}
-
-void Viewport::keyReleaseEvent(QKeyEvent* event) {
-    QOpenGLWidget::keyReleaseEvent(event);
-}
-
-void Viewport::enterEvent(QEnterEvent* event) {
-    d->interactor->InvokeEvent(vtkCommand::EnterEvent, event);
-    QOpenGLWidget::enterEvent(event);
-}
-
-void Viewport::leaveEvent(QEvent* event) {
-    d->interactor->InvokeEvent(vtkCommand::LeaveEvent, event);
-    QOpenGLWidget::leaveEvent(event);
 }
 
 } // namespace sf::widgets

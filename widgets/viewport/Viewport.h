@@ -8,6 +8,7 @@
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QPointF>
+#include <QRect>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -26,11 +27,22 @@ struct SurfacePick {
     int triangle = -1;      // index into the triangles of the mesh given to setSkin
 };
 
+// The line of sight through a point of the widget.
+struct ViewRay {
+    Eigen::Vector3d origin;    // on the near clipping plane
+    Eigen::Vector3d direction; // unit, away from the camera
+};
+
 class Viewport : public QOpenGLWidget {
     Q_OBJECT
 public:
     enum class StandardView { Front, Back, Left, Right, Top, Bottom, Isometric };
     Q_ENUM(StandardView)
+    // What the left mouse button does. Camera: rotate (middle pans, right and the wheel
+    // zoom, in every mode). Probe: press, drag and release drive the probe (Alt+left still
+    // rotates). BoxSelect: drag a rectangle, reported by boxSelected.
+    enum class Interaction { Camera, Probe, BoxSelect };
+    Q_ENUM(Interaction)
 
     explicit Viewport(QWidget* parent = nullptr);
     ~Viewport() override;
@@ -69,6 +81,13 @@ public:
     // Where `world` appears, in logical pixels (the pixel QPoint(x, y) spans [x, x + 1) and
     // [y, y + 1)); nullopt when it is not in front of the camera.
     std::optional<QPointF> projectToWidget(const Eigen::Vector3d& world) const;
+    // The line of sight through `widgetPos` (logical pixels) with the current camera.
+    ViewRay viewRay(const QPointF& widgetPos) const;
+    // Unit vector from the camera into the scene.
+    Eigen::Vector3d cameraDirection() const;
+
+    void setInteraction(Interaction mode);
+    Interaction interaction() const;
 
     void setSkinVisible(bool visible);
     void setEdgesVisible(bool visible);
@@ -86,6 +105,13 @@ public slots:
 signals:
     // Emitted after each rendered frame with its render time.
     void frameRendered(double milliseconds);
+    // Probe mode: the left button went down, moved while down, came up (logical pixels).
+    void probePressed(const QPoint& widgetPos);
+    void probeDragged(const QPoint& widgetPos);
+    void probeReleased();
+    // BoxSelect mode: the rectangle dragged (normalised, logical pixels) and the keys held
+    // when the button came up (Shift adds, Ctrl removes, by the caller's convention).
+    void boxSelected(const QRect& rect, Qt::KeyboardModifiers modifiers);
 
 protected:
     void initializeGL() override;

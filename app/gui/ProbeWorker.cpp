@@ -1,0 +1,115 @@
+#include "ProbeWorker.h"
+
+#include "common/Error.h"
+
+#include <QTimer>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sf::gui {
+namespace {
+
+// The tool's top speed, in object diagonals per second: brisk for a hand, and within
+// what the contact handles without tunnelling (tst_probestress runs 10 m/s).
+constexpr double kToolSpeed = 2.0;
+
+} // namespace
+
+ProbeWorker::ProbeWorker(InteractiveScene scene) : scene_(std::move(scene)) {}
+
+ProbeWorker::~ProbeWorker() = default;
+
+void ProbeWorker::setTarget(const Eigen::Vector3d& centre, const Eigen::Vector3d& entry,
+                            bool active) {
+    std::lock_guard lock(targetMutex_);
+    target_ = centre;
+    entry_ = entry;
+    targetActive_ = active;
+}
+
+void ProbeWorker::start() {
+    try {
+        simulation_ = std::make_unique<ProbeSimulation>(scene_.grid, scene_.settings, scene_.skin,
+                                                        scene_.toolRadius, scene_.contact);
+    } catch (const Error& e) {
+        emit failed(QString::fromUtf8(e.what()));
+        return;
+    }
+    const BoundingBox bounds = scene_.skin.bounds();
+    const double diagonal = bounds.diagonal();
+    const Eigen::Vector3d centre = 0.5 * (bounds.min + bounds.max);
+    parked_ = centre + Eigen::Vector3d(0, 0, 10.0 * diagonal + 10.0 * scene_.toolRadius);
+    toolCentre_ = parked_;
+    const double h = scene_.settings.timeStep;
+    maxToolStep_ = kToolSpeed * diagonal * h;
+    frames_.forEachSlot([&](InteractiveFrame& f) {
+        f.skin.resize(scene_.skin.positions.size());
+        f.nodes.resize(3 * scene_.grid.nodeCount());
+    });
+    timer_ = new QTimer(this);
+    timer_->setTimerType(Qt::PreciseTimer);
+    timer_->setInterval(std::max(1, int(std::lround(h * 1000.0))));
+    connect(timer_, &QTimer::timeout, this, &ProbeWorker::tick);
+    timer_->start();
+}
+
+void ProbeWorker::stop() {
+    if (timer_)
+        timer_->stop();
+    simulation_.reset();
+}
+
+ToolPose ProbeWorker::nextPose() {
+    Eigen::Vector3d target, entry;
+    bool active;
+    {
+        std::lock_guard lock(targetMutex_);
+        target = target_;
+        entry = entry_;
+        active = targetActive_;
+    }
+    if (!active) {
+        toolCentre_ = parked_; // a released tool leaves at once
+    } else {
+        if (!toolActive_)
+            toolCentre_ = entry; // then goes in at its top speed
+        const Eigen::Vector3d move = target - toolCentre_;
+        const double length = move.norm();
+        toolCentre_ += length > maxToolStep_ ? move * (maxToolStep_ / length) : move;
+    }
+    toolActive_ = active;
+    ToolPose pose;
+    pose.position = toolCentre_;
+    return pose;
+}
+
+// A sleeping model with the tool away looks like the frame before: skip it.
+bool ProbeWorker::worthPublishing(const ProbeFrame& frame, bool toolActive) {
+    const bool atRest = frame.step.asleep && !toolActive && frame.contactVertices == 0;
+    const bool worth = !(atRest && lastPublishedAtRest_);
+    if (worth)
+        lastPublishedAtRest_ = atRest;
+    return worth;
+}
+
+void ProbeWorker::tick() {
+    if (!simulation_)
+        return;
+    const ToolPose pose = nextPose();
+    const ProbeFrame probe = simulation_->advance(pose);
+    if (!worthPublishing(probe, toolActive_))
+        return;
+    InteractiveFrame& frame = frames_.writeSlot();
+    simulation_->skinPositions(frame.skin);
+    frame.nodes = simulation_->model().positions(); // same size: no allocation
+    frame.toolCentre = toolCentre_;
+    frame.toolActive = toolActive_;
+    frame.probe = probe;
+    frame.number = ++frameNumber_;
+    frames_.publish();
+    if (!announced_.exchange(true))
+        emit frameReady();
+}
+
+} // namespace sf::gui

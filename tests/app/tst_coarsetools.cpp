@@ -1,0 +1,248 @@
+// The tools on a built coarse grid, driven as a user would: the interactive probe
+// (press on the skin, drag, release; the model runs on its own thread and the skin
+// moves, then comes back to rest), fixing nodes and setting stiffness in a box
+// dragged on screen, each an undoable edit that a bad selection cannot half-apply.
+#include "../core/ShapeFixtures.h"
+
+#include "CoarseEdit.h"
+#include "CoarseTools.h"
+#include "InteractiveProbe.h"
+#include "MainWindow.h"
+#include "ProjectDocument.h"
+
+#include "io/ProjectFile.h"
+#include "viewport/Viewport.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace sf;
+
+namespace {
+
+// A ball of radius 1 m on a coarse grid of 5 cells across, held at the bottom.
+Project ballProject() {
+    Project p;
+    p.name = "ball";
+    p.skin = test::icosphere(3);
+    p.skinSource.fileName = "ball.obj";
+    p.skinSource.format = "obj";
+    gui::CoarseRequest request;
+    request.skin = p.skin;
+    request.gridOptions.cellsAlongLongestAxis = 5;
+    const gui::CoarseResult built = gui::buildCoarseSetup(request);
+    if (!built.setup)
+        qFatal("cannot build the test grid: %s", built.error.c_str());
+    p.coarse = built.setup;
+    return p;
+}
+
+double maxDistance(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+    double m = 0.0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+        m = std::max(m, (a[i] - b[i]).norm());
+    return m;
+}
+
+void dragTo(QWidget* widget, const QPoint& from, const QPoint& to, int steps) {
+    for (int i = 1; i <= steps; ++i) {
+        const QPoint p = from + (to - from) * i / steps;
+        QMouseEvent move(QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton,
+                         Qt::LeftButton, {});
+        QApplication::sendEvent(widget, &move);
+        QTest::qWait(20);
+    }
+}
+
+} // namespace
+
+class TestCoarseTools : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir dir_;
+    std::unique_ptr<gui::MainWindow> window_;
+    gui::CoarseTools* tools() { return window_->coarseTools(); }
+    widgets::Viewport* viewport() { return window_->viewport(); }
+    const CoarseSetup& coarse() { return *window_->document()->project().coarse; }
+    QPoint centre() { return {viewport()->width() / 2, viewport()->height() / 2}; }
+    // With STAMPFORGE_TEST_SHOTS=DIR set, the window as it looks, for a person to check.
+    void saveShot(const QString& name) {
+        const QString shots = qEnvironmentVariable("STAMPFORGE_TEST_SHOTS");
+        if (!shots.isEmpty())
+            window_->grab().save(shots + "/" + name + ".png");
+    }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void init();
+    void cleanup() { window_.reset(); }
+    void toolsNeedAGrid();
+    void probePressesTheSkinOffTheGuiThread();
+    void probeSlidesWithTheMouse();
+    void fixNodesInBoxIsUndoable();
+    void boxFramingEveryNodeIsRefused();
+    void stiffnessInBoxIsUndoable();
+    void rebuildKeepsTheSupports();
+};
+
+void TestCoarseTools::init() {
+    window_ = std::make_unique<gui::MainWindow>();
+    window_->setInteractive(false);
+    window_->resize(1000, 700);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    const QString path = dir_.filePath("ball.sfproj");
+    saveProject(ballProject(), path.toStdString());
+    QVERIFY(window_->openProject(path));
+    viewport()->setStandardView(widgets::Viewport::StandardView::Front);
+    viewport()->grabFramebuffer(); // a frame, so that the fit is applied
+}
+
+void TestCoarseTools::toolsNeedAGrid() {
+    QVERIFY(tools()->probeAction()->isEnabled());
+    window_->document()->undoStack()->push(new gui::SetCoarseCommand(window_->document(), {}));
+    QVERIFY(!tools()->probeAction()->isEnabled());
+    QVERIFY(!tools()->fixBoxAction()->isEnabled());
+    window_->document()->undoStack()->undo();
+    QVERIFY(tools()->probeAction()->isEnabled());
+}
+
+void TestCoarseTools::probePressesTheSkinOffTheGuiThread() {
+    const Project before = window_->document()->project();
+    tools()->probeAction()->trigger();
+    gui::InteractiveProbe* probe = tools()->probe();
+    QVERIFY(probe->running());
+    QCOMPARE(viewport()->interaction(), widgets::Viewport::Interaction::Probe);
+    QVERIFY(probe->workerThread() != QThread::currentThread());
+    QVERIFY(probe->workerThread()->isRunning());
+
+    QSignalSpy frames(probe, &gui::InteractiveProbe::frameShown);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre());
+    // The front of the ball faces the camera: pressed for half a second of real time.
+    int maxContacts = 0;
+    double maxForce = 0.0;
+    for (int i = 0; i < 25; ++i) {
+        QTest::qWait(20);
+        maxContacts = std::max(maxContacts, probe->shownFrame().probe.contactVertices);
+        maxForce = std::max(maxForce, probe->shownFrame().probe.toolForce.norm());
+    }
+    QVERIFY(frames.count() > 5);
+    QVERIFY2(maxContacts > 0, "the probe never touched the skin");
+    QVERIFY(maxForce > 0.0);
+    QVERIFY(probe->shownFrame().toolActive);
+    const double pressed = maxDistance(probe->shownFrame().skin, before.skin.positions);
+    saveShot("probe-pressed");
+    QVERIFY2(pressed > 0.02, qPrintable(QString("skin moved %1 m").arg(pressed)));
+
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre());
+    // Back to rest within two seconds of simulated time once the tool has left.
+    QTRY_VERIFY_WITH_TIMEOUT(!probe->shownFrame().toolActive, 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(maxDistance(probe->shownFrame().skin, before.skin.positions) < 1e-3,
+                             8000);
+    tools()->probeAction()->trigger(); // off
+    QVERIFY(!probe->running());
+    QCOMPARE(viewport()->interaction(), widgets::Viewport::Interaction::Camera);
+    // Driving the model never edits the project.
+    QVERIFY(window_->document()->project() == before);
+    QCOMPARE(window_->document()->undoStack()->count(), 0);
+}
+
+void TestCoarseTools::probeSlidesWithTheMouse() {
+    tools()->probeAction()->trigger();
+    gui::InteractiveProbe* probe = tools()->probe();
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre());
+    QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolActive, 2000);
+    const Eigen::Vector3d start = probe->shownFrame().toolCentre;
+    dragTo(viewport(), centre(), centre() + QPoint(60, 0), 10);
+    QTest::qWait(300);
+    const Eigen::Vector3d moved = probe->shownFrame().toolCentre;
+    // Front view: screen right is +x; the tool slid that way, in the tangent plane.
+    QVERIFY2(moved.x() - start.x() > 0.05, qPrintable(QString::number(moved.x() - start.x())));
+    QVERIFY(std::abs(moved.y() - start.y()) < 0.05);
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre() + QPoint(60, 0));
+    tools()->probeAction()->trigger();
+}
+
+void TestCoarseTools::fixNodesInBoxIsUndoable() {
+    const std::size_t fixedBefore = coarse().settings.fixedNodes.size();
+    const std::size_t supportsBefore = coarse().supports.size();
+    tools()->fixBoxAction()->trigger();
+    QCOMPARE(viewport()->interaction(), widgets::Viewport::Interaction::BoxSelect);
+    // Drag a box over the left quarter of the view, as the user would.
+    const QPoint from(2, 2), to(viewport()->width() * 2 / 5, viewport()->height() - 2);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, from);
+    dragTo(viewport(), from, to, 4);
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, to);
+    QCOMPARE(coarse().supports.size(), supportsBefore + 1);
+    QCOMPARE(coarse().supports.back().kind, SupportRegion::Kind::Box);
+    const std::size_t fixedAfter = coarse().settings.fixedNodes.size();
+    QVERIFY2(fixedAfter > fixedBefore, qPrintable(QString("%1 -> %2").arg(fixedBefore).arg(fixedAfter)));
+    for (int n : coarse().settings.fixedNodes) // the new ones are all on the left
+        QVERIFY(coarse().grid.nodes[std::size_t(n)].x() < 0.0 ||
+                coarse().supports.front().contains(coarse().grid.nodes[std::size_t(n)], 1e-9));
+    QVERIFY(window_->document()->isModified());
+    window_->document()->undoStack()->undo();
+    QCOMPARE(coarse().settings.fixedNodes.size(), fixedBefore);
+    QCOMPARE(coarse().supports.size(), supportsBefore);
+}
+
+void TestCoarseTools::boxFramingEveryNodeIsRefused() {
+    const Project before = window_->document()->project();
+    tools()->fixBoxAction()->trigger();
+    tools()->fixNodesInBox(viewport()->rect());
+    QVERIFY2(window_->lastError().contains("every grid node is fixed"), qPrintable(window_->lastError()));
+    QVERIFY(window_->document()->project() == before);
+    QCOMPARE(window_->document()->undoStack()->count(), 0);
+}
+
+void TestCoarseTools::stiffnessInBoxIsUndoable() {
+    QVERIFY(coarse().settings.youngsModuli.empty());
+    const QRect right(viewport()->width() / 2, 0, viewport()->width() / 2, viewport()->height());
+    tools()->setStiffnessInBox(right, 2e5);
+    const auto& moduli = coarse().settings.youngsModuli;
+    QCOMPARE(int(moduli.size()), coarse().grid.elementCount());
+    int stiff = 0;
+    for (std::size_t e = 0; e < moduli.size(); ++e) {
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (int n : coarse().grid.elements[e])
+            c += coarse().grid.nodes[std::size_t(n)] / 8.0;
+        const bool isStiff = moduli[e] == 2e5;
+        stiff += isStiff;
+        QCOMPARE(isStiff, c.x() > 0.0); // right half of the front view
+    }
+    QVERIFY(stiff > 0);
+    // Saved and reopened exactly.
+    const QString path = dir_.filePath("stiff.sfproj");
+    QVERIFY(window_->saveProjectAs(path));
+    QVERIFY(loadProject(path.toStdString()).coarse == window_->document()->project().coarse);
+    window_->document()->undoStack()->undo();
+    QVERIFY(coarse().settings.youngsModuli.empty());
+}
+
+void TestCoarseTools::rebuildKeepsTheSupports() {
+    const QRect left(0, 0, viewport()->width() * 2 / 5, viewport()->height());
+    tools()->fixNodesInBox(left);
+    const std::vector<SupportRegion> supports = coarse().supports;
+    QCOMPARE(supports.size(), std::size_t(2)); // the bottom layer and the box
+    QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
+    window_->buildCoarse();
+    QVERIFY(built.wait(30000));
+    QVERIFY(built.first().first().toBool());
+    QCOMPARE(coarse().supports.size(), std::size_t(2));
+    QVERIFY(coarse().supports[1] == supports[1]);
+}
+
+int main(int argc, char** argv) {
+    widgets::Viewport::prepareSurfaceFormat();
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("StampForgeTests");
+    TestCoarseTools test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_coarsetools.moc"
