@@ -215,6 +215,7 @@ void CoarseModel::setFixedNodes(const std::vector<int>& nodes) {
     }
     constraints_.reserve(nodes.size() + 64);
     factoredStep_ = 0.0;
+    nodeRotationsFromScratch_ = true; // fixed nodes' frames were not tracked
     wake();
 }
 

@@ -111,13 +111,8 @@ void CoarseModel::applySystem(const Eigen::VectorXd& y, Eigen::VectorXd& Ay) con
 // z = S B A0^-1 B^T S r with B = diag(nodal rotations): in the nodes' frames the
 // warped system is close to the rest one, also when the object turns far.
 void CoarseModel::precondition() {
-    z_ = r_;
-    filter(z_);
-    for (int node = 0; node < nodeCount_; ++node)
-        z_.segment<3>(3 * node) = hexes_->nodeRotation(node).transpose() * z_.segment<3>(3 * node);
-    preconditioner_->apply(z_, z_);
-    for (int node = 0; node < nodeCount_; ++node)
-        z_.segment<3>(3 * node) = hexes_->nodeRotation(node) * z_.segment<3>(3 * node);
+    // r is kept filtered (S r = r), so only the result needs filtering.
+    preconditioner_->applyInFrames(r_, hexes_->nodeRotations(), z_);
     filter(z_);
 }
 
@@ -151,7 +146,7 @@ StepStats CoarseModel::solve(double h) {
     // The floor only matters when b is ~0: velocity errors of 1e-9 sizes per second.
     const double floor = 1e-9 * size_ * mass_.norm();
     const double threshold = std::max(settings_.solverTolerance * bNorm, floor);
-    hexes_->updateNodeRotations(nodeRotationsFromScratch_);
+    hexes_->updateNodeRotations(nodeRotationsFromScratch_, fixed_);
     nodeRotationsFromScratch_ = false;
     StepStats stats;
     double rNorm = r_.norm();

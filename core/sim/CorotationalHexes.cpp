@@ -109,9 +109,11 @@ void CorotationalHexes::resetRotations() {
     nodeQuaternions_.assign(restNodes_.size(), Eigen::Quaterniond::Identity());
 }
 
-int CorotationalHexes::updateNodeRotations(bool fromScratch) {
+int CorotationalHexes::updateNodeRotations(bool fromScratch, const std::vector<bool>& skip) {
     int iterations = 0;
     for (std::size_t n = 0; n < restNodes_.size(); ++n) {
+        if (skip[n])
+            continue;
         Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
         for (int k = nodeElementStart_[n]; k < nodeElementStart_[n + 1]; ++k)
             sum += rotations_[std::size_t(nodeElements_[std::size_t(k)])];
@@ -155,20 +157,35 @@ int CorotationalHexes::updateRotations(const Eigen::VectorXd& x, bool fromScratc
     return iterations;
 }
 
+namespace {
+
+// y = K u as 24 column axpys: fixed-size, vectorised, without the run-time
+// dispatch of Eigen's general matrix-vector kernel (some 15% of the product).
+inline void stiffnessTimes(const HexStiffness& K, const HexVector& u, HexVector& y) {
+    y.noalias() = K.col(0) * u[0];
+    for (int j = 1; j < 24; ++j)
+        y.noalias() += K.col(j) * u[j];
+}
+
+} // namespace
+
 double CorotationalHexes::addElasticForces(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
     double energy = 0.0;
     for (int e = 0; e < elementCount(); ++e) {
         const Shape& shape = shapes_[shapeOf_[e]];
         const Eigen::Matrix3d& R = rotations_[e];
-        const HexNodes xe = gather(x, e);
-        HexVector u;
-        Eigen::Map<HexNodes>(u.data()) =
-            R.transpose() * (xe.colwise() - xe.col(0)) - shape.offsets; // R^T x - x0
-        const HexVector Ku = youngsModulus(e) * (shape.unitStiffness * u);
-        energy += 0.5 * u.dot(Ku);
-        const HexNodes fe = -R * Eigen::Map<const HexNodes>(Ku.data());
+        const std::array<int, 8>& nodes = elements_[e];
+        const Eigen::Vector3d x0 = x.segment<3>(3 * nodes[0]);
+        HexVector u; // R^T (x - x_0) - (X - X_0)
         for (int a = 0; a < 8; ++a)
-            f.segment<3>(3 * element(e)[a]) += fe.col(a);
+            u.segment<3>(3 * a).noalias() =
+                R.transpose() * (x.segment<3>(3 * nodes[a]) - x0) - shape.offsets.col(a);
+        HexVector Ku;
+        stiffnessTimes(shape.unitStiffness, u, Ku);
+        Ku *= youngsModulus(e);
+        energy += 0.5 * u.dot(Ku);
+        for (int a = 0; a < 8; ++a)
+            f.segment<3>(3 * nodes[a]).noalias() -= R * Ku.segment<3>(3 * a);
     }
     return energy;
 }
@@ -177,15 +194,16 @@ void CorotationalHexes::addWarpedStiffnessTimes(const Eigen::VectorXd& x, double
                                                 Eigen::VectorXd& y) const {
     for (int e = 0; e < elementCount(); ++e) {
         const Shape& shape = shapes_[shapeOf_[e]];
-        const Eigen::Matrix3d& R = rotations_[e];
+        const std::array<int, 8>& nodes = elements_[e];
+        const Eigen::Matrix3d Rt = rotations_[e].transpose();
         HexVector u;
-        Eigen::Map<HexNodes>(u.data()).noalias() = R.transpose() * gather(x, e);
-        HexVector Ku;
-        Ku.noalias() = shape.unitStiffness * u;
-        HexNodes ye;
-        ye.noalias() = (scale * youngsModulus(e)) * R * Eigen::Map<const HexNodes>(Ku.data());
         for (int a = 0; a < 8; ++a)
-            y.segment<3>(3 * element(e)[a]) += ye.col(a);
+            u.segment<3>(3 * a).noalias() = Rt * x.segment<3>(3 * nodes[a]);
+        HexVector Ku;
+        stiffnessTimes(shape.unitStiffness, u, Ku);
+        const Eigen::Matrix3d R = (scale * youngsModulus(e)) * rotations_[e];
+        for (int a = 0; a < 8; ++a)
+            y.segment<3>(3 * nodes[a]).noalias() += R * Ku.segment<3>(3 * a);
     }
 }
 

@@ -45,9 +45,11 @@ public:
     // Per node, the rotation nearest to the sum of its elements' R_e: the frame in
     // which the warped stiffness around the node looks like the rest one. Tracked
     // over the steps by one warm-started iteration, or from scratch by SVD.
-    // Returns the polar iterations.
-    int updateNodeRotations(bool fromScratch);
+    // Nodes with skip[node] (fixed ones: the preconditioner ignores their
+    // frames) keep theirs. Returns the polar iterations.
+    int updateNodeRotations(bool fromScratch, const std::vector<bool>& skip);
     const Eigen::Matrix3d& nodeRotation(int node) const { return nodeRotations_[node]; }
+    const std::vector<Eigen::Matrix3d>& nodeRotations() const { return nodeRotations_; }
 
     // f += -R K (R^T x - x0) for every element; returns the co-rotated elastic
     // energy sum_e 0.5 (R^T x - x0)^T K (R^T x - x0).

@@ -133,10 +133,7 @@ void RestPreconditioner::factorize(const Eigen::SparseMatrix<double>& A,
     factorized_ = true;
 }
 
-void RestPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
-    for (std::size_t dof = 0; dof < slot_.size(); ++dof)
-        if (slot_[dof] >= 0)
-            work_[slot_[dof]] = r[Eigen::Index(dof)];
+void RestPreconditioner::solveWork() const {
     if (envelope_) {
         profile_.solveInPlace(work_);
     } else if (work_.size() > 0) {
@@ -144,8 +141,39 @@ void RestPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) con
         work_.array() /= sparse_.vectorD().array();
         sparse_.matrixU().solveInPlace(work_);
     }
+}
+
+void RestPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+    for (std::size_t dof = 0; dof < slot_.size(); ++dof)
+        if (slot_[dof] >= 0)
+            work_[slot_[dof]] = r[Eigen::Index(dof)];
+    solveWork();
     for (std::size_t dof = 0; dof < slot_.size(); ++dof)
         z[Eigen::Index(dof)] = slot_[dof] >= 0 ? work_[slot_[dof]] : 0.0;
+}
+
+void RestPreconditioner::applyInFrames(const Eigen::VectorXd& r,
+                                       const std::vector<Eigen::Matrix3d>& frames,
+                                       Eigen::VectorXd& z) const {
+    const auto kept = [&](std::size_t node) {
+        return slot_[3 * node] >= 0 || slot_[3 * node + 1] >= 0 || slot_[3 * node + 2] >= 0;
+    };
+    for (std::size_t node = 0; node < frames.size(); ++node) {
+        if (!kept(node))
+            continue;
+        const Eigen::Vector3d local = frames[node].transpose() * r.segment<3>(3 * Eigen::Index(node));
+        for (std::size_t i = 0; i < 3; ++i)
+            if (slot_[3 * node + i] >= 0)
+                work_[slot_[3 * node + i]] = local[Eigen::Index(i)];
+    }
+    solveWork();
+    for (std::size_t node = 0; node < frames.size(); ++node) {
+        Eigen::Vector3d local = Eigen::Vector3d::Zero();
+        for (std::size_t i = 0; i < 3; ++i)
+            if (slot_[3 * node + i] >= 0)
+                local[Eigen::Index(i)] = work_[slot_[3 * node + i]];
+        z.segment<3>(3 * Eigen::Index(node)).noalias() = frames[node] * local;
+    }
 }
 
 } // namespace sf

@@ -39,6 +39,11 @@ public:
     // z = A0^-1 r on the kept DOFs; z = 0 on the eliminated ones. Both of size
     // 3 N; z may be r itself.
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+    // z = B A0^-1 B^T r with B = diag(frames), one rotation per node: the rest
+    // system seen in the nodes' rotated frames. The rotations are folded into
+    // the gather and scatter, so this costs no more passes than apply().
+    void applyInFrames(const Eigen::VectorXd& r, const std::vector<Eigen::Matrix3d>& frames,
+                       Eigen::VectorXd& z) const;
 
     // Entries of the factor below the diagonal, and whether it is the envelope one.
     long factorEntries() const { return entries_; }
@@ -46,6 +51,8 @@ public:
     bool usesFloat() const { return envelope_ && profile_.singleStorage(); }
 
 private:
+    void solveWork() const;
+
     ProfileLdlt profile_;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
         sparse_;
