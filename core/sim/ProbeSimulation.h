@@ -9,6 +9,7 @@
 #include "sim/CoarseModel.h"
 #include "sim/ProbeContact.h"
 
+#include <Eigen/Geometry>
 #include <memory>
 
 namespace sf {
@@ -22,6 +23,7 @@ struct ProbeFrame {
     double milliseconds = 0.0;    // the whole frame: step and contact
     double maxDisplacement = 0.0; // of any grid node from its rest position
     bool finite = true;
+    bool reused = false; // asleep with the tool away: the last frame's results stand
 };
 
 class ProbeSimulation {
@@ -40,8 +42,13 @@ public:
     double toolRadius() const { return tool_.radius; }
     // sc = Ac xc, written into `out` (resized once).
     void skinPositions(std::vector<Eigen::Vector3d>& out) const;
+    // On by default. Off, every frame is computed in full (tests compare the two).
+    void setReuseQuietFrames(bool reuse) { reuseQuietFrames_ = reuse; }
 
 private:
+    bool quietFrame(const ProbeFrame& frame) const;
+    void finishFrame(ProbeFrame& frame);
+
     CoarseModel model_;
     Embedding embedding_;
     ProbeContact contact_;
@@ -50,6 +57,12 @@ private:
     ToolPose previousPose_;
     bool havePose_ = false;
     Eigen::VectorXd x_; // scratch: positions under contact correction
+    // The last frame, when it ended with the model asleep and out of contact:
+    // the nodes' bounding box then, and its results.
+    bool reuseQuietFrames_ = true;
+    bool quiet_ = false;
+    Eigen::AlignedBox3d quietBox_;
+    ProbeFrame quietFrame_;
 };
 
 } // namespace sf

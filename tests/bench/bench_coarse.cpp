@@ -4,9 +4,14 @@
 // free DOFs, Young's modulus, the median and max step time, the median and max
 // CG iterations (sleep disabled), and the set-up (first step, with the
 // factorisation of the rest system). "med ms" is wall time (StepStats), "cpu ms"
-// the thread's CPU time. Usage: bench_coarse [steps]
+// the thread's CPU time. Then the cost of a frame at rest: a sleeping model's
+// step, and a ProbeSimulation frame with the tool away from the sleeping
+// object (its quiet-frame reuse on and off).
+// Usage: bench_coarse [steps [elements [sag]]] (one case only if given).
 #include "../core/BoxGrid.h"
+#include "mesh/MeshRepair.h"
 #include "sim/CoarseModel.h"
+#include "sim/ProbeSimulation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -85,10 +90,83 @@ void run(const Case& c, double sag, int steps) {
                 *std::max_element(iterations.begin(), iterations.end()), setup);
 }
 
+// The box's surface, n x n quads a face, welded: the skin of a ProbeSimulation.
+IndexedMesh boxSkin(const Eigen::Vector3d& size, int n) {
+    IndexedMesh soup;
+    const auto quad = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& u,
+                          const Eigen::Vector3d& v) {
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                const Eigen::Vector3d p = o + u * i / n + v * j / n;
+                const int b = int(soup.positions.size());
+                soup.positions.insert(soup.positions.end(),
+                                      {p, p + u / n, p + u / n + v / n, p + v / n});
+                soup.triangles.push_back({b, b + 1, b + 2});
+                soup.triangles.push_back({b, b + 2, b + 3});
+            }
+    };
+    const Eigen::Vector3d x(size.x(), 0, 0), y(0, size.y(), 0), z(0, 0, size.z()), o = 1e-4 * size;
+    const Eigen::Vector3d inner = size - 2 * o;
+    const Eigen::Vector3d xi(inner.x(), 0, 0), yi(0, inner.y(), 0), zi(0, 0, inner.z());
+    quad(o, yi, xi);
+    quad(o + zi, xi, yi);
+    quad(o, xi, zi);
+    quad(o + yi, zi, xi);
+    quad(o, zi, yi);
+    quad(o + xi, yi, zi);
+    RepairReport report;
+    return repairMesh(soup, report);
+}
+
+// Median microseconds of `frame()` over `count` calls.
+template <typename Frame> double medianMicroseconds(int count, Frame frame) {
+    std::vector<double> us;
+    for (int i = 0; i < count; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        frame();
+        us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() -
+                                                               start).count());
+    }
+    return median(us);
+}
+
+// A model at rest (no gravity, no load) falls asleep within sleep_frames steps.
+void runAtRest(const Case& c, int frames) {
+    const double cell = 0.01;
+    const HexGrid grid = test::boxGrid(c.length, c.width, c.height, cell);
+    CoarseSettings settings;
+    settings.fixedNodes = test::nodesAt(grid, 0, 0.0);
+    CoarseModel model(grid, settings);
+    for (int s = 0; s < 2 * settings.sleepFrames; ++s)
+        model.step();
+    const double sleeping = medianMicroseconds(frames, [&] { model.step(); });
+    const Eigen::Vector3d size(c.length * cell, c.width * cell, c.height * cell);
+    const IndexedMesh skin = boxSkin(size, 24);
+    double probe[2] = {0.0, 0.0};
+    bool asleep = model.asleep(), reused = true;
+    for (int reuse = 0; reuse < 2; ++reuse) {
+        ProbeSimulation simulation(grid, settings, skin, 0.25 * size.minCoeff());
+        simulation.setReuseQuietFrames(reuse == 1);
+        ToolPose away;
+        away.position = Eigen::Vector3d(0.5 * size.x(), 0.5 * size.y(), 3.0 * size.z());
+        for (int s = 0; s < 2 * settings.sleepFrames; ++s)
+            simulation.advance(away);
+        asleep = asleep && simulation.model().asleep();
+        probe[reuse] = medianMicroseconds(frames, [&] {
+            reused = simulation.advance(away).reused == (reuse == 1) && reused;
+        });
+    }
+    std::printf("%6d %6d %7zu %12.3f %14.2f %14.2f %s\n", grid.elementCount(), grid.nodeCount(),
+                skin.positions.size(), sleeping, probe[1], probe[0],
+                asleep && reused ? "" : "(not asleep!)");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const int steps = argc > 1 ? std::atoi(argv[1]) : 300;
+    const int only = argc > 2 ? std::atoi(argv[2]) : 0; // a case's element count, 0: all
+    const double onlySag = argc > 3 ? std::atof(argv[3]) : 0.0;
     const std::vector<Case> cases = {{5, 4, 4}, {8, 4, 4}, {39, 7, 7}, {39, 9, 9}, {80, 10, 10}};
     std::printf("Cantilever under gravity, shaken at the tip; h = %g s, tolerance %g, %d steps\n",
                 kTimeStep.defaultValue, kSolverTolerance.defaultValue, steps);
@@ -97,7 +175,16 @@ int main(int argc, char** argv) {
         std::printf("%6s %6s %6s %5s %8s %8s %8s %5s %5s %9s\n", "elems", "nodes", "DOFs", "E",
                     "med ms", "max ms", "cpu ms", "itMed", "itMax", "setup ms");
         for (const Case& c : cases)
-            run(c, sag, steps);
+            if ((only == 0 || only == c.length * c.width * c.height) &&
+                (onlySag == 0.0 || onlySag == sag))
+                run(c, sag, steps);
     }
+    std::printf("\nAt rest, asleep, median us per frame: the model's step; a ProbeSimulation frame "
+                "with the tool away, reusing the last frame (as shipped) and computing it\n");
+    std::printf("%6s %6s %7s %12s %14s %14s\n", "elems", "nodes", "skin v", "step us",
+                "probe us", "probe full us");
+    for (const Case& c : cases)
+        if (only == 0 || only == c.length * c.width * c.height)
+            runAtRest(c, 20 * steps);
     return 0;
 }

@@ -1,7 +1,10 @@
 // The sphere probe against an embedded skin: no penetration after a resolve,
 // supports never move, the reaction points out of the object, and friction
-// sticks below mu times the normal correction and slides above it.
+// sticks below mu times the normal correction and slides above it; and the
+// probe simulation's quiet frames (asleep, tool away) change no result.
+#include "BoxGrid.h"
 #include "sim/ProbeContact.h"
+#include "sim/ProbeSimulation.h"
 
 #include <QtTest>
 
@@ -69,6 +72,19 @@ SphereTool sphereAt(const Eigen::Vector3d& centre, double radius) {
     return t;
 }
 
+// A closed cube skin (8 vertices, 12 outward triangles) just inside `size`.
+IndexedMesh cubeSkin(const Eigen::Vector3d& size) {
+    IndexedMesh skin;
+    const double inset = 1e-3 * size.minCoeff();
+    for (int k = 0; k < 8; ++k)
+        skin.positions.emplace_back(k & 1 ? size.x() - inset : inset,
+                                    k & 2 ? size.y() - inset : inset,
+                                    k & 4 ? size.z() - inset : inset);
+    skin.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                      {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    return skin;
+}
+
 } // namespace
 
 class TestProbeContact : public QObject {
@@ -81,6 +97,7 @@ private slots:
     void contactPointAndNormal();
     void frictionSticksBelowTheCone();
     void frictionSlidesAboveTheCone();
+    void quietFramesChangeNothing();
 };
 
 void TestProbeContact::noContactFarAway() {
@@ -175,3 +192,38 @@ void TestProbeContact::frictionSlidesAboveTheCone() {
 
 QTEST_GUILESS_MAIN(TestProbeContact)
 #include "tst_probecontact.moc"
+
+// Asleep with the tool away, a frame reuses the last one's results: the same
+// frames, positions and velocities, bit for bit, as computing every frame, over
+// rest, a press (it wakes the model), settling and a second press.
+void TestProbeContact::quietFramesChangeNothing() {
+    const HexGrid grid = test::boxGrid(4, 2, 2, 0.01);
+    CoarseSettings settings;
+    settings.fixedNodes = test::nodesAt(grid, 2, 0.0);
+    const IndexedMesh skin = cubeSkin({0.04, 0.02, 0.02});
+    ProbeSimulation reusing(grid, settings, skin, 0.01);
+    ProbeSimulation computing(grid, settings, skin, 0.01);
+    computing.setReuseQuietFrames(false);
+    ToolPose away, press;
+    away.position = {0.02, 0.01, 0.5};
+    press.position = {0.039, 0.019, 0.027}; // the top corner vertex, 3 mm deep
+    int reused = 0, contactFrames = 0;
+    for (int frame = 0; frame < 1200; ++frame) {
+        const bool pressing = (frame >= 100 && frame < 120) || (frame >= 1100 && frame < 1110);
+        const ProbeFrame a = reusing.advance(pressing ? press : away);
+        const ProbeFrame b = computing.advance(pressing ? press : away);
+        QVERIFY(!b.reused);
+        reused += a.reused;
+        contactFrames += a.contactVertices > 0;
+        QCOMPARE(a.step.asleep, b.step.asleep);
+        QCOMPARE(a.contactVertices, b.contactVertices);
+        QCOMPARE(a.contactPoint, b.contactPoint);
+        QCOMPARE(a.toolForce, b.toolForce);
+        QCOMPARE(a.maxDisplacement, b.maxDisplacement);
+        QCOMPARE(a.finite, b.finite);
+        QCOMPARE(reusing.model().positions(), computing.model().positions());
+        QCOMPARE(reusing.model().velocities(), computing.model().velocities());
+    }
+    QVERIFY(contactFrames >= 20);
+    QVERIFY(reused > 500); // asleep before the first press and after settling
+}
