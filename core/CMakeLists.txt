@@ -49,8 +49,16 @@ add_library(stampforge_io STATIC
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
 stampforge_target_defaults(stampforge_io)
 
-# The accurate model (method.md, pre-computation step 3).
+# The accurate model (method.md, pre-computation step 3); its element loops
+# run on a small std::thread pool.
+find_package(Threads REQUIRED)
+target_link_libraries(stampforge_core PUBLIC Threads::Threads)
 target_sources(stampforge_core PRIVATE
   sim/StableNeoHookean.cpp
   sim/NeoHookeanHex.cpp
+  sim/WorkerPool.cpp
+  sim/HexSparsity.cpp
+  sim/AccurateSettings.cpp
+  sim/AccurateModel.cpp
+  sim/QuasiStaticSolve.cpp
 )

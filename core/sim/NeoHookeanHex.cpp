@@ -39,6 +39,11 @@ Matrix9d formHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool pr
     return project ? projectedFHessian(F, form) : fHessian(F, form);
 }
 
+// F = I + u G^T = x G^T for x = X + u.
+Eigen::Matrix3d deformationGradientOf(const HexNodes& u, const HexGradients& G) {
+    return Eigen::Matrix3d::Identity() + u * G.transpose();
+}
+
 } // namespace
 
 HexQuadrature hexQuadrature(const HexNodes& rest) {
@@ -48,26 +53,33 @@ HexQuadrature hexQuadrature(const HexNodes& rest) {
         q.gradients[std::size_t(p)] = hexShapeGradients(rest, gaussPoint(p), &detJ);
         q.weights[std::size_t(p)] = detJ; // Gauss weight 1
     }
-    double detJ = 0.0;
-    q.centreGradients = hexShapeGradients(rest, Eigen::Vector3d::Zero(), &detJ);
-    q.centreWeight = 8.0 * detJ;
+    // The mean dilatation rule: the volume and the volume-averaged gradient,
+    // which equal the one-point rule on parallelepipeds and, unlike it, pass
+    // the patch test on distorted hexahedra (Flanagan & Belytschko 1981).
+    q.centreWeight = 0.0;
+    q.centreGradients.setZero();
+    for (std::size_t p = 0; p < 8; ++p) {
+        q.centreWeight += q.weights[p];
+        q.centreGradients += q.weights[p] * q.gradients[p];
+    }
+    q.centreGradients /= q.centreWeight;
     return q;
 }
 
-double hexEnergy(const HexNodes& x, const HexQuadrature& q, const HexMaterialPoint& m,
+double hexEnergy(const HexNodes& u, const HexQuadrature& q, const HexMaterialPoint& m,
                  VolumeIntegration integration, double* minDetF) {
     const bool full = integration == VolumeIntegration::Full;
     double energy = 0.0;
     double minJ = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < 8; ++p) {
-        const Eigen::Matrix3d F = x * q.gradients[p].transpose();
+        const Eigen::Matrix3d F = deformationGradientOf(u, q.gradients[p]);
         energy += q.weights[p] * isochoricEnergy(F, m.mu);
         if (full)
             energy += q.weights[p] * volumetricEnergy(F, m.lambda);
         minJ = std::min(minJ, F.determinant());
     }
     if (!full) {
-        const Eigen::Matrix3d F = x * q.centreGradients.transpose();
+        const Eigen::Matrix3d F = deformationGradientOf(u, q.centreGradients);
         energy += q.centreWeight * volumetricEnergy(F, m.lambda);
         minJ = std::min(minJ, F.determinant());
     }
@@ -76,14 +88,14 @@ double hexEnergy(const HexNodes& x, const HexQuadrature& q, const HexMaterialPoi
     return energy;
 }
 
-void hexDerivatives(const HexNodes& x, const HexQuadrature& q, const HexMaterialPoint& m,
+void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterialPoint& m,
                     VolumeIntegration integration, bool projectHessian, HexDerivatives& out) {
     const bool full = integration == VolumeIntegration::Full;
     out.gradient.setZero();
     out.hessian.setZero();
-    out.energy = hexEnergy(x, q, m, integration, &out.minDetF);
+    out.energy = hexEnergy(u, q, m, integration, &out.minDetF);
     for (std::size_t p = 0; p < 8; ++p) {
-        const Eigen::Matrix3d F = x * q.gradients[p].transpose();
+        const Eigen::Matrix3d F = deformationGradientOf(u, q.gradients[p]);
         Eigen::Matrix3d P = isochoricStress(F, m.mu);
         FHessianForm form = isochoricHessianForm(m.mu);
         if (full) {
@@ -96,7 +108,7 @@ void hexDerivatives(const HexNodes& x, const HexQuadrature& q, const HexMaterial
                    out.hessian);
     }
     if (!full) {
-        const Eigen::Matrix3d F = x * q.centreGradients.transpose();
+        const Eigen::Matrix3d F = deformationGradientOf(u, q.centreGradients);
         addGradient(volumetricStress(F, m.lambda), q.centreGradients, q.centreWeight,
                     out.gradient);
         addHessian(formHessian(F, volumetricHessianForm(F, m.lambda), projectHessian),

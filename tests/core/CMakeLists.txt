@@ -11,3 +11,4 @@ stampforge_add_test(tst_hexgrid SOURCES tst_hexgrid.cpp ShapeFixtures.cpp LIBS s
 stampforge_add_test(tst_probestress SOURCES tst_probestress.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_triplebuffer SOURCES tst_triplebuffer.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_neohookean SOURCES tst_neohookean.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_accuratesolver SOURCES tst_accuratesolver.cpp LIBS stampforge_core LABEL core)

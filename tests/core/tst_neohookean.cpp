@@ -180,18 +180,18 @@ void TestNeoHookean::elementDerivatives() {
     for (int trial = 0; trial < 5; ++trial) {
         const HexNodes x = deformed(X, kind, rng);
         HexDerivatives d;
-        hexDerivatives(x, q, m, rule, false, d);
+        hexDerivatives(x - X, q, m, rule, false, d);
         if (kind >= 2)
             QVERIFY(d.minDetF < 0.0);
         const double scale = m.mu * 1e-2; // stress of a 1% strain on a 0.1 m cube face
         QVERIFY2(d.gradient.norm() > 1e-2 * scale, qPrintable(QString::number(d.gradient.norm())));
         const Eigen::VectorXd flat = Eigen::Map<const HexVector>(x.data());
         const auto energy = [&](const Eigen::VectorXd& y) {
-            return hexEnergy(Eigen::Map<const HexNodes>(y.data()), q, m, rule);
+            return hexEnergy(Eigen::Map<const HexNodes>(y.data()) - X, q, m, rule);
         };
         const auto gradient = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
             HexDerivatives e;
-            hexDerivatives(Eigen::Map<const HexNodes>(y.data()), q, m, rule, false, e);
+            hexDerivatives(Eigen::Map<const HexNodes>(y.data()) - X, q, m, rule, false, e);
             return e.gradient;
         };
         const double h = 1e-7;
@@ -211,8 +211,8 @@ void TestNeoHookean::projectedElementHessianIsPsd() {
     for (int trial = 0; trial < 40; ++trial) {
         const HexNodes x = deformed(X, 1 + trial % 3, rng);
         HexDerivatives exact, projected;
-        hexDerivatives(x, q, material(1e4, 0.49), VolumeIntegration::SelectiveReduced, false, exact);
-        hexDerivatives(x, q, material(1e4, 0.49), VolumeIntegration::SelectiveReduced, true,
+        hexDerivatives(x - X, q, material(1e4, 0.49), VolumeIntegration::SelectiveReduced, false, exact);
+        hexDerivatives(x - X, q, material(1e4, 0.49), VolumeIntegration::SelectiveReduced, true,
                        projected);
         const double top = exact.hessian.norm();
         indefinite += Eigen::SelfAdjointEigenSolver<HexStiffness>(exact.hessian).eigenvalues()[0] <
@@ -239,13 +239,13 @@ void TestNeoHookean::rigidMotionsHaveNoEnergyOrForce() {
         for (int integration : {0, 1}) {
             const HexNodes x = (R * X).colwise() + Eigen::Vector3d(0.3, -2.0, 1.0);
             HexDerivatives d;
-            hexDerivatives(x, q, m, VolumeIntegration(integration), false, d);
+            hexDerivatives(x - X, q, m, VolumeIntegration(integration), false, d);
             QVERIFY2(std::abs(d.energy) < 1e-12 * scale * 0.1, qPrintable(QString::number(d.energy)));
             QVERIFY2(d.gradient.cwiseAbs().maxCoeff() < 1e-10 * scale,
                      qPrintable(QString::number(d.gradient.cwiseAbs().maxCoeff() / scale)));
             // ... while a 1% stretch makes a force of the expected size.
             const HexNodes stretched = R * Eigen::Vector3d(1.01, 1, 1).asDiagonal() * X;
-            hexDerivatives(stretched, q, m, VolumeIntegration(integration), false, d);
+            hexDerivatives(stretched - X, q, m, VolumeIntegration(integration), false, d);
             QVERIFY(d.gradient.cwiseAbs().maxCoeff() > 0.1 * scale);
         }
     }
@@ -271,7 +271,7 @@ void TestNeoHookean::smallStrainIsLinearElasticity() {
     linear.poissonRatio = nu;
     const HexStiffness K = hexStiffness(X, linear);
     HexDerivatives d;
-    hexDerivatives(X, hexQuadrature(X), material(2e4, nu), VolumeIntegration::Full, false, d);
+    hexDerivatives(HexNodes::Zero(), hexQuadrature(X), material(2e4, nu), VolumeIntegration::Full, false, d);
     QVERIFY(std::abs(d.energy) < 1e-12 * material(2e4, nu).mu * hexVolume(X));
     const double error = relativeError(d.hessian, K);
     QVERIFY2(error < 1e-12, qPrintable(QString::number(error)));

@@ -1,0 +1,240 @@
+// AccurateModel::solve: one quasi-static frame by Newton's method with load
+// stepping (AccurateModel.h).
+#include "common/Error.h"
+#include "sim/AccurateModel.h"
+#include "sim/CholeskyFactor.h"
+#include "sim/HexSparsity.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace sf {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Armijo's sufficient decrease, c = 1e-4 (Nocedal & Wright, 3.1).
+constexpr double kArmijo = 1e-4;
+constexpr int kMaxLineSearchHalvings = 40;
+
+} // namespace
+
+void AccurateModel::checkTargets(const TandemTargets& targets) const {
+    if (targets.vertices.size() != targets.positions.size())
+        throw InvalidParameter("tandem_targets", "needs one position per vertex");
+    for (std::size_t i = 0; i < targets.vertices.size(); ++i) {
+        const int j = targets.vertices[i];
+        if (j < 0 || j >= skin_.weights.rows())
+            throw InvalidParameter("tandem_targets", "vertex " + std::to_string(j) +
+                                                         " is not a skin vertex");
+        if (!targets.positions[i].allFinite())
+            throw InvalidParameter("tandem_targets", "must be finite");
+    }
+}
+
+Eigen::Vector3d AccurateModel::skinPosition(const Eigen::VectorXd& x, int vertex) const {
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(skin_.weights, vertex); it;
+         ++it)
+        s += it.value() * x.segment<3>(3 * it.col());
+    return s;
+}
+
+AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const SolveControl& control) {
+    const auto start = Clock::now();
+    checkTargets(targets);
+    AccurateSolveStats stats;
+    contact_ = targets.vertices;
+    target_.resize(contact_.size());
+    startTarget_.resize(contact_.size());
+    for (std::size_t i = 0; i < contact_.size(); ++i)
+        startTarget_[i] = skinPosition(x_, contact_[i]);
+    fullLoad_ = externalForce_;
+    if (settings_.gravityEnabled)
+        fullLoad_ += nodalGravity_;
+    startLoad_ = convergedLoad_;
+    double done = 0.0, increment = 1.0;
+    while (done < 1.0 && !stats.cancelled) {
+        const double fraction = std::min(1.0, done + increment);
+        setLoadStep(targets, fraction);
+        start_ = x_;
+        if (newton(control, stats, done)) {
+            done = fraction;
+            ++stats.loadSteps;
+            increment *= 2.0; // the halving was local: grow back
+        } else {
+            x_ = start_;
+            if (stats.cancelled || ++stats.loadHalvings > settings_.loadHalvings)
+                break;
+            increment *= 0.5;
+        }
+    }
+    convergedLoad_ = startLoad_ + done * (fullLoad_ - startLoad_);
+    stats.loadFraction = done;
+    stats.converged = done == 1.0;
+    setLoadStep(targets, done);
+    summarise(targets, stats);
+    stats.milliseconds = millisecondsSince(start);
+    return stats;
+}
+
+void AccurateModel::setLoadStep(const TandemTargets& targets, double fraction) {
+    for (std::size_t i = 0; i < contact_.size(); ++i)
+        target_[i] = startTarget_[i] + fraction * (targets.positions[i] - startTarget_[i]);
+    load_ = startLoad_ + fraction * (fullLoad_ - startLoad_);
+}
+
+void AccurateModel::summarise(const TandemTargets& targets, AccurateSolveStats& stats) const {
+    for (std::size_t i = 0; i < contact_.size(); ++i)
+        stats.maxConstraintError = std::max(
+            stats.maxConstraintError, (skinPosition(x_, contact_[i]) - targets.positions[i]).norm());
+    stats.maxConstraintErrorRelative = stats.maxConstraintError / cellSize_;
+    stats.energy = totalEnergy(x_, &stats.invertedElements);
+}
+
+double AccurateModel::penaltyEnergy(const Eigen::VectorXd& x) const {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < contact_.size(); ++i)
+        sum += (skinPosition(x, contact_[i]) - target_[i]).squaredNorm();
+    return 0.5 * tandemK_ * sum;
+}
+
+// The loads' potential is taken from the rest positions so that it stays of
+// the size of the elastic energy (its round-off decides the line search).
+double AccurateModel::totalEnergy(const Eigen::VectorXd& x, int* inverted) const {
+    return energy(x, inverted) - load_.dot(x - x0_) + penaltyEnergy(x);
+}
+
+// Adds -f and the penalty's gradient and Hessian k w_a w_b I3 (a, b nodes of
+// the vertex's element) to the assembled elastic part, eliminates the fixed
+// DOFs, and sets the residual's scale: the largest of the forces in play, or
+// forceFloor_ when there are none (a model at rest or moved rigidly).
+// Returns the penalty energy.
+double AccurateModel::addPenaltyAndLoads(const Eigen::VectorXd& x) {
+    // The elastic forces at all DOFs: at equilibrium those on the free ones
+    // vanish, the reactions at the fixed ones do not.
+    const double elastic = gradient_.squaredNorm();
+    const double loads = load_.squaredNorm();
+    double penalty = 0.0, energy = 0.0;
+    gradient_ -= load_;
+    for (std::size_t i = 0; i < contact_.size(); ++i) {
+        const int j = contact_[i];
+        const Eigen::Vector3d r = skinPosition(x, j) - target_[i];
+        energy += 0.5 * tandemK_ * r.squaredNorm();
+        penalty += tandemK_ * tandemK_ * r.squaredNorm();
+        const int e = skin_.elementOf[std::size_t(j)];
+        const auto& element = elements_[std::size_t(e)];
+        using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
+        for (Row a(skin_.weights, j); a; ++a) {
+            gradient_.segment<3>(3 * a.col()) += tandemK_ * a.value() * r;
+            const int la = int(std::find(element.begin(), element.end(), a.col()) - element.begin());
+            for (Row b(skin_.weights, j); b; ++b) {
+                const int lb =
+                    int(std::find(element.begin(), element.end(), b.col()) - element.begin());
+                sparsity_->addNodePairScalar(e, la, lb, tandemK_ * a.value() * b.value());
+            }
+        }
+    }
+    for (Eigen::Index dof = 0; dof < x.size(); ++dof)
+        if (fixedDof_[std::size_t(dof)])
+            gradient_[dof] = 0.0;
+    sparsity_->setFixedDiagonal();
+    residualScale_ = std::max(std::sqrt(std::max({elastic, loads, penalty})), forceFloor_);
+    return energy;
+}
+
+// Newton iterations on the current load step; true when converged.
+bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stats,
+                           double loadFraction) {
+    for (int iteration = 0;; ++iteration) {
+        assemble(x_, false);
+        double penalty = addPenaltyAndLoads(x_);
+        const double residual = gradient_.norm();
+        stats.relativeResidual = residual / residualScale_;
+        if (control.progress)
+            control.progress({stats.newtonIterations, stats.relativeResidual, loadFraction});
+        if (stats.relativeResidual <= settings_.newtonTolerance)
+            return true;
+        if (iteration >= settings_.newtonMaxIterations)
+            return false;
+        if (control.cancel && control.cancel->load()) {
+            stats.cancelled = true;
+            return false;
+        }
+        // The exact Hessian where it is definite (quadratic convergence near
+        // the solution); else the per-quadrature-point projected one, which
+        // is positive semi-definite by construction (a descent direction).
+        if (!factorize(false, stats)) {
+            assemble(x_, true);
+            penalty = addPenaltyAndLoads(x_);
+            ++stats.projectedIterations;
+            if (!factorize(true, stats))
+                return false;
+        }
+        for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
+            rhs_[sparsity_->permuted(int(dof))] = -gradient_[dof];
+        permutedStep_ = factor_->solve(rhs_);
+        for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
+            step_[dof] = permutedStep_[sparsity_->permuted(int(dof))];
+        double elastic = 0.0;
+        int inverted = 0;
+        for (std::size_t e = 0; e < elementEnergy_.size(); ++e) {
+            elastic += elementEnergy_[e];
+            inverted += elementInverted_[e];
+        }
+        ++stats.newtonIterations;
+        if (!lineSearch(elastic - load_.dot(x_ - x0_) + penalty, inverted, stats))
+            return false;
+    }
+}
+
+// The projected Hessian is positive semi-definite; where it is singular (no
+// support, a free rigid mode) a growing diagonal shift makes it definite.
+bool AccurateModel::factorize(bool shiftIfSingular, AccurateSolveStats& stats) {
+    const auto start = Clock::now();
+    HexSparsity::Matrix& H = sparsity_->matrix();
+    factor_->factorize(H);
+    double shift = 0.0;
+    for (int attempt = 0; shiftIfSingular && factor_->info() != Eigen::Success && attempt < 6;
+         ++attempt) {
+        double largest = 0.0;
+        for (int c = 0; c < H.cols(); ++c)
+            largest = std::max(largest, H.valuePtr()[H.outerIndexPtr()[c + 1] - 1]);
+        const double next = largest * std::pow(10.0, -12.0 + 2.0 * attempt);
+        for (int c = 0; c < H.cols(); ++c)
+            H.valuePtr()[H.outerIndexPtr()[c + 1] - 1] += next - shift;
+        shift = next;
+        factor_->factorize(H);
+    }
+    stats.factorMilliseconds += millisecondsSince(start);
+    return factor_->info() == Eigen::Success;
+}
+
+// Backtracking from the full Newton step: accepted when the energy is finite,
+// decreases enough (Armijo, up to its round-off) and no element inverts that
+// was not inverted at the start.
+bool AccurateModel::lineSearch(double energy0, int inverted0, AccurateSolveStats& stats) {
+    const double slope = gradient_.dot(step_);
+    const double roundOff = 1e-12 * std::abs(energy0);
+    double alpha = 1.0;
+    for (int halving = 0; halving <= kMaxLineSearchHalvings; ++halving, alpha *= 0.5) {
+        trial_ = x_ + alpha * step_;
+        int inverted = 0;
+        const double energy = trial_.allFinite() ? totalEnergy(trial_, &inverted) : NAN;
+        if (std::isfinite(energy) && inverted <= inverted0 &&
+            energy <= energy0 + kArmijo * alpha * std::min(slope, 0.0) + roundOff) {
+            x_.swap(trial_);
+            stats.lineSearchHalvings += halving;
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace sf

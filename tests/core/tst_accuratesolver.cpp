@@ -1,0 +1,515 @@
+// The accurate model's quasi-static solver: the assembled derivatives, the
+// patch test, rigid motions, recovery from inverted states, agreement with the
+// coarse model's linear stiffness for small loads, a cantilever under a large
+// load under refinement, tandem targets, load stepping, determinism over
+// thread counts, no allocation per iteration, cancellation and parameters.
+#include "BoxGrid.h"
+#include "FiniteDifference.h"
+#include "common/Error.h"
+#include "mesh/Embedding.h"
+#include "sim/AccurateModel.h"
+#include "sim/HexElement.h"
+#include "sim/StableNeoHookean.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <QtTest>
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <functional>
+#include <new>
+#include <random>
+
+static std::atomic<bool> countAllocations{false};
+static std::atomic<long> allocations{0};
+
+void* operator new(std::size_t size) {
+    if (countAllocations)
+        ++allocations;
+    if (void* p = std::malloc(size ? size : 1))
+        return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+
+using namespace sf;
+using sf::test::boxGrid;
+using sf::test::finiteDifferenceGradient;
+using sf::test::finiteDifferenceJacobian;
+using sf::test::nodesAt;
+using sf::test::relativeError;
+
+namespace {
+
+AccurateSettings settingsFor(double E, double nu) {
+    AccurateSettings s;
+    s.material.youngsModulus = E;
+    s.material.poissonRatio = nu;
+    return s;
+}
+
+std::vector<int> boundaryNodes(const HexGrid& grid);
+
+// A box grid with its interior nodes moved (a general, non-cube mesh).
+HexGrid distorted(HexGrid grid, double amount) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> jitter(-amount, amount);
+    const std::vector<int> boundary = boundaryNodes(grid);
+    for (int n = 0; n < grid.nodeCount(); ++n) {
+        const Eigen::Vector3d move(jitter(rng), jitter(rng), jitter(rng));
+        if (!std::binary_search(boundary.begin(), boundary.end(), n))
+            grid.nodes[std::size_t(n)] += grid.cellSize * move;
+    }
+    return grid;
+}
+
+std::vector<int> boundaryNodes(const HexGrid& grid) {
+    std::vector<int> nodes;
+    const Eigen::Vector3d top = grid.origin + grid.cellSize * grid.cellCounts.cast<double>();
+    for (int n = 0; n < grid.nodeCount(); ++n) {
+        const Eigen::Vector3d& p = grid.nodes[std::size_t(n)];
+        const double eps = 1e-9 * grid.cellSize;
+        if (((p - grid.origin).array().abs() < eps).any() || ((p - top).array().abs() < eps).any())
+            nodes.push_back(n);
+    }
+    return nodes;
+}
+
+Eigen::VectorXd affine(const Eigen::VectorXd& X, const Eigen::Matrix3d& A, const Eigen::Vector3d& t) {
+    Eigen::VectorXd x(X.size());
+    for (Eigen::Index n = 0; n < X.size() / 3; ++n)
+        x.segment<3>(3 * n) = A * X.segment<3>(3 * n) + t;
+    return x;
+}
+
+// The tip (x = L) nodes' mean z displacement.
+double tipDeflection(const AccurateModel& model, const HexGrid& grid, double length) {
+    const std::vector<int> tip = nodesAt(grid, 0, length);
+    double sum = 0.0;
+    for (int n : tip)
+        sum += model.positions()[3 * n + 2] - model.restPositions()[3 * n + 2];
+    return sum / double(tip.size());
+}
+
+// A downward force `total` spread evenly over the tip nodes.
+Eigen::VectorXd tipLoad(const HexGrid& grid, double length, double total) {
+    const std::vector<int> tip = nodesAt(grid, 0, length);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * grid.nodeCount());
+    for (int n : tip)
+        f[3 * n + 2] = -total / double(tip.size());
+    return f;
+}
+
+void expectInvalid(const std::function<void()>& action, const char* prefix) {
+    try {
+        action();
+    } catch (const InvalidParameter& error) {
+        QVERIFY2(QString(error.what()).startsWith(prefix), error.what());
+        return;
+    }
+    QFAIL(qPrintable(QStringLiteral("no InvalidParameter, expected %1").arg(prefix)));
+}
+
+} // namespace
+
+class TestAccurateSolver : public QObject {
+    Q_OBJECT
+
+private slots:
+    void assembledDerivatives_data();
+    void assembledDerivatives();
+    void patchTest_data();
+    void patchTest();
+    void rigidMotionsStayPut();
+    void recoversFromInversion();
+    void smallLoadsAgreeWithCoarseStiffness_data();
+    void smallLoadsAgreeWithCoarseStiffness();
+    void cantileverConvergesUnderRefinement();
+    void tandemTargetsHold();
+    void failedStepsAreHalved();
+    void threadCountGivesIdenticalResults();
+    void newtonIterationsAllocateNothing();
+    void cancellationKeepsTheLastState();
+    void invalidParametersAreNamed();
+};
+
+void TestAccurateSolver::assembledDerivatives_data() {
+    QTest::addColumn<bool>("general");
+    QTest::addColumn<bool>("invert");
+    QTest::newRow("voxel grid") << false << false;
+    QTest::newRow("voxel grid, inverted elements") << false << true;
+    QTest::newRow("distorted mesh") << true << false;
+    QTest::newRow("distorted mesh, inverted elements") << true << true;
+}
+
+// The assembled gradient and Hessian against central differences of the
+// assembled energy: the scatter of element blocks is right.
+void TestAccurateSolver::assembledDerivatives() {
+    QFETCH(bool, general);
+    QFETCH(bool, invert);
+    const HexGrid box = boxGrid(3, 2, 2, 0.1);
+    const HexGrid grid = general ? distorted(box, 0.15) : box;
+    AccurateModel model(grid, settingsFor(1e4, 0.45));
+    QCOMPARE(model.usesOneElementShape(), !general);
+    std::mt19937 rng(4);
+    std::normal_distribution<double> normal(0.0, 0.02);
+    Eigen::VectorXd x = model.restPositions();
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        x[i] += normal(rng);
+    if (invert) // push a middle node through its neighbours
+        x.segment<3>(3 * 1) += Eigen::Vector3d(0.0, 0.25, 0.25);
+    const Eigen::VectorXd g = model.elasticGradient(x);
+    QVERIFY(g.norm() > 1.0);
+    const auto energy = [&](const Eigen::VectorXd& y) { return model.elasticEnergy(y); };
+    const auto gradient = [&](const Eigen::VectorXd& y) { return model.elasticGradient(y); };
+    const double gError = relativeError(g, finiteDifferenceGradient(energy, x, 1e-7));
+    const double hError = relativeError(Eigen::MatrixXd(model.elasticHessian(x, false)),
+                                        finiteDifferenceJacobian(gradient, x, 1e-7));
+    QVERIFY2(gError < 1e-6, qPrintable(QString::number(gError)));
+    QVERIFY2(hError < 1e-6, qPrintable(QString::number(hError)));
+}
+
+void TestAccurateSolver::patchTest_data() {
+    QTest::addColumn<bool>("general");
+    QTest::addColumn<int>("integration");
+    QTest::addColumn<double>("nu");
+    for (int integration : {0, 1})
+        for (double nu : {0.3, 0.49}) {
+            const char* rule = integration ? "full" : "selective";
+            QTest::addRow("voxel, %s, nu=%g", rule, nu) << false << integration << nu;
+            QTest::addRow("distorted, %s, nu=%g", rule, nu) << true << integration << nu;
+        }
+}
+
+// Affine boundary positions (10% strains and a rotation): the interior nodes
+// land on the same affine map, to the solver's tolerance.
+void TestAccurateSolver::patchTest() {
+    QFETCH(bool, general);
+    QFETCH(int, integration);
+    QFETCH(double, nu);
+    const HexGrid box = boxGrid(4, 3, 3, 0.05);
+    const HexGrid grid = general ? distorted(box, 0.2) : box;
+    AccurateSettings s = settingsFor(2e4, nu);
+    s.volumeIntegration = VolumeIntegration(integration);
+    s.fixedNodes = boundaryNodes(grid);
+    s.newtonTolerance = 1e-10;
+    AccurateModel model(grid, s);
+    Eigen::Matrix3d A;
+    A << 1.1, 0.05, 0.0, -0.03, 0.92, 0.04, 0.02, 0.0, 1.05;
+    A = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix() * A;
+    const Eigen::VectorXd expected = affine(model.restPositions(), A, {0.01, 0.02, -0.03});
+    Eigen::VectorXd start = model.restPositions();
+    for (int n : s.fixedNodes)
+        start.segment<3>(3 * n) = expected.segment<3>(3 * n);
+    model.setPositions(start);
+    const AccurateSolveStats stats = model.solve({});
+    if (!stats.converged)
+        qInfo("residual %.2e after %d iterations, %d halvings", stats.relativeResidual,
+              stats.newtonIterations, stats.loadHalvings);
+    QVERIFY(stats.converged);
+    QVERIFY(stats.newtonIterations > 0);
+    const double error = (model.positions() - expected).cwiseAbs().maxCoeff() / grid.cellSize;
+    qInfo("patch error %.2e cells, %d iterations (%d projected)", error, stats.newtonIterations,
+          stats.projectedIterations);
+    QVERIFY2(error < 1e-8, qPrintable(QString::number(error)));
+}
+
+// Rotations and translations of the whole free object: no energy, no force,
+// nothing to do.
+void TestAccurateSolver::rigidMotionsStayPut() {
+    const HexGrid grid = boxGrid(3, 3, 2, 0.1);
+    AccurateModel model(grid, settingsFor(1e4, 0.45));
+    for (double degrees : {30.0, 120.0, 180.0}) {
+        const Eigen::Matrix3d R =
+            Eigen::AngleAxisd(degrees * M_PI / 180, Eigen::Vector3d(1, -1, 2).normalized()).toRotationMatrix();
+        const Eigen::VectorXd x = affine(model.restPositions(), R, {1.0, -2.0, 0.5});
+        model.setPositions(x);
+        QVERIFY(std::abs(model.elasticEnergy(x)) < 1e-12 * 1e4 * 0.018);
+        QVERIFY(model.elasticGradient(x).cwiseAbs().maxCoeff() < 1e-9 * 1e4 * 0.01);
+        const AccurateSolveStats stats = model.solve({});
+        QVERIFY(stats.converged);
+        QVERIFY((model.positions() - x).cwiseAbs().maxCoeff() < 1e-12);
+    }
+    // ... while a stretch does store energy (the check above can fail).
+    const Eigen::VectorXd stretched =
+        affine(model.restPositions(), Eigen::Vector3d(1.01, 1, 1).asDiagonal(), Eigen::Vector3d::Zero());
+    QVERIFY(model.elasticEnergy(stretched) > 1e-6);
+}
+
+// The top layer pushed through the fixed bottom: every element inverted.
+// The solver untangles it and comes back to the rest shape.
+void TestAccurateSolver::recoversFromInversion() {
+    const HexGrid grid = boxGrid(3, 3, 3, 0.1);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    AccurateModel model(grid, s);
+    Eigen::VectorXd x = model.restPositions();
+    for (int n = 0; n < grid.nodeCount(); ++n)
+        x[3 * n + 2] *= -0.5; // mirrored and squashed through the bottom plane
+    model.setPositions(x);
+    QVERIFY(model.elasticGradient(x).norm() > 1.0);
+    const AccurateSolveStats stats = model.solve({});
+    qInfo("inverted start: %d iterations, %d load halvings, %d inverted after", stats.newtonIterations,
+          stats.loadHalvings, stats.invertedElements);
+    QVERIFY(stats.converged);
+    QCOMPARE(stats.invertedElements, 0);
+    QVERIFY(model.positions().allFinite());
+    QVERIFY((model.positions() - model.restPositions()).cwiseAbs().maxCoeff() < 1e-6);
+}
+
+void TestAccurateSolver::smallLoadsAgreeWithCoarseStiffness_data() {
+    QTest::addColumn<int>("integration");
+    QTest::addColumn<double>("nu");
+    QTest::addColumn<double>("tolerance");
+    QTest::newRow("full, nu=0.3") << 1 << 0.3 << 1e-3;
+    QTest::newRow("full, nu=0.45") << 1 << 0.45 << 1e-3;
+    QTest::newRow("full, nu=0.49") << 1 << 0.49 << 1e-3;
+}
+
+// As the load goes to zero the accurate model's answer is the coarse model's
+// static one, K0 u = f with the coarse element stiffness (HexElement.h), with
+// full integration (the same discretisation, so the same linearisation).
+// Selective reduced integration is another discretisation (softer in bending,
+// the point of it), so it is compared with the continuum elsewhere.
+void TestAccurateSolver::smallLoadsAgreeWithCoarseStiffness() {
+    QFETCH(int, integration);
+    QFETCH(double, nu);
+    QFETCH(double, tolerance);
+    const double h = 0.05, length = 8 * h;
+    const HexGrid grid = boxGrid(8, 2, 2, h);
+    AccurateSettings s = settingsFor(3e4, nu);
+    s.volumeIntegration = VolumeIntegration(integration);
+    s.fixedNodes = nodesAt(grid, 0, 0.0);
+    s.newtonTolerance = 1e-9;
+    AccurateModel model(grid, s);
+    const Eigen::VectorXd f = tipLoad(grid, length, 1e-3); // deflection ~1e-4 of the length
+    model.setExternalForces(f);
+    QVERIFY(model.solve({}).converged);
+    const double accurate = tipDeflection(model, grid, length);
+
+    // The coarse model's linear stiffness, assembled densely, fixed DOFs removed.
+    const int n = 3 * grid.nodeCount();
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+    HexNodes cube;
+    for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i)
+            cube(i, a) = h * kHexCorners[std::size_t(a)][std::size_t(i)];
+    const HexStiffness Ke = hexStiffness(cube, s.material);
+    for (const auto& element : grid.elements)
+        for (int a = 0; a < 8; ++a)
+            for (int b = 0; b < 8; ++b)
+                K.block<3, 3>(3 * element[std::size_t(a)], 3 * element[std::size_t(b)]) +=
+                    Ke.block<3, 3>(3 * a, 3 * b);
+    std::vector<int> free;
+    std::vector<char> fixed(std::size_t(n), 0);
+    for (int node : s.fixedNodes)
+        fixed[std::size_t(3 * node)] = fixed[std::size_t(3 * node + 1)] = fixed[std::size_t(3 * node + 2)] = 1;
+    for (int dof = 0; dof < n; ++dof)
+        if (!fixed[std::size_t(dof)])
+            free.push_back(dof);
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
+    const Eigen::MatrixXd Kff = K(free, free);
+    const Eigen::VectorXd ff = f(free);
+    const Eigen::VectorXd uf = Kff.ldlt().solve(ff);
+    u(free) = uf;
+    double linear = 0.0;
+    const std::vector<int> tip = nodesAt(grid, 0, length);
+    for (int node : tip)
+        linear += u[3 * node + 2] / double(tip.size());
+    QVERIFY(linear < 0.0);
+    const double difference = std::abs(accurate - linear) / std::abs(linear);
+    qInfo("tip deflection: accurate %.6e, coarse linear %.6e, difference %.2e", accurate, linear,
+          difference);
+    QVERIFY2(difference < tolerance, qPrintable(QString::number(difference)));
+}
+
+// A cantilever (8:1:1) under a tip load that bends it by about a quarter of
+// its length: the tip deflection converges as the grid is refined (each
+// change at most half the previous), and is far from the linear answer.
+void TestAccurateSolver::cantileverConvergesUnderRefinement() {
+    const double length = 1.0, E = 1e5, load = 2.0;
+    std::vector<double> deflections;
+    for (int n : {1, 2, 4}) {
+        const HexGrid grid = boxGrid(8 * n, n, n, 0.125 / n);
+        AccurateSettings s = settingsFor(E, 0.3);
+        s.fixedNodes = nodesAt(grid, 0, 0.0);
+        AccurateModel model(grid, s);
+        model.setExternalForces(tipLoad(grid, length, load));
+        const AccurateSolveStats stats = model.solve({});
+        QVERIFY(stats.converged);
+        deflections.push_back(tipDeflection(model, grid, length));
+        qInfo("%d elements: tip deflection %.5f (%d Newton iterations, %d load steps)",
+              model.elementCount(), deflections.back(), stats.newtonIterations, stats.loadSteps);
+    }
+    const double second = deflections[2] - deflections[1], first = deflections[1] - deflections[0];
+    QVERIFY2(std::abs(second) < 0.5 * std::abs(first), qPrintable(QString::number(second / first)));
+    // Euler-Bernoulli's F L^3 / (3 E I): the large deflection is well below it.
+    const double linear = load * std::pow(length, 3) / (3.0 * E * std::pow(0.125, 4) / 12.0);
+    QVERIFY2(-deflections[2] < 0.97 * linear && -deflections[2] > 0.5 * linear,
+             qPrintable(QStringLiteral("%1 vs linear %2").arg(deflections[2]).arg(linear)));
+}
+
+// Points on the top face pulled down by a fifth of a cell: the penalty holds
+// them to 1e-5 of a cell, and the rest of the grid follows.
+void TestAccurateSolver::tandemTargetsHold() {
+    const HexGrid grid = boxGrid(4, 4, 2, 0.05);
+    std::vector<Eigen::Vector3d> points;
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j)
+            points.emplace_back(0.025 * i + 0.0125, 0.025 * j + 0.0125, 0.1);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    AccurateModel model(grid, s, embedPoints(points, grid));
+    TandemTargets targets;
+    for (int j = 0; j < 64; ++j)
+        if ((points[std::size_t(j)].head<2>() - Eigen::Vector2d(0.1, 0.1)).norm() < 0.04) {
+            targets.vertices.push_back(j);
+            targets.positions.push_back(points[std::size_t(j)] - Eigen::Vector3d(0.0, 0.0, 0.01));
+        }
+    QVERIFY(targets.vertices.size() >= 8);
+    const AccurateSolveStats stats = model.solve(targets);
+    qInfo("constraint error %.2e cells, residual %.1e, %d iterations", stats.maxConstraintErrorRelative,
+          stats.relativeResidual, stats.newtonIterations);
+    QVERIFY(stats.converged);
+    QVERIFY(stats.maxConstraintErrorRelative < 1e-5);
+    std::vector<Eigen::Vector3d> skin;
+    model.skinPositions(skin);
+    QVERIFY(std::abs(skin[0].z() - 0.1) > 1e-5); // a corner point, not constrained, moved too
+}
+
+// Newton capped at 3 iterations cannot pull the top face down by 30% at
+// once: the targets' change is halved until it can, and the solve ends where
+// the uncapped one does.
+void TestAccurateSolver::failedStepsAreHalved() {
+    const HexGrid grid = boxGrid(3, 3, 3, 0.1);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    TandemTargets targets;
+    for (int n : nodesAt(grid, 2, 0.3)) {
+        targets.vertices.push_back(n);
+        targets.positions.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0, 0, 0.09));
+    }
+    std::vector<Eigen::VectorXd> results;
+    for (int cap : {30, 3}) {
+        s.newtonMaxIterations = cap;
+        AccurateModel model(grid, s, embedPoints(grid.nodes, grid));
+        const AccurateSolveStats stats = model.solve(targets);
+        qInfo("cap %d: converged %d, %d load steps, %d halvings, %d iterations", cap, stats.converged,
+              stats.loadSteps, stats.loadHalvings, stats.newtonIterations);
+        QVERIFY(stats.converged);
+        QCOMPARE(stats.loadHalvings > 0, cap == 3);
+        results.push_back(model.positions());
+    }
+    QVERIFY((results[0] - results[1]).cwiseAbs().maxCoeff() < 1e-5 * grid.cellSize);
+}
+
+void TestAccurateSolver::threadCountGivesIdenticalResults() {
+    const HexGrid grid = boxGrid(6, 5, 4, 0.05);
+    Eigen::VectorXd reference;
+    for (int threads : {1, 2, 3}) {
+        AccurateSettings s = settingsFor(1e4, 0.49);
+        s.fixedNodes = nodesAt(grid, 2, 0.0);
+        s.gravityEnabled = true;
+        s.threads = threads;
+        AccurateModel model(grid, s);
+        QCOMPARE(model.threadCount(), threads);
+        QVERIFY(model.solve({}).converged);
+        if (reference.size() == 0)
+            reference = model.positions();
+        else
+            QVERIFY(model.positions() == reference); // bit for bit
+    }
+    QVERIFY((reference - AccurateModel(grid, settingsFor(1e4, 0.49)).restPositions()).norm() > 1e-6);
+}
+
+// After the first solve has sized everything, Newton iterations allocate nothing.
+void TestAccurateSolver::newtonIterationsAllocateNothing() {
+    const HexGrid grid = boxGrid(4, 4, 3, 0.05);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.threads = 2;
+    AccurateModel model(grid, s, embedPoints(grid.nodes, grid));
+    TandemTargets targets;
+    for (int n : nodesAt(grid, 2, 0.15)) {
+        targets.vertices.push_back(n);
+        targets.positions.push_back(grid.nodes[std::size_t(n)]);
+    }
+    QVERIFY(model.solve(targets).converged);
+    for (Eigen::Vector3d& p : targets.positions)
+        p.z() -= 0.01;
+    allocations = 0;
+    countAllocations = true;
+    const AccurateSolveStats stats = model.solve(targets);
+    countAllocations = false;
+    QVERIFY(stats.converged);
+    QVERIFY(stats.newtonIterations >= 2);
+    QCOMPARE(allocations.load(), 0L);
+}
+
+void TestAccurateSolver::cancellationKeepsTheLastState() {
+    const HexGrid grid = boxGrid(4, 2, 2, 0.05);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 0, 0.0);
+    s.gravityEnabled = true;
+    AccurateModel model(grid, s);
+    std::atomic<bool> cancel{true};
+    SolveControl control;
+    control.cancel = &cancel;
+    AccurateSolveStats stats = model.solve({}, control);
+    QVERIFY(stats.cancelled && !stats.converged);
+    QVERIFY(model.positions() == model.restPositions());
+    // Cancelled from the progress callback after the first iteration.
+    cancel = false;
+    std::vector<double> residuals;
+    control.progress = [&](const SolveProgress& p) {
+        residuals.push_back(p.relativeResidual);
+        cancel = p.iteration >= 1;
+    };
+    stats = model.solve({}, control);
+    QVERIFY(stats.cancelled);
+    QCOMPARE(stats.newtonIterations, 1);
+    QCOMPARE(int(residuals.size()), 2);
+    QCOMPARE(residuals.back(), stats.relativeResidual);
+    QVERIFY(model.positions().allFinite());
+    // Not cancelled, it converges.
+    control = {};
+    QVERIFY(model.solve({}, control).converged);
+}
+
+void TestAccurateSolver::invalidParametersAreNamed() {
+    const HexGrid grid = boxGrid(2, 2, 2, 0.05);
+    const auto build = [&](const std::function<void(AccurateSettings&)>& change) {
+        AccurateSettings s;
+        change(s);
+        AccurateModel model(grid, s);
+    };
+    expectInvalid([&] { build([](AccurateSettings& s) { s.material.youngsModulus = 0.0; }); }, "youngs_modulus");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.material.poissonRatio = 0.5; }); }, "poisson_ratio");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.material.density = -1.0; }); }, "density");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.newtonTolerance = 0.0; }); }, "newton_tolerance");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.newtonTolerance = 0.2; }); }, "newton_tolerance");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.newtonMaxIterations = 0; }); }, "newton_max_iterations");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.tandemStiffness = 0.5; }); }, "tandem_stiffness");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.threads = -1; }); }, "threads");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.fixedNodes = {27}; }); }, "fixed_nodes");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.fixedDofs = {-1}; }); }, "fixed_dofs");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.youngsModuli = {1e4}; }); }, "youngs_moduli");
+    expectInvalid([&] { build([](AccurateSettings& s) { s.youngsModuli.assign(8, -1.0); }); }, "youngs_modulus");
+    AccurateModel model(grid, AccurateSettings{}, embedPoints(grid.nodes, grid));
+    expectInvalid([&] { model.solve({{27}, {Eigen::Vector3d::Zero()}}); }, "tandem_targets");
+    expectInvalid([&] { model.solve({{0, 1}, {Eigen::Vector3d::Zero()}}); }, "tandem_targets");
+    expectInvalid([&] { model.setExternalForces(Eigen::VectorXd::Zero(3)); }, "external_forces");
+    AccurateSettings a, b;
+    QVERIFY(a == b);
+    b.volumeIntegration = VolumeIntegration::Full;
+    QVERIFY(!(a == b));
+}
+
+QTEST_APPLESS_MAIN(TestAccurateSolver)
+#include "tst_accuratesolver.moc"
