@@ -3,6 +3,7 @@ add_library(stampforge_gui STATIC
   MainWindow.cpp
   CoarseEdit.cpp
   CoarseTools.cpp
+  GridPreview.cpp
   InteractiveProbe.cpp
   ProbeWorker.cpp
   ProjectDocument.cpp

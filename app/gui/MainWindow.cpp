@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "CoarseTools.h"
+#include "GridPreview.h"
 #include "InteractiveProbe.h"
 #include "MeshImportJob.h"
 #include "PreferencesDialog.h"
@@ -60,6 +61,7 @@ MainWindow::MainWindow(QWidget* parent)
     createActions();
     createDocks();
     coarseTools_ = new CoarseTools(document_, viewport_, coarsePanel_, this);
+    gridPreview_ = new GridPreview(document_, viewport_, coarsePanel_, this);
     createMenus();
     statusCounts_ = new QLabel(this);
     statusProbe_ = new QLabel(this);
@@ -301,6 +303,7 @@ void MainWindow::refreshCoarse() {
     const auto& coarse = document_->project().coarse;
     // First, while the viewport still shows the grid the probe ran on.
     coarseTools_->refresh();
+    gridPreview_->cancel();
     if (has && coarse)
         viewport_->setGrid(coarse->grid, coarse->settings.fixedNodes);
     else

@@ -27,6 +27,7 @@ class WorkflowPanel;
 namespace sf::gui {
 
 class CoarseTools;
+class GridPreview;
 class MeshImportJob;
 class ProjectDocument;
 class RecoveryStore;
@@ -41,6 +42,7 @@ public:
     widgets::Viewport* viewport() const { return viewport_; }
     RecoveryStore* recovery() const { return recovery_.get(); }
     CoarseTools* coarseTools() const { return coarseTools_; }
+    GridPreview* gridPreview() const { return gridPreview_; }
 
     // Opens a project or imports a mesh, by extension. Errors are shown in a
     // dialog (unless `quiet`, then only logged); returns whether it worked.
@@ -97,6 +99,7 @@ private:
     widgets::CoarsePanel* coarsePanel_ = nullptr;
     QFutureWatcher<CoarseResult>* coarseWatcher_ = nullptr;
     CoarseTools* coarseTools_ = nullptr;
+    GridPreview* gridPreview_ = nullptr;
     QLabel* statusProbe_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QLabel* statusCounts_ = nullptr;

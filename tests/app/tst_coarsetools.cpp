@@ -6,16 +6,19 @@
 
 #include "CoarseEdit.h"
 #include "CoarseTools.h"
+#include "GridPreview.h"
 #include "InteractiveProbe.h"
 #include "MainWindow.h"
 #include "ProjectDocument.h"
 
 #include "io/ProjectFile.h"
+#include "panels/CoarsePanel.h"
 #include "viewport/Viewport.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -88,6 +91,7 @@ private slots:
     void boxFramingEveryNodeIsRefused();
     void stiffnessInBoxIsUndoable();
     void rebuildKeepsTheSupports();
+    void resolutionChangeIsPreviewedNotApplied();
 };
 
 void TestCoarseTools::init() {
@@ -235,6 +239,27 @@ void TestCoarseTools::rebuildKeepsTheSupports() {
     QVERIFY(built.first().first().toBool());
     QCOMPARE(coarse().supports.size(), std::size_t(2));
     QVERIFY(coarse().supports[1] == supports[1]);
+}
+
+void TestCoarseTools::resolutionChangeIsPreviewedNotApplied() {
+    const Project before = window_->document()->project();
+    auto* panel = window_->findChild<widgets::CoarsePanel*>();
+    auto* cells = panel->findChild<QSpinBox*>("cells");
+    QSignalSpy previewed(window_->gridPreview(), &gui::GridPreview::previewed);
+    cells->setValue(9);
+    QVERIFY(previewed.wait(10000));
+    QVERIFY(previewed.first().first().toBool());
+    QVERIFY(window_->gridPreview()->showing());
+    const gui::GridPreviewResult expected = gui::previewGrid(before.skin, panel->gridOptions());
+    QVERIFY2(panel->preview().contains(QString("%1 elements").arg(expected.grid->elementCount())),
+             qPrintable(panel->preview()));
+    QVERIFY(expected.grid->elementCount() > coarse().grid.elementCount());
+    QVERIFY(window_->document()->project() == before); // a preview changes nothing
+    QCOMPARE(window_->document()->undoStack()->count(), 0);
+    // Back to the project's resolution: its own grid, no preview line.
+    cells->setValue(before.coarse->gridOptions.cellsAlongLongestAxis);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->gridPreview()->showing(), 5000);
+    QVERIFY(panel->preview().isEmpty());
 }
 
 int main(int argc, char** argv) {

@@ -68,6 +68,18 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
     fixBottom_->setObjectName("fixBottom");
     form->addRow(surfaceCells_);
     form->addRow(dropWeak_);
+    preview_ = new QLabel(this);
+    preview_->setObjectName("gridPreview");
+    preview_->setWordWrap(true);
+    preview_->setVisible(false);
+    form->addRow(preview_);
+    auto optionsChanged = [this] {
+        if (!refreshing_)
+            emit gridOptionsChanged();
+    };
+    connect(cells_, &QSpinBox::valueChanged, this, optionsChanged);
+    connect(surfaceCells_, &QCheckBox::toggled, this, optionsChanged);
+    connect(dropWeak_, &QCheckBox::toggled, this, optionsChanged);
     form->addRow(fixBottom_);
     for (const ParameterInfo* p : kPanelParameters) {
         auto* box = new ParameterSpinBox(*p, this);
@@ -167,9 +179,11 @@ int CoarsePanel::selectedSupport() const { return supports_->currentRow(); }
 void CoarsePanel::showSetup(const CoarseSetup* setup) {
     const CoarseSetup defaults;
     const CoarseSetup& s = setup ? *setup : defaults;
+    refreshing_ = true;
     cells_->setValue(s.gridOptions.cellsAlongLongestAxis);
     surfaceCells_->setChecked(s.gridOptions.keepSurfaceCells);
     dropWeak_->setChecked(s.gridOptions.dropWeakConnections);
+    refreshing_ = false;
     const double values[] = {s.settings.material.youngsModulus, s.settings.material.poissonRatio,
                              s.settings.material.density,       s.settings.damping.alpha,
                              s.settings.damping.beta,           s.settings.timeStep};
@@ -218,5 +232,12 @@ void CoarsePanel::setBusy(bool busy) {
 }
 
 QString CoarsePanel::summary() const { return summary_->text(); }
+
+void CoarsePanel::showPreview(const QString& text) {
+    preview_->setText(text);
+    preview_->setVisible(!text.isEmpty());
+}
+
+QString CoarsePanel::preview() const { return preview_->text(); }
 
 } // namespace sf::widgets

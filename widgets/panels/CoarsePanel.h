@@ -41,6 +41,9 @@ public:
     void setBusy(bool busy);
     // The summary line shown under the button (for tests).
     QString summary() const;
+    // A line about the grid the current options would give (empty: hidden).
+    void showPreview(const QString& text);
+    QString preview() const;
 
     // The window's tool actions, shown as buttons here: probe the model, fix the nodes
     // in a box, set the stiffness of the elements in a box.
@@ -54,6 +57,8 @@ public:
 
 signals:
     void buildRequested();
+    // The user changed the resolution or a voxeliser option (not showSetup).
+    void gridOptionsChanged();
     void removeSupportRequested(int index);
     void resetStiffnessRequested();
     void pressDepthChanged(double fraction);
@@ -71,6 +76,8 @@ private:
     std::vector<ParameterSpinBox*> parameters_;
     QPushButton* build_;
     QLabel* summary_;
+    QLabel* preview_;
+    bool refreshing_ = false; // showSetup is writing the widgets
     QListWidget* supports_;
     QPushButton* removeSupport_;
     QPushButton* fixBox_;
