@@ -45,6 +45,8 @@ add_library(stampforge_io STATIC
   io/ProjectSections.cpp
   io/PackedArrays.cpp
   io/StageSections.cpp
+  io/GridFields.cpp
+  io/AccurateSection.cpp
 )
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
 stampforge_target_defaults(stampforge_io)

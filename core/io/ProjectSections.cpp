@@ -125,6 +125,7 @@ constexpr Section kSections[] = {
     {"skin"_L1, encodeSkin, decodeSkin, true},
     {"skin_source"_L1, encodeSkinSource, decodeSkinSource, true},
     {"coarse"_L1, encodeCoarse, decodeCoarse, false, hasCoarse},
+    {"accurate"_L1, encodeAccurate, decodeAccurate, false, hasAccurate},
     {"probe"_L1, encodeProbe, decodeProbe, false},
     {"trajectories"_L1, encodeTrajectories, decodeTrajectories, false},
 };

@@ -15,6 +15,10 @@ void encodeCoarse(QCborStreamWriter& out, const Project& project);
 void decodeCoarse(const FieldReader& section, Project& project);
 bool hasCoarse(const Project& project);
 
+void encodeAccurate(QCborStreamWriter& out, const Project& project);
+void decodeAccurate(const FieldReader& section, Project& project);
+bool hasAccurate(const Project& project);
+
 void encodeProbe(QCborStreamWriter& out, const Project& project);
 void decodeProbe(const FieldReader& section, Project& project);
 

@@ -7,6 +7,7 @@
 #include "mesh/IndexedMesh.h"
 #include "mesh/MeshRepair.h"
 #include "mesh/Voxeliser.h"
+#include "sim/AccurateSettings.h"
 #include "sim/CoarseModel.h"
 #include "sim/ProbeContact.h"
 #include "sim/Supports.h"
@@ -39,6 +40,21 @@ struct CoarseSetup {
     bool operator==(const CoarseSetup&) const = default;
 };
 
+// Stage 3: the accurate model, on a finer grid of the same skin. Its supports are
+// the coarse stage's, resolved on this grid (settings.fixedNodes). A layered
+// material is kept as authored (a shell of the given thickness at the surface,
+// shellStiffness times stiffer than the core) and as the per-element moduli it
+// gave (settings.youngsModuli), so that the project reopens exactly.
+struct AccurateSetup {
+    HexGridOptions gridOptions;
+    HexGrid grid;
+    double shellThickness = 0.0; // m; 0: homogeneous
+    double shellStiffness = 1.0; // shell modulus over the core's
+    AccurateSettings settings;
+
+    bool operator==(const AccurateSetup&) const = default;
+};
+
 // The sphere probe of the coarse model's interactive mode and of simulate.
 struct ProbeSetup {
     double radius = kToolRadius.defaultValue; // 0: derived from the skin's size
@@ -56,6 +72,7 @@ struct Project {
     IndexedMesh skin;
     SkinSource skinSource;
     std::optional<CoarseSetup> coarse;
+    std::optional<AccurateSetup> accurate;
     ProbeSetup probe;
     std::vector<Trajectory> trajectories;
 

@@ -1,5 +1,6 @@
 // The sections the stages add to the project file: the coarse setup (grid,
-// supports, material), the probe and the trajectories. Exact round trips,
+// supports, material), the accurate setup (finer grid, layered material, solver),
+// the probe and the trajectories. Exact round trips,
 // older files without them, and refusal of malformed ones.
 #include "EnvelopeFixtures.h"
 
@@ -51,6 +52,24 @@ Project coarseProject() {
     for (int e = 0; e < c.grid.elementCount(); ++e)
         c.settings.youngsModuli.push_back(1e4 + 17.25 * e);
     p.coarse = c;
+    AccurateSetup a;
+    a.gridOptions.cellsAlongLongestAxis = 8;
+    a.grid = buildHexGrid(p.skin, a.gridOptions).grid;
+    a.shellThickness = 0.25;
+    a.shellStiffness = 7.5;
+    a.settings.material = {23456.5, 0.49, 1100.25};
+    a.settings.volumeIntegration = VolumeIntegration::Full;
+    for (int e = 0; e < a.grid.elementCount(); ++e)
+        a.settings.youngsModuli.push_back(2e4 + 3.5 * e);
+    a.settings.fixedNodes = fixedNodes(a.grid.nodes, c.supports, 1e-9);
+    a.settings.fixedDofs = {2, 5, 3 * a.grid.nodeCount() - 1};
+    a.settings.gravityEnabled = true;
+    a.settings.newtonTolerance = 1e-8;
+    a.settings.newtonMaxIterations = 17;
+    a.settings.tandemStiffness = 3e5;
+    a.settings.loadHalvings = 4;
+    a.settings.threads = 2;
+    p.accurate = a;
     p.probe.radius = 0.123;
     p.probe.contact.friction = 0.75;
     p.probe.contact.iterations = 6;
@@ -86,7 +105,12 @@ private:
     QTemporaryDir dir_;
     QString path(const char* name) const { return dir_.filePath(name); }
     // The saved coarseProject() with one field of one map of the coarse section replaced.
-    QByteArray withCoarseField(const QString& map, const QString& key, const QCborValue& value);
+    QByteArray withCoarseField(const QString& map, const QString& key, const QCborValue& value) {
+        return withStageField("coarse", map, key, value);
+    }
+    // The same for any stage's section; an empty `map` replaces a field of the section itself.
+    QByteArray withStageField(const QString& stage, const QString& map, const QString& key,
+                              const QCborValue& value);
 
 private slots:
     void roundTripIsExact();
@@ -94,17 +118,23 @@ private slots:
     void olderFileWithoutSectionsOpens();
     void malformedCoarseIsRefused_data();
     void malformedCoarseIsRefused();
+    void malformedAccurateIsRefused_data();
+    void malformedAccurateIsRefused();
 };
 
-QByteArray TestStageSections::withCoarseField(const QString& map, const QString& key,
-                                              const QCborValue& value) {
+QByteArray TestStageSections::withStageField(const QString& stage, const QString& map,
+                                             const QString& key, const QCborValue& value) {
     saveProject(coarseProject(), path("base.sfproj").toStdString());
     QCborMap payload = test::payloadOf(readAll(path("base.sfproj")));
-    QCborMap coarse = payload.value("coarse").toMap();
-    QCborMap inner = coarse.value(map).toMap();
-    inner.insert(key, value);
-    coarse.insert(map, inner);
-    payload.insert(QStringLiteral("coarse"), coarse);
+    QCborMap section = payload.value(stage).toMap();
+    if (map.isEmpty()) {
+        section.insert(key, value);
+    } else {
+        QCborMap inner = section.value(map).toMap();
+        inner.insert(key, value);
+        section.insert(map, inner);
+    }
+    payload.insert(stage, section);
     return test::frame(QCborValue(payload).toCbor());
 }
 
@@ -112,6 +142,8 @@ void TestStageSections::roundTripIsExact() {
     const Project p = coarseProject();
     QVERIFY(p.coarse->grid.elementCount() > 4);
     QVERIFY(!p.coarse->settings.fixedNodes.empty());
+    QVERIFY(p.accurate->grid.elementCount() > p.coarse->grid.elementCount());
+    QVERIFY(!p.accurate->settings.fixedNodes.empty());
     saveProject(p, path("rt.sfproj").toStdString());
     const Project back = loadProject(path("rt.sfproj").toStdString());
     QVERIFY(back == p);
@@ -123,23 +155,26 @@ void TestStageSections::roundTripIsExact() {
 void TestStageSections::projectWithoutStagesRoundTrips() {
     Project p = coarseProject();
     p.coarse.reset();
+    p.accurate.reset();
     p.trajectories.clear();
     saveProject(p, path("bare.sfproj").toStdString());
     const Project back = loadProject(path("bare.sfproj").toStdString());
     QVERIFY(!back.coarse);
     QVERIFY(back == p);
     QVERIFY(!test::payloadOf(readAll(path("bare.sfproj"))).contains(QStringLiteral("coarse")));
+    QVERIFY(!test::payloadOf(readAll(path("bare.sfproj"))).contains(QStringLiteral("accurate")));
 }
 
 void TestStageSections::olderFileWithoutSectionsOpens() {
     // A file of the foundation: meta, skin and skin_source only.
     saveProject(coarseProject(), path("new.sfproj").toStdString());
     QCborMap payload = test::payloadOf(readAll(path("new.sfproj")));
-    for (const char* section : {"coarse", "probe", "trajectories"})
+    for (const char* section : {"coarse", "accurate", "probe", "trajectories"})
         payload.remove(QString(section));
     writeAll(path("old.sfproj"), test::frame(QCborValue(payload).toCbor()));
     const Project old = loadProject(path("old.sfproj").toStdString());
     QVERIFY(!old.coarse);
+    QVERIFY(!old.accurate);
     QVERIFY(old.trajectories.empty());
     QCOMPARE(old.probe, ProbeSetup{});
     QCOMPARE(old.skin, coarseProject().skin);
@@ -175,6 +210,40 @@ void TestStageSections::malformedCoarseIsRefused() {
         QFAIL("a malformed coarse section was accepted");
     } catch (const ProjectFormatError& e) {
         QVERIFY2(e.reason().find("section 'coarse'") != std::string::npos, e.what());
+        QVERIFY2(e.reason().find(reason.toStdString()) != std::string::npos, e.what());
+    }
+}
+
+void TestStageSections::malformedAccurateIsRefused_data() {
+    QTest::addColumn<QString>("map");
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QCborValue>("value");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("poisson 0.5") << "settings" << "poisson_ratio" << QCborValue(0.5) << "poisson";
+    QTest::newRow("density negative") << "settings" << "density" << QCborValue(-2.0) << "density";
+    QTest::newRow("integration") << "settings" << "volume_integration" << QCborValue("mixed")
+                                 << "volume integration";
+    QTest::newRow("tolerance 0") << "settings" << "newton_tolerance" << QCborValue(0.0)
+                                 << "newton_tolerance";
+    QTest::newRow("fixed dof") << "settings" << "fixed_dofs"
+                               << QCborValue(QByteArray(12, char(0xff))) << "fixed_dofs";
+    QTest::newRow("moduli count") << "settings" << "element_youngs_moduli_count" << QCborValue(3)
+                                  << "element_youngs_moduli";
+    QTest::newRow("shell stiffness") << "" << "shell_stiffness" << QCborValue(0.0) << "shell";
+    QTest::newRow("grid nodes") << "grid" << "node_count" << QCborValue(3) << "elements";
+}
+
+void TestStageSections::malformedAccurateIsRefused() {
+    QFETCH(QString, map);
+    QFETCH(QString, key);
+    QFETCH(QCborValue, value);
+    QFETCH(QString, reason);
+    writeAll(path("bad.sfproj"), withStageField("accurate", map, key, value));
+    try {
+        loadProject(path("bad.sfproj").toStdString());
+        QFAIL("a malformed accurate section was accepted");
+    } catch (const ProjectFormatError& e) {
+        QVERIFY2(e.reason().find("section 'accurate'") != std::string::npos, e.what());
         QVERIFY2(e.reason().find(reason.toStdString()) != std::string::npos, e.what());
     }
 }
