@@ -10,6 +10,7 @@ add_library(stampforge_widgets STATIC
   viewport/SceneStyle.cpp
   viewport/SkinPicking.cpp
   viewport/ToolSphere.cpp
+  viewport/DetailOverlay.cpp
   panels/WorkflowPanel.cpp
   panels/ProjectSummaryPanel.cpp
   panels/CoarsePanel.cpp

@@ -166,6 +166,8 @@ private slots:
     void testPickFollowsMovedSkin();
     void testPickMapsToMeshTriangles();
     void testToolSphere();
+    void testGhostSkin();
+    void testHeatMap();
 
 private:
     QImage grab() { return harness->grab(); }
@@ -430,6 +432,60 @@ void TestViewportOverlays::testToolSphere() {
     VERIFY_IMAGE(pixelDifference(skinOnly, grab()) < 0.001, grab(), "tool-hidden");
     viewport->setToolSphere(other, 0.0, true);
     VERIFY_IMAGE(pixelDifference(skinOnly, grab()) < 0.001, grab(), "tool-zero-radius");
+}
+
+void TestViewportOverlays::testGhostSkin() {
+    const sf::IndexedMesh mesh = defaultMesh();
+    viewport->setSkin(mesh);
+    const QImage skinOnly = grab();
+    QVERIFY(!viewport->ghostSkinShown());
+    viewport->setGhostSkin({Eigen::Vector3d::Zero()}); // not one per vertex: ignored
+    QVERIFY(!viewport->ghostSkinShown());
+    // The accurate skin bulging out by 0.4 along +x: a green shell beside the clay.
+    std::vector<Eigen::Vector3d> ghost = mesh.positions;
+    for (Eigen::Vector3d& v : ghost)
+        v.x() += 0.4 * (v.x() > 0.2 ? 1.0 : 0.0);
+    viewport->setGhostSkin(ghost);
+    QVERIFY(viewport->ghostSkinShown());
+    const QImage shown = grab();
+    VERIFY_IMAGE(pixelDifference(skinOnly, shown) > 0.01, shown, "ghost");
+    const QPoint beyond = pixelOf({1.95, -0.1, 0.3}); // past the skin's +x end, inside the ghost
+    const QRgb was = skinOnly.pixel(beyond), now = shown.pixel(beyond);
+    VERIFY_IMAGE(qGreen(now) - qRed(now) > qGreen(was) - qRed(was) + 10, shown, "ghost-green");
+    viewport->clearDetail();
+    QVERIFY(!viewport->ghostSkinShown());
+    VERIFY_IMAGE(pixelDifference(skinOnly, grab()) < 0.001, grab(), "ghost-cleared");
+}
+
+void TestViewportOverlays::testHeatMap() {
+    const sf::IndexedMesh mesh = defaultMesh();
+    viewport->setSkin(mesh);
+    const QImage skinOnly = grab();
+    // Zero on the -x half, the maximum on the +x half: blue there, red here.
+    std::vector<double> values;
+    for (const Eigen::Vector3d& v : mesh.positions)
+        values.push_back(v.x() > 0.2 ? 1.0 : 0.0);
+    viewport->setSkinHeatMap(values, 1.0, "|sa - sc| (m)");
+    QVERIFY(viewport->heatMapShown());
+    const QImage shown = grab();
+    // Points of the skin facing the camera, 20% in from either end of the view's middle row.
+    const int w = viewport->width(), h = viewport->height();
+    const auto left = viewport->pickSkin({w / 5, h / 2});
+    const auto right = viewport->pickSkin({w * 4 / 5, h / 2});
+    QVERIFY(left && right);
+    const bool rightIsHot = right->point.x() > left->point.x();
+    const auto& hotPick = rightIsHot ? *right : *left;
+    const auto& coldPick = rightIsHot ? *left : *right;
+    QVERIFY2(hotPick.point.x() > 0.4 && coldPick.point.x() < 0.0,
+             qPrintable(QString("%1 %2").arg(hotPick.point.x()).arg(coldPick.point.x())));
+    const QRgb hot = shown.pixel(pixelOf(hotPick.point));
+    const QRgb cold = shown.pixel(pixelOf(coldPick.point));
+    VERIFY_IMAGE(qRed(hot) > qBlue(hot) + 60, shown, "heat-hot");
+    VERIFY_IMAGE(qBlue(cold) > qRed(cold) + 30, shown, "heat-cold");
+    // A new skin starts plain.
+    viewport->setSkin(mesh);
+    QVERIFY(!viewport->heatMapShown());
+    VERIFY_IMAGE(pixelDifference(skinOnly, grab()) < 0.001, grab(), "heat-cleared");
 }
 
 int main(int argc, char** argv) {

@@ -292,6 +292,7 @@ void Viewport::setSkin(const IndexedMesh& mesh) {
         clearSkin();
         return;
     }
+    d->detail.clear();
     d->skinTopology = writeSkinGeometry(mesh, d->skin);
     if (!d->renderer->HasViewProp(d->skinActor))
         d->renderer->AddActor(d->skinActor);
@@ -300,7 +301,32 @@ void Viewport::setSkin(const IndexedMesh& mesh) {
     d->requestFit();
 }
 
+void Viewport::setGhostSkin(const std::vector<Eigen::Vector3d>& positions) {
+    if (d->detail.setGhost(positions))
+        update();
+}
+
+void Viewport::setSkinHeatMap(const std::vector<double>& values, double maximum,
+                              const QString& title) {
+    if (d->detail.setHeatMap(values, maximum, title.toStdString()))
+        update();
+}
+
+void Viewport::clearDetail() {
+    d->detail.clear();
+    update();
+}
+
+bool Viewport::ghostSkinShown() const {
+    return d->detail.ghostShown();
+}
+
+bool Viewport::heatMapShown() const {
+    return d->detail.heatMapShown();
+}
+
 void Viewport::clearSkin() {
+    d->detail.clear();
     d->renderer->RemoveActor(d->skinActor);
     d->skin->Initialize();
     d->skinTopology = {};

@@ -76,6 +76,15 @@ public:
     // The probe, drawn as a translucent sphere (hidden when `radius` is not positive).
     void setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible);
 
+    // The accurate skin sa as a translucent ghost over the skin (one position per skin vertex;
+    // other sizes are ignored), and a heat map of one value per skin vertex (0 to `maximum`)
+    // with a colour bar titled `title`. Cleared by clearDetail and by setSkin.
+    void setGhostSkin(const std::vector<Eigen::Vector3d>& positions);
+    void setSkinHeatMap(const std::vector<double>& values, double maximum, const QString& title);
+    void clearDetail();
+    bool ghostSkinShown() const;
+    bool heatMapShown() const;
+
     // The skin under `widgetPos` (logical pixels), or nullopt where no skin shows.
     std::optional<SurfacePick> pickSkin(const QPoint& widgetPos) const;
     // Where `world` appears, in logical pixels (the pixel QPoint(x, y) spans [x, x + 1) and

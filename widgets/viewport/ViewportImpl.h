@@ -3,6 +3,7 @@
 // ViewportEvents.cpp (mouse and keys). Nothing outside viewport/ includes it.
 
 #include "viewport/CameraFit.h"
+#include "viewport/DetailOverlay.h"
 #include "viewport/GridOverlay.h"
 #include "viewport/SkinGeometry.h"
 #include "viewport/ToolSphere.h"
@@ -69,6 +70,7 @@ struct Viewport::Impl {
     vtkNew<vtkRenderer> xrayRenderer;
     GridOverlay grid{renderer, xrayRenderer};
     ToolSphere tool{renderer};
+    DetailOverlay detail{renderer, skin, mapper};
     vtkNew<vtkRenderer> axesRenderer;
     vtkNew<vtkAxesActor> axes;
     vtkNew<vtkTextActor> frameTimeText;
