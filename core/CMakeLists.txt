@@ -26,6 +26,7 @@ add_library(stampforge_core STATIC
   sim/RestPreconditioner.cpp
   sim/CoarseModel.cpp
   sim/CoarseStep.cpp
+  sim/SimdKernels.cpp
 )
 target_include_directories(stampforge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_core

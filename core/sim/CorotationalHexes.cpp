@@ -2,6 +2,7 @@
 
 #include "common/Error.h"
 #include "sim/PolarDecomposition.h"
+#include "sim/SimdKernels.h"
 
 #include <Eigen/LU>
 #include <string>
@@ -159,12 +160,10 @@ int CorotationalHexes::updateRotations(const Eigen::VectorXd& x, bool fromScratc
 
 namespace {
 
-// y = K u as 24 column axpys: fixed-size, vectorised, without the run-time
-// dispatch of Eigen's general matrix-vector kernel (some 15% of the product).
+// y = K u as 24 column axpys, without the run-time dispatch of Eigen's general
+// matrix-vector kernel, and AVX2 where the CPU has it (SimdKernels).
 inline void stiffnessTimes(const HexStiffness& K, const HexVector& u, HexVector& y) {
-    y.noalias() = K.col(0) * u[0];
-    for (int j = 1; j < 24; ++j)
-        y.noalias() += K.col(j) * u[j];
+    simd::stiffnessTimes24(K.data(), u.data(), y.data());
 }
 
 } // namespace

@@ -1,5 +1,7 @@
 #include "sim/ProfileLdlt.h"
 
+#include "sim/SimdKernels.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,6 +21,28 @@ std::vector<int> firstColumns(const Eigen::SparseMatrix<double>& A) {
 
 double dot(const double* a, const double* b, int n) {
     return Eigen::Map<const Eigen::VectorXd>(a, n).dot(Eigen::Map<const Eigen::VectorXd>(b, n));
+}
+
+float dot(const float* a, const float* b, int n) {
+    return simd::dot(a, b, n);
+}
+
+// y -= x0 r0 + x1 r1 + x2 r2 over n entries (r1, r2 null: fewer rows).
+void subtractRows(double* y, int n, const double* r0, double x0, const double* r1, double x1,
+                  const double* r2, double x2) {
+    using Map = Eigen::Map<const Eigen::VectorXd>;
+    Eigen::Map<Eigen::VectorXd> shared(y, n);
+    if (r2)
+        shared -= x0 * Map(r0, n) + x1 * Map(r1, n) + x2 * Map(r2, n);
+    else if (r1)
+        shared -= x0 * Map(r0, n) + x1 * Map(r1, n);
+    else
+        shared -= x0 * Map(r0, n);
+}
+
+void subtractRows(float* y, int n, const float* r0, float x0, const float* r1, float x1,
+                  const float* r2, float x2) {
+    simd::subtractRows(y, n, r0, x0, r1, x1, r2, x2);
 }
 
 } // namespace
@@ -92,31 +116,28 @@ bool ProfileLdlt::factorize(const Eigen::SparseMatrix<double>& A, bool singleSto
 
 template <typename T>
 void ProfileLdlt::solveWith(const std::vector<T>& L, Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const {
-    using Row = Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>>;
-    const int n = int(D_.size());
-    for (int i = 0; i < n; ++i) { // L y = b
-        const int fi = first_[std::size_t(i)];
-        x[i] -= Row(L.data() + rowStart_[std::size_t(i)], i - fi).dot(x.segment(fi, i - fi));
+    const auto row = [&](int r) { return L.data() + rowStart_[std::size_t(r)]; };
+    // L y = b, by groups of up to 3 rows with one first column (a node's DOFs):
+    // the dot products over their shared columns, then their small triangle.
+    for (std::size_t g = 0; g + 1 < groups_.size(); ++g) {
+        const int r0 = groups_[g], r1 = groups_[g + 1], f = first_[std::size_t(r0)];
+        for (int r = r0; r < r1; ++r)
+            x[r] -= dot(row(r), x.data() + f, r0 - f);
+        for (int r = r0 + 1; r < r1; ++r)
+            for (int c = r0; c < r; ++c)
+                x[r] -= row(r)[c - f] * x[c];
     }
     x.array() /= D_.array().template cast<T>();
-    // L^T x = y, by groups of up to 3 rows with one first column (a node's DOFs):
-    // their shared columns are updated in one pass over x.
+    // L^T x = y by the same groups: their shared columns in one pass over x.
     for (std::size_t g = groups_.size() - 1; g-- > 0;) {
         const int r0 = groups_[g], r1 = groups_[g + 1], f = first_[std::size_t(r0)];
-        const auto at = [&](int row, int col) {
-            return L[std::size_t(rowStart_[std::size_t(row)] + col - f)];
-        };
         for (int r = r1 - 1; r > r0; --r)
             for (int c = r0; c < r; ++c)
-                x[c] -= at(r, c) * x[r];
-        const auto row = [&](int r) { return Row(L.data() + rowStart_[std::size_t(r)], r0 - f); };
-        auto shared = x.segment(f, r0 - f);
-        if (r1 - r0 == 3)
-            shared -= x[r0] * row(r0) + x[r0 + 1] * row(r0 + 1) + x[r0 + 2] * row(r0 + 2);
-        else if (r1 - r0 == 2)
-            shared -= x[r0] * row(r0) + x[r0 + 1] * row(r0 + 1);
-        else
-            shared -= x[r0] * row(r0);
+                x[c] -= row(r)[c - f] * x[r];
+        const int rows = r1 - r0;
+        subtractRows(x.data() + f, r0 - f, row(r0), x[r0], rows > 1 ? row(r0 + 1) : nullptr,
+                     rows > 1 ? x[r0 + 1] : T(0), rows > 2 ? row(r0 + 2) : nullptr,
+                     rows > 2 ? x[r0 + 2] : T(0));
     }
 }
 
