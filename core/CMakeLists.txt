@@ -13,6 +13,8 @@ add_library(stampforge_core STATIC
   mesh/CellConnectivity.cpp
   mesh/Embedding.cpp
   mesh/NearestElement.cpp
+  mesh/ShellLayers.cpp
+  project/AccurateStage.cpp
   sim/ProbeContact.cpp
   sim/ProbeSimulation.cpp
   sim/Supports.cpp

@@ -1,0 +1,66 @@
+#pragma once
+// Setting up the accurate stage from the skin and the coarse stage: a finer grid
+// from the same voxeliser, the coarse supports resolved on it, and the material
+// (homogeneous, or a stiffer shell over a soft core). Shared by `stampforge-cli
+// grid` and the GUI's accurate panel.
+
+#include "common/Parameter.h"
+#include "project/Project.h"
+
+namespace sf {
+
+// Three times the coarse default along each axis: about 27 accurate elements per
+// coarse one, near the paper's meniscus (about 100 coarse, 900 accurate).
+inline constexpr ParameterInfo kAccurateCells{
+    .key = "accurate_cells",
+    .label = "Accurate cells along longest axis",
+    .unit = "",
+    .minimum = 1,
+    .maximum = 1000,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 18,
+    .tooltip = "Resolution of the accurate model's hexahedral grid: cubic cells across the longest "
+               "side of the skin's bounding box."};
+inline constexpr ParameterInfo kShellThickness{
+    .key = "shell_thickness",
+    .label = "Shell thickness",
+    .unit = "m",
+    .minimum = 0.0,
+    .maximum = 1e3,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 0.0,
+    .tooltip = "A layered material: elements this close to the surface form a shell of their own "
+               "stiffness over the core (0: homogeneous)."};
+inline constexpr ParameterInfo kShellStiffness{
+    .key = "shell_stiffness",
+    .label = "Shell stiffness",
+    .unit = "x core",
+    .minimum = 0.0,
+    .maximum = 1e6,
+    .minimumIncluded = false,
+    .maximumIncluded = true,
+    .defaultValue = 1.0,
+    .tooltip = "The shell's Young's modulus over the core's: a stiff skin over soft tissue wrinkles "
+               "and bulges."};
+
+struct AccurateRequest {
+    HexGridOptions gridOptions; // cellsAlongLongestAxis defaults to kAccurateCells
+    double shellThickness = kShellThickness.defaultValue;
+    double shellStiffness = kShellStiffness.defaultValue;
+    AccurateSettings settings; // material and solver; the moduli and fixed nodes are derived
+    AccurateRequest() { gridOptions.cellsAlongLongestAxis = int(kAccurateCells.defaultValue); }
+};
+
+// Throws InvalidParameter (a setting out of range, a support that holds no node of the
+// finer grid) or Error (a skin that encloses no volume).
+AccurateSetup buildAccurateSetup(const IndexedMesh& skin, const CoarseSetup& coarse,
+                                 const AccurateRequest& request);
+
+// The coarse supports on another grid: boxes and planes as they are, the coarse grid's
+// "bottom layer" as this grid's own bottom layer (along the axes that are not the
+// longest, a finer lattice's lowest nodes can lie higher than the coarse one's).
+std::vector<int> supportsOnGrid(const CoarseSetup& coarse, const HexGrid& grid);
+
+} // namespace sf

@@ -1,0 +1,147 @@
+// Setting up the accurate stage: surface depths and the layered material they
+// give, a finer grid of the same skin, and the coarse supports carried over.
+#include "BoxGrid.h"
+#include "ShapeFixtures.h"
+
+#include "common/Error.h"
+#include "mesh/ShellLayers.h"
+#include "project/AccurateStage.h"
+
+#include <QtTest>
+
+#include <algorithm>
+
+using namespace sf;
+
+namespace {
+
+int countOf(const std::vector<int>& v, int value) {
+    return int(std::count(v.begin(), v.end(), value));
+}
+
+CoarseSetup coarseBall(const IndexedMesh& skin) {
+    CoarseSetup c;
+    c.gridOptions.cellsAlongLongestAxis = 5;
+    c.grid = buildHexGrid(skin, c.gridOptions).grid;
+    c.supports = {bottomLayerSupport(c.grid)};
+    c.settings.fixedNodes = fixedNodes(c.grid.nodes, c.supports, 1e-6 * c.grid.cellSize);
+    return c;
+}
+
+} // namespace
+
+class TestAccurateStage : public QObject {
+    Q_OBJECT
+
+private slots:
+    void depthsOfABox();
+    void depthsOfAnLShape();
+    void shellOfGivenThickness();
+    void homogeneousNeedsNoModuli();
+    void finerGridWithTheCoarseSupports();
+    void boxSupportCarriesOver();
+    void badSettingsAreRefused();
+};
+
+void TestAccurateStage::depthsOfABox() {
+    const std::vector<int> depth = surfaceDepths(test::boxGrid(5, 5, 5, 0.1));
+    QCOMPARE(countOf(depth, 0), 125 - 27);
+    QCOMPARE(countOf(depth, 1), 27 - 1);
+    QCOMPARE(countOf(depth, 2), 1);
+    QCOMPARE(depth[std::size_t(2 + 5 * (2 + 5 * 2))], 2); // the centre
+}
+
+void TestAccurateStage::depthsOfAnLShape() {
+    // A 6x6x6 block with a 3x3x6 quarter removed: the re-entrant corner is surface too.
+    HexGrid full = test::boxGrid(6, 6, 6, 1.0);
+    HexGrid l = full;
+    l.cells.clear();
+    l.elements.clear();
+    for (std::size_t e = 0; e < full.cells.size(); ++e)
+        if (!(full.cells[e].x() >= 3 && full.cells[e].y() >= 3)) {
+            l.cells.push_back(full.cells[e]);
+            l.elements.push_back(full.elements[e]);
+        }
+    const std::vector<int> depth = surfaceDepths(l);
+    for (std::size_t e = 0; e < l.cells.size(); ++e) {
+        const Eigen::Vector3i c = l.cells[e];
+        const bool touchesCut = (c.x() == 2 && c.y() >= 3) || (c.y() == 2 && c.x() >= 3);
+        if (touchesCut)
+            QCOMPARE(depth[e], 0);
+        QVERIFY(depth[e] >= 0);
+        QVERIFY(depth[e] <= 2);
+    }
+}
+
+void TestAccurateStage::shellOfGivenThickness() {
+    const HexGrid grid = test::boxGrid(6, 6, 6, 0.1);
+    // 0.15 m: the centres 0.05 and 0.15 m deep, two layers.
+    const std::vector<double> moduli = layeredYoungsModuli(grid, 1e4, 0.15, 8.0);
+    QCOMPARE(moduli.size(), grid.elements.size());
+    QCOMPARE(int(std::count(moduli.begin(), moduli.end(), 8e4)), 216 - 8);
+    QCOMPARE(int(std::count(moduli.begin(), moduli.end(), 1e4)), 8);
+    // Thinner than a cell: still the outermost layer.
+    const std::vector<double> thin = layeredYoungsModuli(grid, 1e4, 0.01, 8.0);
+    QCOMPARE(int(std::count(thin.begin(), thin.end(), 8e4)), 216 - 64);
+}
+
+void TestAccurateStage::homogeneousNeedsNoModuli() {
+    const HexGrid grid = test::boxGrid(3, 3, 3, 0.1);
+    QVERIFY(layeredYoungsModuli(grid, 1e4, 0.0, 8.0).empty());
+    QVERIFY(layeredYoungsModuli(grid, 1e4, 0.2, 1.0).empty());
+}
+
+void TestAccurateStage::finerGridWithTheCoarseSupports() {
+    const IndexedMesh ball = test::icosphere(3);
+    const CoarseSetup coarse = coarseBall(ball);
+    AccurateRequest request;
+    request.gridOptions.cellsAlongLongestAxis = 12;
+    request.shellThickness = 0.2;
+    request.shellStiffness = 5.0;
+    const AccurateSetup a = buildAccurateSetup(ball, coarse, request);
+    QVERIFY(a.grid.elementCount() > 8 * coarse.grid.elementCount());
+    QCOMPARE(a.settings.youngsModuli.size(), a.grid.elements.size());
+    QVERIFY(std::count(a.settings.youngsModuli.begin(), a.settings.youngsModuli.end(),
+                       5.0 * a.settings.material.youngsModulus) > 0);
+    QVERIFY(std::count(a.settings.youngsModuli.begin(), a.settings.youngsModuli.end(),
+                       a.settings.material.youngsModulus) > 0);
+    // The bottom layer of the finer grid: held, and nothing above it.
+    QVERIFY(!a.settings.fixedNodes.empty());
+    double lowest = 1e9;
+    for (const Eigen::Vector3d& n : a.grid.nodes)
+        lowest = std::min(lowest, n.z());
+    for (int n : a.settings.fixedNodes)
+        QVERIFY(std::abs(a.grid.nodes[std::size_t(n)].z() - lowest) < 1e-9);
+    QCOMPARE(a.settings.fixedNodes,
+             fixedNodes(a.grid.nodes, {bottomLayerSupport(a.grid)}, 1e-6 * a.grid.cellSize));
+}
+
+void TestAccurateStage::boxSupportCarriesOver() {
+    const IndexedMesh ball = test::icosphere(3);
+    CoarseSetup coarse = coarseBall(ball);
+    coarse.supports = {boxSupport({-2, -2, -2}, {-0.5, 2, 2})};
+    AccurateRequest request;
+    request.gridOptions.cellsAlongLongestAxis = 10;
+    const AccurateSetup a = buildAccurateSetup(ball, coarse, request);
+    QVERIFY(!a.settings.fixedNodes.empty());
+    for (int n : a.settings.fixedNodes)
+        QVERIFY(a.grid.nodes[std::size_t(n)].x() <= -0.5 + 1e-9);
+    QVERIFY(a.settings.youngsModuli.empty()); // homogeneous by default
+}
+
+void TestAccurateStage::badSettingsAreRefused() {
+    const IndexedMesh ball = test::icosphere(2);
+    const CoarseSetup coarse = coarseBall(ball);
+    AccurateRequest request;
+    request.shellStiffness = 0.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, coarse, request));
+    request = {};
+    request.settings.material.poissonRatio = 0.5;
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, coarse, request));
+    request = {};
+    request.gridOptions.cellsAlongLongestAxis = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, coarse, request));
+}
+
+QTEST_APPLESS_MAIN(TestAccurateStage)
+#include "tst_accuratestage.moc"
