@@ -6,6 +6,7 @@ add_executable(stampforge-cli
   ShowCommand.cpp
   CoarseCommands.cpp
   CoarseOptions.cpp
+  AccurateOptions.cpp
   Progress.cpp
   TrajectoryChoice.cpp
 )

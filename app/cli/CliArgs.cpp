@@ -59,14 +59,15 @@ std::vector<std::string> CliArgs::values(const std::string& name) const {
     return out;
 }
 
-std::string optionName(const ParameterInfo& info) {
+std::string optionName(const ParameterInfo& info, const std::string& prefix) {
     std::string name = info.key;
     std::replace(name.begin(), name.end(), '_', '-');
-    return name;
+    return prefix.empty() ? name : prefix + "-" + name;
 }
 
-double CliArgs::parameter(const ParameterInfo& info, double current) const {
-    const std::string name = optionName(info);
+double CliArgs::parameter(const ParameterInfo& info, double current,
+                          const std::string& prefix) const {
+    const std::string name = optionName(info, prefix);
     const double v = number(name, current, -HUGE_VAL, HUGE_VAL);
     ParameterInfo asOption = info;
     const std::string option = "--" + name;

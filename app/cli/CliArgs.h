@@ -26,8 +26,9 @@ public:
     // A number option in [min, max]; throws InvalidParameter naming the option.
     double number(const std::string& name, double fallback, double min, double max) const;
     // The option --KEY (underscores as dashes) of a declared parameter, checked
-    // against its range; `current` when absent.
-    double parameter(const ParameterInfo& info, double current) const;
+    // against its range; `current` when absent. With a prefix: --PREFIX-KEY (a
+    // parameter that two stages have, such as the accurate model's Poisson ratio).
+    double parameter(const ParameterInfo& info, double current, const std::string& prefix = {}) const;
 
 private:
     std::vector<std::string> positional_;
@@ -35,8 +36,9 @@ private:
     std::multimap<std::string, std::string> values_;
 };
 
-// The option name of a declared parameter: its key with dashes ("time-step").
-std::string optionName(const ParameterInfo& info);
+// The option name of a declared parameter: its key with dashes ("time-step"),
+// after "PREFIX-" if given.
+std::string optionName(const ParameterInfo& info, const std::string& prefix = {});
 
 // Bad usage: exit status 2, message "error: WHAT: WHY".
 struct UsageError {

@@ -1,5 +1,6 @@
 // grid PROJECT and simulate PROJECT: building the coarse model and running it
 // along a probe trajectory.
+#include "AccurateOptions.h"
 #include "CliArgs.h"
 #include "CoarseOptions.h"
 #include "Commands.h"
@@ -63,6 +64,7 @@ CoarseSetup buildCoarseSetup(const Project& project, const CliArgs& args, GridRe
 
 int runGrid(const Args& argv) {
     std::set<std::string> options = coarseValueOptions();
+    options.merge(accurateGridOptions());
     options.insert("out");
     std::set<std::string> flags = coarseFlags();
     flags.insert({"json", "quiet"});
@@ -77,7 +79,13 @@ int runGrid(const Args& argv) {
     const double gridMs = msSince(start);
     const Embedding embedding = embedPoints(project.skin.positions, setup.grid);
     const AffineErrorReport affine = embeddingAffineError(project.skin.positions, setup.grid, embedding);
+    const auto accurateStart = std::chrono::steady_clock::now();
+    const AccurateSetup accurate =
+        buildAccurateSetup(project.skin, setup, accurateRequestFrom(args, project, setup));
+    const double accurateGridMs = msSince(accurateStart);
+    const Embedding accurateEmbedding = embedPoints(project.skin.positions, accurate.grid);
     project.coarse = setup;
+    project.accurate = accurate;
     const std::string out = args.value("out").value_or(path);
     saveProject(project, out);
 
@@ -97,6 +105,17 @@ int runGrid(const Args& argv) {
     report.set("open_rows", gridReport.oddRows);
     report.set("fixed_nodes", qint64(setup.settings.fixedNodes.size()));
     report.set("grid_ms", gridMs);
+    report.set("accurate_elements", accurate.grid.elementCount());
+    report.set("accurate_nodes", accurate.grid.nodeCount());
+    report.set("accurate_cell_size", accurate.grid.cellSize);
+    report.set("accurate_unembedded_vertices", accurateEmbedding.clampedCount);
+    report.set("accurate_fixed_nodes", qint64(accurate.settings.fixedNodes.size()));
+    report.set("shell_elements",
+               qint64(std::count_if(accurate.settings.youngsModuli.begin(),
+                                    accurate.settings.youngsModuli.end(), [&](double e) {
+                                        return e != accurate.settings.material.youngsModulus;
+                                    })));
+    report.set("accurate_grid_ms", accurateGridMs);
     report.print(args.flag("json"));
     return 0;
 }

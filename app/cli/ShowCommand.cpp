@@ -34,9 +34,11 @@ int runShow(const Args& argv) {
     report.set("coarse_nodes", project.coarse ? project.coarse->grid.nodeCount() : 0);
     report.set("fixed_nodes",
                project.coarse ? qint64(project.coarse->settings.fixedNodes.size()) : 0);
+    report.set("accurate_elements", project.accurate ? project.accurate->grid.elementCount() : 0);
+    report.set("accurate_nodes", project.accurate ? project.accurate->grid.nodeCount() : 0);
     report.set("trajectories", qint64(project.trajectories.size()));
     // Stages that later issues fill in; zero until they exist in the project.
-    for (const char* stage : {"accurate_elements", "examples", "stamps"})
+    for (const char* stage : {"examples", "stamps"})
         report.set(stage, 0);
     report.print(args.flag("json"));
     return 0;

@@ -21,13 +21,18 @@ const std::vector<Command>& commands() {
          "                  [--import-timeout S] [--import-memory MIB]",
          runNew},
         {"show", "describe a project", "stampforge-cli show PROJECT [--json]", runShow},
-        {"grid", "build the coarse grid, its embedding, supports and material",
+        {"grid", "build the coarse and the accurate grid, embeddings, supports and materials",
          "stampforge-cli grid PROJECT [--cells N | --cell-size S] [--no-surface-cells]\n"
          "                   [--drop-weak-connections] [--keep-all-components]\n"
          "                   [--support bottom|box:X0,Y0,Z0,X1,Y1,Z1|plane:PX,PY,PZ,NX,NY,NZ]...\n"
          "                   [--youngs-modulus PA] [--poisson-ratio NU] [--density KG_M3]\n"
          "                   [--mass-damping A] [--stiffness-damping B] [--time-step S]\n"
-         "                   [--gravity on|off] [--out PROJECT] [--json]",
+         "                   [--gravity on|off]\n"
+         "                   [--accurate-cells M] [--shell-thickness M] [--shell-stiffness F]\n"
+         "                   [--accurate-youngs-modulus PA] [--accurate-poisson-ratio NU]\n"
+         "                   [--accurate-density KG_M3] [--volume-integration selective-reduced|full]\n"
+         "                   [--newton-tolerance T] [--newton-max-iterations N] [--threads N]\n"
+         "                   [--out PROJECT] [--json]",
          runGrid},
         {"simulate", "run the coarse model along a probe trajectory",
          "stampforge-cli simulate PROJECT [--trajectory press|slide|NAME|FILE] [--frames N]\n"

@@ -49,6 +49,7 @@ private slots:
     void initTestCase();
     void gridReportsTheContractFields();
     void gridIsStoredAndShown();
+    void gridBuildsTheAccurateStage();
     void simulatePressAndSlide_data();
     void simulatePressAndSlide();
     void simulateStoresTheTrajectory();
@@ -85,6 +86,27 @@ void TestCliCoarse::gridIsStoredAndShown() {
     QCOMPARE(s.exitCode, 0);
     QCOMPARE(s.json["coarse_elements"].toInt(), g.json["coarse_elements"].toInt());
     QCOMPARE(s.json["coarse_nodes"].toInt(), g.json["coarse_nodes"].toInt());
+    QCOMPARE(s.json["accurate_elements"].toInt(), g.json["accurate_elements"].toInt());
+}
+
+void TestCliCoarse::gridBuildsTheAccurateStage() {
+    const QString project = freshProject("accurate-grid");
+    const Result g = run({"grid", project, "--cells", "5", "--support", "bottom",
+                          "--accurate-cells", "15", "--shell-thickness", "0.05",
+                          "--shell-stiffness", "6", "--accurate-poisson-ratio", "0.49", "--json"});
+    QCOMPARE(g.exitCode, 0);
+    // Three times finer along each axis: near 27 times the elements.
+    QVERIFY2(g.json["accurate_elements"].toInt() > 15 * g.json["coarse_elements"].toInt(),
+             qPrintable(QString::number(g.json["accurate_elements"].toInt())));
+    QCOMPARE(g.json["accurate_unembedded_vertices"].toInt(-1), 0);
+    QVERIFY(g.json["accurate_fixed_nodes"].toInt() > g.json["fixed_nodes"].toInt());
+    const int shell = g.json["shell_elements"].toInt();
+    QVERIFY(shell > 0 && shell < g.json["accurate_elements"].toInt());
+    // Rebuilding the coarse grid alone keeps the accurate material as set.
+    const Result again = run({"grid", project, "--cells", "6", "--json"});
+    QCOMPARE(again.exitCode, 0);
+    QCOMPARE(again.json["shell_elements"].toInt(), shell);
+    QCOMPARE(again.json["accurate_elements"].toInt(), g.json["accurate_elements"].toInt());
 }
 
 void TestCliCoarse::simulatePressAndSlide_data() {
@@ -138,6 +160,19 @@ void TestCliCoarse::badSetupsExitTwoAndKeepTheProject_data() {
         << QStringList{"--support", "box:-10,-10,-10,10,10,10"} << "nothing is left to move";
     QTest::newRow("bad support") << QStringList{"--support", "circle:1"} << "--support";
     QTest::newRow("time step") << QStringList{"--time-step", "0"} << "--time-step";
+    QTest::newRow("accurate cells 0") << QStringList{"--accurate-cells", "0"} << "--accurate-cells";
+    QTest::newRow("accurate nu 0.5") << QStringList{"--accurate-poisson-ratio", "0.5"}
+                                     << "--accurate-poisson-ratio";
+    QTest::newRow("accurate E 0") << QStringList{"--accurate-youngs-modulus", "0"}
+                                  << "--accurate-youngs-modulus";
+    QTest::newRow("shell stiffness 0") << QStringList{"--shell-stiffness", "0"}
+                                       << "--shell-stiffness";
+    QTest::newRow("negative shell") << QStringList{"--shell-thickness", "-0.1"}
+                                    << "--shell-thickness";
+    QTest::newRow("volume integration") << QStringList{"--volume-integration", "mixed"}
+                                        << "--volume-integration";
+    QTest::newRow("newton tolerance") << QStringList{"--newton-tolerance", "0"}
+                                      << "--newton-tolerance";
 }
 
 void TestCliCoarse::badSetupsExitTwoAndKeepTheProject() {

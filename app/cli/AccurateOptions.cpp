@@ -1,0 +1,83 @@
+#include "AccurateOptions.h"
+
+#include "common/Error.h"
+
+#include <cmath>
+
+namespace sf::cli {
+namespace {
+
+const ParameterInfo* const kMaterialParameters[] = {&kYoungsModulus, &kPoissonRatio, &kDensity};
+const ParameterInfo* const kSolverParameters[] = {&kNewtonTolerance, &kNewtonMaxIterations,
+                                                  &kTandemStiffness, &kLoadHalvings,
+                                                  &kSolverThreads};
+
+int wholeNumber(const CliArgs& args, const ParameterInfo& info, int current) {
+    const double v = args.parameter(info, current);
+    if (v != std::floor(v))
+        throw InvalidParameter("--" + optionName(info), "must be a whole number");
+    return int(v);
+}
+
+} // namespace
+
+std::set<std::string> accurateGridOptions() {
+    std::set<std::string> names = {optionName(kAccurateCells), optionName(kShellThickness),
+                                   optionName(kShellStiffness), "volume-integration"};
+    for (const ParameterInfo* p : kMaterialParameters)
+        names.insert(optionName(*p, "accurate"));
+    names.merge(accurateSolverOptions());
+    return names;
+}
+
+std::set<std::string> accurateSolverOptions() {
+    std::set<std::string> names;
+    for (const ParameterInfo* p : kSolverParameters)
+        names.insert(optionName(*p));
+    return names;
+}
+
+AccurateRequest accurateRequestFrom(const CliArgs& args, const Project& project,
+                                    const CoarseSetup& coarse) {
+    AccurateRequest r;
+    if (project.accurate) {
+        r.gridOptions = project.accurate->gridOptions;
+        r.shellThickness = project.accurate->shellThickness;
+        r.shellStiffness = project.accurate->shellStiffness;
+        r.settings = project.accurate->settings;
+    } else {
+        r.settings.material = coarse.settings.material;
+        r.settings.gravityEnabled = coarse.settings.gravityEnabled;
+        r.settings.gravity = coarse.settings.gravity;
+    }
+    r.gridOptions.keepSurfaceCells = coarse.gridOptions.keepSurfaceCells;
+    r.gridOptions.cellsAlongLongestAxis =
+        wholeNumber(args, kAccurateCells, r.gridOptions.cellsAlongLongestAxis);
+    r.shellThickness = args.parameter(kShellThickness, r.shellThickness);
+    r.shellStiffness = args.parameter(kShellStiffness, r.shellStiffness);
+    ElasticMaterial& m = r.settings.material;
+    m.youngsModulus = args.parameter(kYoungsModulus, m.youngsModulus, "accurate");
+    m.poissonRatio = args.parameter(kPoissonRatio, m.poissonRatio, "accurate");
+    m.density = args.parameter(kDensity, m.density, "accurate");
+    if (const auto v = args.value("volume-integration")) {
+        if (*v != "selective-reduced" && *v != "full")
+            throw InvalidParameter("--volume-integration",
+                                   "'" + *v + "' is neither selective-reduced nor full");
+        r.settings.volumeIntegration =
+            *v == "full" ? VolumeIntegration::Full : VolumeIntegration::SelectiveReduced;
+    }
+    r.settings = solverSettingsFrom(args, r.settings);
+    return r;
+}
+
+AccurateSettings solverSettingsFrom(const CliArgs& args, const AccurateSettings& base) {
+    AccurateSettings s = base;
+    s.newtonTolerance = args.parameter(kNewtonTolerance, s.newtonTolerance);
+    s.newtonMaxIterations = wholeNumber(args, kNewtonMaxIterations, s.newtonMaxIterations);
+    s.tandemStiffness = args.parameter(kTandemStiffness, s.tandemStiffness);
+    s.loadHalvings = wholeNumber(args, kLoadHalvings, s.loadHalvings);
+    s.threads = wholeNumber(args, kSolverThreads, s.threads);
+    return s;
+}
+
+} // namespace sf::cli
