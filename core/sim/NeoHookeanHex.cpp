@@ -39,11 +39,6 @@ Matrix9d formHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool pr
     return project ? projectedFHessian(F, form) : fHessian(F, form);
 }
 
-// F = I + u G^T = x G^T for x = X + u.
-Eigen::Matrix3d deformationGradientOf(const HexNodes& u, const HexGradients& G) {
-    return Eigen::Matrix3d::Identity() + u * G.transpose();
-}
-
 } // namespace
 
 HexQuadrature hexQuadrature(const HexNodes& rest) {
@@ -72,16 +67,16 @@ double hexEnergy(const HexNodes& u, const HexQuadrature& q, const HexMaterialPoi
     double energy = 0.0;
     double minJ = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < 8; ++p) {
-        const Eigen::Matrix3d F = deformationGradientOf(u, q.gradients[p]);
-        energy += q.weights[p] * isochoricEnergy(F, m.mu);
+        const Eigen::Matrix3d H = u * q.gradients[p].transpose();
+        energy += q.weights[p] * isochoricEnergy(H, m.mu);
         if (full)
-            energy += q.weights[p] * volumetricEnergy(F, m.lambda);
-        minJ = std::min(minJ, F.determinant());
+            energy += q.weights[p] * volumetricEnergy(H, m.lambda);
+        minJ = std::min(minJ, 1.0 + jacobianMinusOne(H));
     }
     if (!full) {
-        const Eigen::Matrix3d F = deformationGradientOf(u, q.centreGradients);
-        energy += q.centreWeight * volumetricEnergy(F, m.lambda);
-        minJ = std::min(minJ, F.determinant());
+        const Eigen::Matrix3d H = u * q.centreGradients.transpose();
+        energy += q.centreWeight * volumetricEnergy(H, m.lambda);
+        minJ = std::min(minJ, 1.0 + jacobianMinusOne(H));
     }
     if (minDetF)
         *minDetF = minJ;
@@ -95,11 +90,12 @@ void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterial
     out.hessian.setZero();
     out.energy = hexEnergy(u, q, m, integration, &out.minDetF);
     for (std::size_t p = 0; p < 8; ++p) {
-        const Eigen::Matrix3d F = deformationGradientOf(u, q.gradients[p]);
-        Eigen::Matrix3d P = isochoricStress(F, m.mu);
+        const Eigen::Matrix3d H = u * q.gradients[p].transpose();
+        const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + H;
+        Eigen::Matrix3d P = isochoricStress(H, m.mu);
         FHessianForm form = isochoricHessianForm(m.mu);
         if (full) {
-            P += volumetricStress(F, m.lambda);
+            P += volumetricStress(H, m.lambda);
             const FHessianForm vol = volumetricHessianForm(F, m.lambda);
             form = {form.a + vol.a, form.b + vol.b, form.c + vol.c};
         }
@@ -108,8 +104,9 @@ void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterial
                    out.hessian);
     }
     if (!full) {
-        const Eigen::Matrix3d F = deformationGradientOf(u, q.centreGradients);
-        addGradient(volumetricStress(F, m.lambda), q.centreGradients, q.centreWeight,
+        const Eigen::Matrix3d H = u * q.centreGradients.transpose();
+        const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + H;
+        addGradient(volumetricStress(H, m.lambda), q.centreGradients, q.centreWeight,
                     out.gradient);
         addHessian(formHessian(F, volumetricHessianForm(F, m.lambda), projectHessian),
                    q.centreGradients, q.centreWeight, out.hessian);

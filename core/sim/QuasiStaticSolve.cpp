@@ -225,6 +225,8 @@ bool AccurateModel::lineSearch(double energy0, int inverted0, AccurateSolveStats
     double alpha = 1.0;
     for (int halving = 0; halving <= kMaxLineSearchHalvings; ++halving, alpha *= 0.5) {
         trial_ = x_ + alpha * step_;
+        if (trial_ == x_)
+            return false; // the step is below the positions' precision: a stall
         int inverted = 0;
         const double energy = trial_.allFinite() ? totalEnergy(trial_, &inverted) : NAN;
         if (std::isfinite(energy) && inverted <= inverted0 &&

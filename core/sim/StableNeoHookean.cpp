@@ -73,21 +73,29 @@ Eigen::Vector2d snhLame(double youngsModulus, double poissonRatio) {
     return {E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)) + mu, mu};
 }
 
-double isochoricEnergy(const Eigen::Matrix3d& F, double mu) {
-    return 0.5 * mu * (F.squaredNorm() - 3.0) - mu * (F.determinant() - 1.0);
+double jacobianMinusOne(const Eigen::Matrix3d& H) {
+    const double t = H.trace();
+    return t + 0.5 * (t * t - (H * H).trace()) + H.determinant();
 }
 
-Eigen::Matrix3d isochoricStress(const Eigen::Matrix3d& F, double mu) {
-    return mu * (F - cofactor(F));
+double isochoricEnergy(const Eigen::Matrix3d& H, double mu) {
+    const double t = H.trace();
+    return 0.5 * mu * (H.squaredNorm() - t * t + (H * H).trace()) - mu * H.determinant();
 }
 
-double volumetricEnergy(const Eigen::Matrix3d& F, double lambda) {
-    const double strain = F.determinant() - 1.0;
+Eigen::Matrix3d isochoricStress(const Eigen::Matrix3d& H, double mu) {
+    Eigen::Matrix3d P = H + H.transpose() - cofactor(H);
+    P.diagonal().array() -= H.trace();
+    return mu * P;
+}
+
+double volumetricEnergy(const Eigen::Matrix3d& H, double lambda) {
+    const double strain = jacobianMinusOne(H);
     return 0.5 * lambda * strain * strain;
 }
 
-Eigen::Matrix3d volumetricStress(const Eigen::Matrix3d& F, double lambda) {
-    return lambda * (F.determinant() - 1.0) * cofactor(F);
+Eigen::Matrix3d volumetricStress(const Eigen::Matrix3d& H, double lambda) {
+    return lambda * jacobianMinusOne(H) * cofactor(Eigen::Matrix3d::Identity() + H);
 }
 
 Matrix9d fHessian(const Eigen::Matrix3d& F, const FHessianForm& form) {

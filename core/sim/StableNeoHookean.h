@@ -41,12 +41,21 @@ Matrix9d jacobianHessian(const Eigen::Matrix3d& F);
 // and Poisson ratio nu: (lambda_Lame + mu, mu).
 Eigen::Vector2d snhLame(double youngsModulus, double poissonRatio);
 
-// Psi_iso = mu/2 (I_C - 3) - mu (J - 1) and its stress P = mu F - mu cof F.
-double isochoricEnergy(const Eigen::Matrix3d& F, double mu);
-Eigen::Matrix3d isochoricStress(const Eigen::Matrix3d& F, double mu);
+// The energies take the displacement gradient H = F - I: for small strains
+// I_C - 3 and J - 1 are differences of numbers near 3 and 1, and the energy
+// a cancellation between them, which would leave the line search nothing to
+// compare near convergence. In H they are sums of small terms.
+// J - 1 = tr H + (tr^2 H - tr H^2) / 2 + det H.
+double jacobianMinusOne(const Eigen::Matrix3d& H);
+// The stresses too, so that the net nodal forces, small differences of
+// element forces, keep their digits: cof F = I + tr H I - H^T + cof H.
+// Psi_iso = mu/2 (I_C - 3) - mu (J - 1) = mu/2 (|H|^2 - tr^2 H + tr H^2) - mu det H,
+// and its stress P = mu (F - cof F) = mu (H + H^T - tr H I - cof H).
+double isochoricEnergy(const Eigen::Matrix3d& H, double mu);
+Eigen::Matrix3d isochoricStress(const Eigen::Matrix3d& H, double mu);
 // Psi_vol = lambda/2 (J - 1)^2 and its stress P = lambda (J - 1) cof F.
-double volumetricEnergy(const Eigen::Matrix3d& F, double lambda);
-Eigen::Matrix3d volumetricStress(const Eigen::Matrix3d& F, double lambda);
+double volumetricEnergy(const Eigen::Matrix3d& H, double lambda);
+Eigen::Matrix3d volumetricStress(const Eigen::Matrix3d& H, double lambda);
 
 // a I + b H_J + c g g^T: d^2 Psi/dF^2 of either part.
 struct FHessianForm {

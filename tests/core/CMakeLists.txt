@@ -12,4 +12,5 @@ stampforge_add_test(tst_probestress SOURCES tst_probestress.cpp LIBS stampforge_
 stampforge_add_test(tst_triplebuffer SOURCES tst_triplebuffer.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_neohookean SOURCES tst_neohookean.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_accuratesolver SOURCES tst_accuratesolver.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_accuratelocking SOURCES tst_accuratelocking.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_accuratestage SOURCES tst_accuratestage.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)

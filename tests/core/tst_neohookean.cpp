@@ -82,6 +82,7 @@ class TestNeoHookean : public QObject {
     Q_OBJECT
 
 private slots:
+    void energyIsAccurateForSmallStrains();
     void materialPointDerivatives_data();
     void materialPointDerivatives();
     void projectionIsNearestPsd_data();
@@ -93,6 +94,23 @@ private slots:
     void smallStrainIsLinearElasticity_data();
     void smallStrainIsLinearElasticity();
 };
+
+// In H = F - I the energy keeps its relative precision as the strain goes
+// to zero: 1e-9 strains give mu |eps|^2-sized energies, not round-off noise.
+void TestNeoHookean::energyIsAccurateForSmallStrains() {
+    Eigen::Matrix3d eps;
+    eps << 1.0, 0.3, -0.2, 0.3, -0.5, 0.1, -0.2, 0.1, 0.7;
+    for (double scale : {1e-3, 1e-6, 1e-9}) {
+        const Eigen::Matrix3d H = scale * eps;
+        const double mu = 2.0, lambda = 30.0;
+        // Linear elasticity with Lame (lambda - mu, mu): mu |eps|^2 + (lambda - mu)/2 tr^2.
+        const double linear = mu * H.squaredNorm() + 0.5 * (lambda - mu) * H.trace() * H.trace();
+        const double energy = isochoricEnergy(H, mu) + volumetricEnergy(H, lambda);
+        QVERIFY(linear > 0.0);
+        QVERIFY2(std::abs(energy / linear - 1.0) < 10.0 * scale,
+                 qPrintable(QString::number(energy / linear - 1.0)));
+    }
+}
 
 void TestNeoHookean::materialPointDerivatives_data() {
     QTest::addColumn<bool>("inverted");
@@ -109,10 +127,12 @@ void TestNeoHookean::materialPointDerivatives() {
         const Eigen::Matrix3d F = randomF(rng, inverted);
         const Eigen::VectorXd f = vec(F);
         const auto psi = [&](const Eigen::VectorXd& y) {
-            return isochoricEnergy(asMatrix(y), mu) + volumetricEnergy(asMatrix(y), lambda);
+            const Eigen::Matrix3d H = asMatrix(y) - Eigen::Matrix3d::Identity();
+            return isochoricEnergy(H, mu) + volumetricEnergy(H, lambda);
         };
         const auto stress = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
-            return vec(isochoricStress(asMatrix(y), mu) + volumetricStress(asMatrix(y), lambda));
+            const Eigen::Matrix3d H = asMatrix(y) - Eigen::Matrix3d::Identity();
+            return vec(isochoricStress(H, mu) + volumetricStress(H, lambda));
         };
         const Eigen::VectorXd P = stress(f);
         QVERIFY(P.norm() > 1e-3);
