@@ -1,0 +1,138 @@
+// Tandem stepping: a sphere probe presses a ball held at its bottom; the
+// coarse probe simulation drives the accurate model through the contact set.
+// The accurate skin follows the coarse one where the tool touches, and
+// differs elsewhere for a layered (stiff shell, soft core) accurate material.
+#include "ShapeFixtures.h"
+#include "mesh/Voxeliser.h"
+#include "sim/LayeredMaterial.h"
+#include "sim/Supports.h"
+#include "sim/TandemSimulation.h"
+
+#include <QtTest>
+#include <algorithm>
+
+using namespace sf;
+
+namespace {
+
+struct Scene {
+    IndexedMesh skin;
+    HexGrid coarseGrid, accurateGrid;
+    CoarseSettings coarse;
+    AccurateSettings accurate;
+    Trajectory press;
+};
+
+// A ball of radius 5 cm, coarse grid 6 cells across, accurate 12; held at
+// its lowest node layer; pressed 1 cm deep at the top by a 2 cm sphere.
+Scene ballScene(bool layered) {
+    Scene s;
+    s.skin = test::icosphere(3, 0.05);
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 6;
+    s.coarseGrid = buildHexGrid(s.skin, options).grid;
+    options.cellsAlongLongestAxis = 12;
+    s.accurateGrid = buildHexGrid(s.skin, options).grid;
+    s.coarse.fixedNodes = fixedNodes(s.coarseGrid.nodes, {bottomLayerSupport(s.coarseGrid)},
+                                     1e-6 * s.coarseGrid.cellSize);
+    s.accurate.fixedNodes = fixedNodes(s.accurateGrid.nodes, {bottomLayerSupport(s.accurateGrid)},
+                                       1e-6 * s.accurateGrid.cellSize);
+    s.accurate.material = s.coarse.material;
+    if (layered)
+        s.accurate.youngsModuli =
+            layeredYoungsModuli(s.accurateGrid, s.accurate.material.youngsModulus, ShellLayer{1.0, true, 10.0});
+    const auto top = std::max_element(s.skin.positions.begin(), s.skin.positions.end(),
+                                      [](const auto& a, const auto& b) { return a.z() < b.z(); });
+    PressMove move;
+    move.surfacePoint = *top;
+    move.inwardNormal = -Eigen::Vector3d::UnitZ();
+    move.toolRadius = 0.02;
+    move.depth = 0.01;
+    move.framesIn = 8;
+    move.framesHold = 2;
+    move.framesOut = 1;
+    s.press = pressTrajectory(move);
+    return s;
+}
+
+} // namespace
+
+class TestTandem : public QObject {
+    Q_OBJECT
+
+private slots:
+    void layeredShellIsStifferOutside();
+    void accurateSkinFollowsTheContact();
+    void cancelStopsTheRun();
+};
+
+void TestTandem::layeredShellIsStifferOutside() {
+    // A 4 cm cube in 8^3 cells: depth 1 to 4 from the surface.
+    const IndexedMesh cube =
+        test::scaled(test::unionOfCubes(test::blockOfCubes({0, 0, 0}, {3, 3, 3})), 0.01,
+                     Eigen::Vector3d::Zero());
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 8;
+    const HexGrid grid = buildHexGrid(cube, options).grid;
+    QCOMPARE(grid.elementCount(), 512);
+    const std::vector<double> one = layeredYoungsModuli(grid, 1e4, {1.0, true, 10.0});
+    const std::vector<double> two = layeredYoungsModuli(grid, 1e4, {2.0 * grid.cellSize, false, 10.0});
+    QCOMPARE(int(std::count(one.begin(), one.end(), 1e5)), 512 - 216); // 8^3 - 6^3
+    QCOMPARE(int(std::count(two.begin(), two.end(), 1e5)), 512 - 64);  // 8^3 - 4^3
+    QCOMPARE(int(std::count(one.begin(), one.end(), 1e4)), 216);
+    const std::vector<int> depth = surfaceDepth(grid);
+    QCOMPARE(*std::max_element(depth.begin(), depth.end()), 4);
+    try {
+        layeredYoungsModuli(grid, 1e4, {1.0, true, 0.0});
+        QFAIL("no InvalidParameter");
+    } catch (const InvalidParameter& e) {
+        QVERIFY(QString(e.what()).startsWith("shell_stiffness_factor"));
+    }
+}
+
+void TestTandem::accurateSkinFollowsTheContact() {
+    const Scene s = ballScene(true);
+    TandemSimulation tandem(s.coarseGrid, s.coarse, s.accurateGrid, s.accurate, s.skin, 0.02);
+    int contactFrames = 0;
+    double worstConstraint = 0.0, contactDetail = 0.0, freeDetail = 0.0, maxMove = 0.0;
+    tandem.run(s.press, [&](int, const TandemFrame& frame) {
+        QVERIFY(frame.accurate.converged);
+        QCOMPARE(frame.detail.size(), s.skin.positions.size());
+        if (frame.contactVertices.empty())
+            return;
+        ++contactFrames;
+        worstConstraint = std::max(worstConstraint, frame.accurate.maxConstraintErrorRelative);
+        std::vector<char> inContact(frame.detail.size(), 0);
+        for (int j : frame.contactVertices) {
+            inContact[std::size_t(j)] = 1;
+            contactDetail = std::max(contactDetail, frame.detail[std::size_t(j)].norm());
+        }
+        for (std::size_t j = 0; j < frame.detail.size(); ++j) {
+            maxMove = std::max(maxMove, (frame.sc[j] - s.skin.positions[j]).norm());
+            if (!inContact[j])
+                freeDetail = std::max(freeDetail, frame.detail[j].norm());
+        }
+    });
+    qInfo("%d contact frames: constraint error %.2e cells, detail %.2e m in contact, %.2e m "
+          "elsewhere, coarse skin moved %.2e m",
+          contactFrames, worstConstraint, contactDetail, freeDetail, maxMove);
+    QVERIFY(contactFrames >= 4);
+    QVERIFY(maxMove > 1e-3);
+    QVERIFY(worstConstraint < 1e-4);
+    QVERIFY(contactDetail < 1e-4 * s.accurateGrid.cellSize);
+    QVERIFY(freeDetail > 0.02 * maxMove); // the layered object deforms its own way
+}
+
+void TestTandem::cancelStopsTheRun() {
+    const Scene s = ballScene(false);
+    TandemSimulation tandem(s.coarseGrid, s.coarse, s.accurateGrid, s.accurate, s.skin, 0.02);
+    std::atomic<bool> cancel{false};
+    SolveControl control;
+    control.cancel = &cancel;
+    int frames = 0;
+    tandem.run(s.press, [&](int f, const TandemFrame&) { frames = f + 1; cancel = f >= 2; }, control);
+    QCOMPARE(frames, 3);
+}
+
+QTEST_APPLESS_MAIN(TestTandem)
+#include "tst_tandem.moc"
