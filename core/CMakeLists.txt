@@ -56,8 +56,12 @@ stampforge_target_defaults(stampforge_io)
 
 # The accurate model (method.md, pre-computation step 3); its element loops
 # run on a small std::thread pool.
+# Its sparse Cholesky factor is CHOLMOD's (libsuitesparse-dev).
 find_package(Threads REQUIRED)
-target_link_libraries(stampforge_core PUBLIC Threads::Threads)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(stampforge_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(stampforge_core PUBLIC Threads::Threads PRIVATE ${CHOLMOD_LIBRARY})
 target_sources(stampforge_core PRIVATE
   sim/StableNeoHookean.cpp
   sim/NeoHookeanHex.cpp

@@ -4,6 +4,7 @@ STAMPFORGE_PACKAGES=(
   cmake ninja-build g++ pkg-config
   qt6-base-dev libqt6opengl6-dev
   libvtk9-dev libeigen3-dev libassimp-dev libopenmesh-dev
+  libsuitesparse-dev  # CHOLMOD: the accurate model's sparse Cholesky factor
   xvfb xauth libgl1-mesa-dri
   assimp-testmodels   # real-world meshes for the import tests
 )

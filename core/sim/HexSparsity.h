@@ -4,10 +4,8 @@
 // minimum degree on the node graph, each node's 3 DOFs kept together), the
 // place of every element block in it, and an element colouring.
 //
-// Why the order is applied here and not by the Cholesky solver: Eigen's
-// simplicial factorisations copy a matrix they must permute on every
-// factorize(); given one already permuted (NaturalOrdering, upper triangle)
-// they use it in place, so a Newton iteration allocates nothing.
+// The order keeps the pattern banded for the assembly's scatter (CHOLMOD
+// orders again for its factor, CholeskyFactor.h).
 //
 // Colours: no two elements of one colour share a node, so the elements of a
 // colour can add their blocks in parallel without conflicts, and each matrix

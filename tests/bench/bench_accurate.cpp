@@ -1,0 +1,100 @@
+// The accurate model's solve times (not a test; run by hand):
+//   bench_accurate [max_elements]
+// 1. Warm-started frames: a slab held at its bottom, a patch of its top
+//    pulled down through tandem targets a little further each frame (the
+//    training loop's pattern). Medians over the frames after the first.
+// 2. Cold start: a cube compressed 10% between plates in one step, Newton to
+//    a relative residual of 1e-8, at several Poisson ratios.
+#include "../core/BoxGrid.h"
+#include "mesh/Embedding.h"
+#include "sim/AccurateModel.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+using namespace sf;
+using sf::test::boxGrid;
+using sf::test::nodesAt;
+
+namespace {
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void warmFrames(int nx, int ny, int nz, int frames, int threads) {
+    const double h = 0.01;
+    const HexGrid grid = boxGrid(nx, ny, nz, h);
+    AccurateSettings s;
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.threads = threads;
+    const double top = nz * h;
+    std::vector<int> patch;
+    for (int n : nodesAt(grid, 2, top)) {
+        const Eigen::Vector3d& p = grid.nodes[std::size_t(n)];
+        if ((p.head<2>() - Eigen::Vector2d(nx * h / 2, ny * h / 2)).norm() < 0.15 * nx * h)
+            patch.push_back(n);
+    }
+    AccurateModel model(grid, s, embedPoints(grid.nodes, grid));
+    TandemTargets targets;
+    targets.vertices = patch;
+    std::vector<double> ms, iterations, factor;
+    for (int f = 0; f < frames; ++f) {
+        targets.positions.clear();
+        for (int n : patch) // 1% of the thickness deeper each frame
+            targets.positions.push_back(grid.nodes[std::size_t(n)] -
+                                        Eigen::Vector3d(0, 0, 0.01 * (f + 1) * top));
+        const AccurateSolveStats stats = model.solve(targets);
+        if (f > 0) {
+            ms.push_back(stats.milliseconds);
+            iterations.push_back(stats.newtonIterations);
+            factor.push_back(stats.factorMilliseconds / std::max(1, stats.newtonIterations));
+        }
+        if (!stats.converged)
+            std::printf("  frame %d did not converge (residual %.1e)\n", f, stats.relativeResidual);
+    }
+    std::printf("| warm frame | %d | %d | %d | %.0f | %.1f | %.1f |\n", model.elementCount(),
+                3 * model.nodeCount(), threads, median(iterations), median(ms), median(factor));
+}
+
+void coldCompression(int n, double nu) {
+    const HexGrid grid = boxGrid(n, n, n, 1.0 / n);
+    AccurateSettings s;
+    s.material.poissonRatio = nu;
+    s.newtonTolerance = 1e-8;
+    const std::vector<int> top = nodesAt(grid, 2, 1.0);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.fixedNodes.insert(s.fixedNodes.end(), top.begin(), top.end());
+    AccurateModel model(grid, s);
+    Eigen::VectorXd x = model.restPositions();
+    for (int node : top)
+        x[3 * node + 2] -= 0.1;
+    model.setPositions(x);
+    const AccurateSolveStats stats = model.solve({});
+    std::printf("| cold 10%% compression, nu %.3f | %d | %d | %s | %d (%d projected) | %.1f | %.1e |\n",
+                nu, model.elementCount(), 3 * model.nodeCount(), stats.converged ? "yes" : "no",
+                stats.newtonIterations, stats.projectedIterations, stats.milliseconds,
+                stats.relativeResidual);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const int maxElements = argc > 1 ? std::atoi(argv[1]) : 30000;
+    std::printf("| case | elements | DOFs | threads | Newton iterations | ms per frame | factor ms per iteration |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (int threads : {1, 2})
+        warmFrames(12, 12, 6, 8, threads); // 864 elements
+    if (maxElements >= 7000)
+        warmFrames(30, 30, 8, 4, 2); // 7,200
+    if (maxElements >= 28000)
+        warmFrames(60, 60, 8, 3, 2); // 28,800: a pillow-like slab
+    std::printf("\n| case | elements | DOFs | converged | Newton iterations | ms | relative residual |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (double nu : {0.3, 0.45, 0.49})
+        coldCompression(8, nu);
+    return 0;
+}
