@@ -57,7 +57,7 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     factor_ = std::make_unique<CholeskyFactor>();
     factor_->analyzePattern(sparsity_->matrix());
     pool_ = std::make_unique<WorkerPool>(settings_.threads);
-    for (Eigen::VectorXd* y : {&externalForce_, &load_, &startLoad_, &convergedLoad_, &fullLoad_,
+    for (Eigen::VectorXd* y : {&externalForce_, &load_, &startLoad_, &convergedLoad_, &fullLoad_, &convergedX_, &fixedTarget_,
                                &gradient_, &step_, &trial_, &start_, &rhs_, &permutedStep_})
         y->setZero(3 * nodeCount_);
     elementEnergy_.assign(elements_.size(), 0.0);
@@ -103,6 +103,7 @@ HexNodes AccurateModel::displacement(const Eigen::VectorXd& x, int e) const {
 
 void AccurateModel::reset() {
     x_ = x0_;
+    convergedX_ = x0_;
     externalForce_.setZero();
     convergedLoad_.setZero();
 }

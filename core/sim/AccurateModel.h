@@ -87,7 +87,8 @@ public:
     bool usesOneElementShape() const { return shapes_.size() == 1; } // the voxel fast path
 
     // From the current positions (the warm start): targets and loads are
-    // applied, fixed DOFs stay. Never leaves a non-finite state; on failure
+    // applied, fixed DOFs go where setPositions put them (in load steps from
+    // where the last solve left them). Never leaves a non-finite state; on failure
     // the last converged load step's state is kept (stats.loadFraction).
     AccurateSolveStats solve(const TandemTargets& targets, const SolveControl& control = {});
 
@@ -149,6 +150,7 @@ private:
     Eigen::VectorXd x0_, x_, externalForce_, nodalGravity_;
     // Loads and targets of the current load step; of the last converged one.
     Eigen::VectorXd load_, startLoad_, convergedLoad_, fullLoad_;
+    Eigen::VectorXd convergedX_, fixedTarget_; // the last solve's state; the fixed DOFs' goal
     std::vector<int> contact_;
     std::vector<Eigen::Vector3d> target_, startTarget_;
     // Newton buffers, sized once.

@@ -59,6 +59,7 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     if (settings_.gravityEnabled)
         fullLoad_ += nodalGravity_;
     startLoad_ = convergedLoad_;
+    fixedTarget_ = x_; // where the fixed DOFs go; they start from convergedX_
     double done = 0.0, increment = 1.0;
     while (done < 1.0 && !stats.cancelled) {
         const double fraction = std::min(1.0, done + increment);
@@ -76,6 +77,7 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
         }
     }
     convergedLoad_ = startLoad_ + done * (fullLoad_ - startLoad_);
+    convergedX_ = x_;
     stats.loadFraction = done;
     stats.converged = done == 1.0;
     setLoadStep(targets, done);
@@ -88,6 +90,10 @@ void AccurateModel::setLoadStep(const TandemTargets& targets, double fraction) {
     for (std::size_t i = 0; i < contact_.size(); ++i)
         target_[i] = startTarget_[i] + fraction * (targets.positions[i] - startTarget_[i]);
     load_ = startLoad_ + fraction * (fullLoad_ - startLoad_);
+    // Moved supports are a load too: their DOFs go the same fraction of the way.
+    for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
+        if (fixedDof_[std::size_t(dof)])
+            x_[dof] = convergedX_[dof] + fraction * (fixedTarget_[dof] - convergedX_[dof]);
 }
 
 void AccurateModel::summarise(const TandemTargets& targets, AccurateSolveStats& stats) const {
