@@ -70,6 +70,5 @@ target_sources(stampforge_core PRIVATE
   sim/AccurateSettings.cpp
   sim/AccurateModel.cpp
   sim/QuasiStaticSolve.cpp
-  sim/LayeredMaterial.cpp
   sim/TandemSimulation.cpp
 )

@@ -4,7 +4,8 @@ STAMPFORGE_PACKAGES=(
   cmake ninja-build g++ pkg-config
   qt6-base-dev libqt6opengl6-dev
   libvtk9-dev libeigen3-dev libassimp-dev libopenmesh-dev
-  libsuitesparse-dev  # CHOLMOD: the accurate model's sparse Cholesky factor
+  libsuitesparse-dev   # CHOLMOD: the accurate model's sparse Cholesky factor
+  libopenblas0-pthread # its BLAS (Debian switches libblas.so.3 to it): 2-3x faster factors
   xvfb xauth libgl1-mesa-dri
   assimp-testmodels   # real-world meshes for the import tests
 )

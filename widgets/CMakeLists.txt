@@ -14,6 +14,7 @@ add_library(stampforge_widgets STATIC
   panels/WorkflowPanel.cpp
   panels/ProjectSummaryPanel.cpp
   panels/CoarsePanel.cpp
+  panels/AccuratePanel.cpp
   panels/ParameterSpinBox.cpp
 )
 target_include_directories(stampforge_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

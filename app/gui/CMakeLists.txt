@@ -2,6 +2,9 @@
 add_library(stampforge_gui STATIC
   MainWindow.cpp
   CoarseEdit.cpp
+  AccurateEdit.cpp
+  AccurateSolveJob.cpp
+  AccurateTools.cpp
   CoarseTools.cpp
   GridPreview.cpp
   InteractiveProbe.cpp

@@ -3,6 +3,7 @@
 #include "ProjectDocument.h"
 
 #include "common/Error.h"
+#include "project/AccurateStage.h"
 
 #include <QObject>
 
@@ -42,7 +43,15 @@ void resolveSupports(CoarseSetup& setup) {
 
 SetCoarseCommand::SetCoarseCommand(ProjectDocument* document, std::optional<CoarseSetup> setup,
                                    const QString& text)
-    : document_(document), before_(document->project().coarse), after_(std::move(setup)) {
+    : document_(document), before_(document->project().coarse), after_(std::move(setup)),
+      accurateBefore_(document->project().accurate), accurateAfter_(accurateBefore_) {
+    if (accurateAfter_ && after_) {
+        try {
+            accurateAfter_->settings.fixedNodes = supportsOnGrid(*after_, accurateAfter_->grid);
+        } catch (const Error&) {
+            // A support too small for the finer grid: its fixed nodes stay as they were.
+        }
+    }
     if (!text.isEmpty())
         setText(text);
     else
@@ -51,8 +60,16 @@ SetCoarseCommand::SetCoarseCommand(ProjectDocument* document, std::optional<Coar
                        : QObject::tr("Remove coarse grid"));
 }
 
-void SetCoarseCommand::undo() { document_->setCoarse(before_); }
+void SetCoarseCommand::undo() {
+    if (accurateBefore_ != accurateAfter_)
+        document_->setAccurate(accurateBefore_);
+    document_->setCoarse(before_);
+}
 
-void SetCoarseCommand::redo() { document_->setCoarse(after_); }
+void SetCoarseCommand::redo() {
+    if (accurateBefore_ != accurateAfter_)
+        document_->setAccurate(accurateAfter_);
+    document_->setCoarse(after_);
+}
 
 } // namespace sf::gui

@@ -47,6 +47,8 @@ public:
 private:
     ProjectDocument* document_;
     std::optional<CoarseSetup> before_, after_;
+    // The accurate stage's fixed nodes follow the coarse supports.
+    std::optional<AccurateSetup> accurateBefore_, accurateAfter_;
 };
 
 } // namespace sf::gui

@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "AccurateTools.h"
 #include "CoarseTools.h"
 #include "GridPreview.h"
 #include "InteractiveProbe.h"
@@ -10,6 +11,7 @@
 #include "Settings.h"
 
 #include "common/Error.h"
+#include "panels/AccuratePanel.h"
 #include "panels/CoarsePanel.h"
 #include "panels/ProjectSummaryPanel.h"
 #include "panels/WorkflowPanel.h"
@@ -62,6 +64,8 @@ MainWindow::MainWindow(QWidget* parent)
     createDocks();
     coarseTools_ = new CoarseTools(document_, viewport_, coarsePanel_, this);
     gridPreview_ = new GridPreview(document_, viewport_, coarsePanel_, this);
+    accurateTools_ =
+        new AccurateTools(document_, viewport_, accuratePanel_, coarseTools_->probe(), this);
     createMenus();
     statusCounts_ = new QLabel(this);
     statusProbe_ = new QLabel(this);
@@ -70,6 +74,13 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addPermanentWidget(statusProbe_);
     statusBar()->addPermanentWidget(statusFrame_);
     connect(coarseTools_, &CoarseTools::logged, this, &MainWindow::log);
+    connect(accurateTools_, &AccurateTools::logged, this, &MainWindow::log);
+    connect(accurateTools_, &AccurateTools::failed, this, [this](const QString& t, const QString& m) {
+        showError(t, m, tr("The project is unchanged."));
+    });
+    connect(accurateTools_, &AccurateTools::solved, this,
+            [this](const QString& summary) { statusBar()->showMessage(summary, 15000); });
+    connect(document_, &ProjectDocument::accurateChanged, this, &MainWindow::refreshAccurate);
     connect(coarseTools_, &CoarseTools::failed, this, [this](const QString& title, const QString& m) {
         showError(title, m, tr("The project is unchanged."));
     });
@@ -127,7 +138,11 @@ MainWindow::MainWindow(QWidget* parent)
     refreshFromDocument();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // While the viewport still exists: the probe hands it back at rest, solves end.
+    coarseTools_->probe()->stop();
+    accurateTools_->shutDown();
+}
 
 void MainWindow::createActions() {
     QUndoStack* undo = document_->undoStack();
@@ -203,6 +218,8 @@ void MainWindow::createMenus() {
     const QList<QAction*> coarseActions = {coarseTools_->probeAction(), coarseTools_->fixBoxAction(),
                                            coarseTools_->stiffnessBoxAction()};
     toolsMenu->addActions(coarseActions);
+    toolsMenu->addSeparator();
+    toolsMenu->addAction(accurateTools_->solveAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About StampForge"), this, [this] {
@@ -220,6 +237,7 @@ void MainWindow::createMenus() {
     tools->addActions({reset, fit});
     tools->addSeparator();
     tools->addActions(coarseActions);
+    tools->addAction(accurateTools_->solveAction());
     updateRecentMenu();
 }
 
@@ -241,12 +259,21 @@ void MainWindow::createDocks() {
     coarseScroll->setWidgetResizable(true);
     coarseScroll->setFrameShape(QFrame::NoFrame);
     addDock(tr("Coarse Model"), "coarseDock", coarseScroll, Qt::RightDockWidgetArea);
+    accuratePanel_ = new widgets::AccuratePanel(this);
+    auto* accurateScroll = new QScrollArea(this);
+    accurateScroll->setWidget(accuratePanel_);
+    accurateScroll->setWidgetResizable(true);
+    accurateScroll->setFrameShape(QFrame::NoFrame);
+    addDock(tr("Accurate Model"), "accurateDock", accurateScroll, Qt::RightDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("coarseDock"));
+    tabifyDockWidget(findChild<QDockWidget*>("coarseDock"), findChild<QDockWidget*>("accurateDock"));
     connect(coarsePanel_, &widgets::CoarsePanel::buildRequested, this, &MainWindow::buildCoarse);
     connect(workflow_, &widgets::WorkflowPanel::stageSelected, this,
             [this](widgets::WorkflowPanel::Stage stage) {
-                const char* dock = stage == widgets::WorkflowPanel::Stage::Coarse ? "coarseDock"
-                                                                                 : "propertiesDock";
+                using Stage = widgets::WorkflowPanel::Stage;
+                const char* dock = stage == Stage::Coarse     ? "coarseDock"
+                                   : stage == Stage::Accurate ? "accurateDock"
+                                                              : "propertiesDock";
                 findChild<QDockWidget*>(dock)->raise();
             });
     log_ = new QPlainTextEdit(this);
@@ -317,6 +344,17 @@ void MainWindow::refreshCoarse() {
                                       : widgets::WorkflowPanel::State::NotStarted,
                         has && coarse ? tr("%1 elements").arg(coarse->grid.elementCount())
                                       : QString());
+    refreshAccurate();
+}
+
+void MainWindow::refreshAccurate() {
+    const auto& accurate = document_->project().accurate;
+    const bool has = document_->hasProject() && accurate;
+    accurateTools_->refresh();
+    workflow_->setState(widgets::WorkflowPanel::Stage::Accurate,
+                        has ? widgets::WorkflowPanel::State::Done
+                            : widgets::WorkflowPanel::State::NotStarted,
+                        has ? tr("%1 elements").arg(accurate->grid.elementCount()) : QString());
 }
 
 void MainWindow::buildCoarse() {
@@ -561,6 +599,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     importJob_->cancel();
     coarseWatcher_->waitForFinished();
     coarseTools_->probe()->stop();
+    accurateTools_->shutDown();
     recovery_->discard();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());

@@ -18,6 +18,7 @@ class QPlainTextEdit;
 class QProgressDialog;
 
 namespace sf::widgets {
+class AccuratePanel;
 class CoarsePanel;
 class ProjectSummaryPanel;
 class Viewport;
@@ -26,6 +27,7 @@ class WorkflowPanel;
 
 namespace sf::gui {
 
+class AccurateTools;
 class CoarseTools;
 class GridPreview;
 class MeshImportJob;
@@ -43,6 +45,7 @@ public:
     RecoveryStore* recovery() const { return recovery_.get(); }
     CoarseTools* coarseTools() const { return coarseTools_; }
     GridPreview* gridPreview() const { return gridPreview_; }
+    AccurateTools* accurateTools() const { return accurateTools_; }
 
     // Opens a project or imports a mesh, by extension. Errors are shown in a
     // dialog (unless `quiet`, then only logged); returns whether it worked.
@@ -77,6 +80,7 @@ private:
     void restoreSettings();
     void refreshFromDocument();
     void refreshCoarse();
+    void refreshAccurate();
     void refreshTitle();
     void updateRecentMenu();
     void addRecentFile(const QString& path);
@@ -99,6 +103,8 @@ private:
     widgets::CoarsePanel* coarsePanel_ = nullptr;
     QFutureWatcher<CoarseResult>* coarseWatcher_ = nullptr;
     CoarseTools* coarseTools_ = nullptr;
+    widgets::AccuratePanel* accuratePanel_ = nullptr;
+    AccurateTools* accurateTools_ = nullptr;
     GridPreview* gridPreview_ = nullptr;
     QLabel* statusProbe_ = nullptr;
     QPlainTextEdit* log_ = nullptr;

@@ -45,6 +45,7 @@ void ProbeWorker::start() {
     maxToolStep_ = kToolSpeed * diagonal * h;
     frames_.forEachSlot([&](InteractiveFrame& f) {
         f.skin.resize(scene_.skin.positions.size());
+        f.contactSet.reserve(scene_.skin.positions.size()); // never more than every vertex
         f.nodes.resize(3 * scene_.grid.nodeCount());
     });
     timer_ = new QTimer(this);
@@ -103,6 +104,8 @@ void ProbeWorker::tick() {
     InteractiveFrame& frame = frames_.writeSlot();
     simulation_->skinPositions(frame.skin);
     frame.nodes = simulation_->model().positions(); // same size: no allocation
+    const std::vector<int>& contact = simulation_->contact().vertices;
+    frame.contactSet.assign(contact.begin(), contact.end()); // within its capacity
     frame.toolCentre = toolCentre_;
     frame.toolActive = toolActive_;
     frame.probe = probe;

@@ -21,6 +21,7 @@ namespace sf::gui {
 
 struct InteractiveFrame {
     std::vector<Eigen::Vector3d> skin; // sc = Ac xc
+    std::vector<int> contactSet;       // skin vertices in contact with the tool
     Eigen::VectorXd nodes;             // xc
     Eigen::Vector3d toolCentre = Eigen::Vector3d::Zero();
     bool toolActive = false;

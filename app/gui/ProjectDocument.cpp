@@ -52,6 +52,11 @@ void ProjectDocument::setCoarse(std::optional<CoarseSetup> coarse) {
     emit coarseChanged();
 }
 
+void ProjectDocument::setAccurate(std::optional<AccurateSetup> accurate) {
+    project_.accurate = std::move(accurate);
+    emit accurateChanged();
+}
+
 void ProjectDocument::saveAs(const QString& path) {
     saveProject(project_, path.toStdString());
     filePath_ = QFileInfo(path).absoluteFilePath();

@@ -29,8 +29,9 @@ public:
     // Throws sf::Error naming the file; the document is unchanged on failure.
     void open(const QString& path);
     void saveAs(const QString& path);
-    // Through SetCoarseCommand only, so that it can be undone.
+    // Through SetCoarseCommand / SetAccurateCommand only, so that they can be undone.
     void setCoarse(std::optional<CoarseSetup> coarse);
+    void setAccurate(std::optional<AccurateSetup> accurate);
 
 signals:
     // The project was replaced (opened, created, closed).
@@ -39,6 +40,8 @@ signals:
     void stateChanged();
     // The coarse stage was built, changed or removed.
     void coarseChanged();
+    // The accurate stage was built, changed or removed.
+    void accurateChanged();
 
 private:
     Project project_;

@@ -38,7 +38,7 @@ inline constexpr ParameterInfo kShellStiffness{
     .label = "Shell stiffness",
     .unit = "x core",
     .minimum = 0.0,
-    .maximum = 1e6,
+    .maximum = 1e4,
     .minimumIncluded = false,
     .maximumIncluded = true,
     .defaultValue = 1.0,

@@ -18,3 +18,8 @@ stampforge_add_test(tst_coarsetools
   SOURCES tst_coarsetools.cpp ../core/ShapeFixtures.cpp
   LIBS stampforge_gui
   LABEL app)
+
+stampforge_add_test(tst_accuratetools
+  SOURCES tst_accuratetools.cpp ../core/ShapeFixtures.cpp
+  LIBS stampforge_gui
+  LABEL app)

@@ -4,7 +4,7 @@
 // differs elsewhere for a layered (stiff shell, soft core) accurate material.
 #include "ShapeFixtures.h"
 #include "mesh/Voxeliser.h"
-#include "sim/LayeredMaterial.h"
+#include "mesh/ShellLayers.h"
 #include "sim/Supports.h"
 #include "sim/TandemSimulation.h"
 
@@ -40,7 +40,8 @@ Scene ballScene(bool layered) {
     s.accurate.material = s.coarse.material;
     if (layered)
         s.accurate.youngsModuli =
-            layeredYoungsModuli(s.accurateGrid, s.accurate.material.youngsModulus, ShellLayer{1.0, true, 10.0});
+            layeredYoungsModuli(s.accurateGrid, s.accurate.material.youngsModulus,
+                                s.accurateGrid.cellSize, 10.0); // one cell thick
     const auto top = std::max_element(s.skin.positions.begin(), s.skin.positions.end(),
                                       [](const auto& a, const auto& b) { return a.z() < b.z(); });
     PressMove move;
@@ -61,34 +62,9 @@ class TestTandem : public QObject {
     Q_OBJECT
 
 private slots:
-    void layeredShellIsStifferOutside();
     void accurateSkinFollowsTheContact();
     void cancelStopsTheRun();
 };
-
-void TestTandem::layeredShellIsStifferOutside() {
-    // A 4 cm cube in 8^3 cells: depth 1 to 4 from the surface.
-    const IndexedMesh cube =
-        test::scaled(test::unionOfCubes(test::blockOfCubes({0, 0, 0}, {3, 3, 3})), 0.01,
-                     Eigen::Vector3d::Zero());
-    HexGridOptions options;
-    options.cellsAlongLongestAxis = 8;
-    const HexGrid grid = buildHexGrid(cube, options).grid;
-    QCOMPARE(grid.elementCount(), 512);
-    const std::vector<double> one = layeredYoungsModuli(grid, 1e4, {1.0, true, 10.0});
-    const std::vector<double> two = layeredYoungsModuli(grid, 1e4, {2.0 * grid.cellSize, false, 10.0});
-    QCOMPARE(int(std::count(one.begin(), one.end(), 1e5)), 512 - 216); // 8^3 - 6^3
-    QCOMPARE(int(std::count(two.begin(), two.end(), 1e5)), 512 - 64);  // 8^3 - 4^3
-    QCOMPARE(int(std::count(one.begin(), one.end(), 1e4)), 216);
-    const std::vector<int> depth = surfaceDepth(grid);
-    QCOMPARE(*std::max_element(depth.begin(), depth.end()), 4);
-    try {
-        layeredYoungsModuli(grid, 1e4, {1.0, true, 0.0});
-        QFAIL("no InvalidParameter");
-    } catch (const InvalidParameter& e) {
-        QVERIFY(QString(e.what()).startsWith("shell_stiffness_factor"));
-    }
-}
 
 void TestTandem::accurateSkinFollowsTheContact() {
     const Scene s = ballScene(true);

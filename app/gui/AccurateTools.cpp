@@ -1,0 +1,133 @@
+#include "AccurateTools.h"
+
+#include "InteractiveProbe.h"
+#include "ProjectDocument.h"
+
+#include "panels/AccuratePanel.h"
+#include "viewport/Viewport.h"
+
+#include <QAction>
+#include <QtConcurrent>
+
+#include <algorithm>
+
+namespace sf::gui {
+
+AccurateTools::AccurateTools(ProjectDocument* document, widgets::Viewport* viewport,
+                             widgets::AccuratePanel* panel, InteractiveProbe* probe,
+                             QObject* parent)
+    : QObject(parent), document_(document), viewport_(viewport), panel_(panel), probe_(probe),
+      solve_(new QAction(tr("Solve &Accurate"), this)), job_(new AccurateSolveJob(this)) {
+    solve_->setObjectName("solveAccurateAction");
+    solve_->setShortcut(Qt::Key_A);
+    solve_->setToolTip(tr("Solve the accurate model for the probe's current state (or at rest) "
+                          "and show its skin and the detail |sa − sc|"));
+    panel_->setSolveAction(solve_);
+    connect(solve_, &QAction::triggered, this, &AccurateTools::solve);
+    connect(panel_, &widgets::AccuratePanel::buildRequested, this, &AccurateTools::build);
+    connect(panel_, &widgets::AccuratePanel::cancelSolveRequested, job_, &AccurateSolveJob::cancel);
+    connect(job_, &AccurateSolveJob::progressed, panel_, &widgets::AccuratePanel::showSolveProgress);
+    connect(job_, &AccurateSolveJob::finished, this, &AccurateTools::showResult);
+    connect(&buildWatcher_, &QFutureWatcher<AccurateBuildResult>::finished, this, [this] {
+        panel_->setBusy(false);
+        const AccurateBuildResult result = buildWatcher_.result();
+        if (!result.setup) {
+            refresh();
+            emit failed(tr("Cannot build the accurate grid"), QString::fromStdString(result.error));
+            emit built(false);
+            return;
+        }
+        document_->undoStack()->push(new SetAccurateCommand(document_, result.setup));
+        emit logged(tr("Built the accurate grid: %1 elements, %2 nodes")
+                        .arg(result.setup->grid.elementCount())
+                        .arg(result.setup->grid.nodeCount()));
+        emit built(true);
+    });
+    refresh();
+}
+
+AccurateTools::~AccurateTools() {
+    shutDown();
+}
+
+void AccurateTools::shutDown() {
+    job_->cancel();
+    job_->wait();
+    buildWatcher_.waitForFinished();
+}
+
+void AccurateTools::refresh() {
+    const Project& p = document_->project();
+    const bool hasCoarse = document_->hasProject() && p.coarse;
+    panel_->setEnabled(hasCoarse);
+    panel_->showSetup(hasCoarse && p.accurate ? &*p.accurate : nullptr,
+                      hasCoarse ? p.coarse->settings.material : ElasticMaterial{});
+    solve_->setEnabled(hasCoarse && p.accurate && !job_->running());
+    viewport_->clearDetail();
+}
+
+void AccurateTools::build() {
+    if (!document_->hasProject() || !document_->project().coarse || buildWatcher_.isRunning())
+        return;
+    AccurateBuildRequest request{document_->project().skin, *document_->project().coarse,
+                                 panel_->request()};
+    panel_->setBusy(true);
+    emit logged(tr("Building the accurate grid (%1 cells along the longest axis) …")
+                    .arg(request.request.gridOptions.cellsAlongLongestAxis));
+    buildWatcher_.setFuture(QtConcurrent::run(buildAccurate, std::move(request)));
+}
+
+void AccurateTools::solve() {
+    const Project& p = document_->project();
+    if (!document_->hasProject() || !p.accurate)
+        return;
+    CoarseState state;
+    const InteractiveFrame& frame = probe_->shownFrame();
+    if (probe_->running() && frame.number > 0) {
+        state.skin = frame.skin;
+        state.contactSet = frame.contactSet;
+    } else {
+        state.skin = p.skin.positions; // the object at rest
+    }
+    if (!job_->start(p, std::move(state)))
+        return;
+    solve_->setEnabled(false);
+    panel_->showSolveProgress(0, 1.0);
+    emit logged(tr("Solving the accurate model (%1 elements, %2 skin vertices in contact) …")
+                    .arg(p.accurate->grid.elementCount())
+                    .arg(probe_->running() ? frame.contactSet.size() : 0));
+}
+
+void AccurateTools::showResult(const AccurateSolveResult& result) {
+    solve_->setEnabled(document_->hasProject() && document_->project().accurate);
+    if (!result.ok()) {
+        panel_->showSolveIdle({});
+        emit failed(tr("Cannot solve the accurate model"), QString::fromStdString(result.error));
+        return;
+    }
+    const AccurateSolveStats& s = result.stats;
+    std::vector<double> detail(result.accurateSkin.size());
+    double largest = 0.0;
+    for (std::size_t i = 0; i < detail.size() && i < result.coarseSkin.size(); ++i) {
+        detail[i] = (result.accurateSkin[i] - result.coarseSkin[i]).norm();
+        largest = std::max(largest, detail[i]);
+    }
+    viewport_->setGhostSkin(result.accurateSkin);
+    viewport_->setSkinHeatMap(detail, largest, tr("|sa − sc| (m)"));
+    const QString outcome = s.cancelled   ? tr("cancelled")
+                            : s.converged ? tr("converged")
+                                          : tr("not converged (kept %1% of the load)")
+                                                .arg(100.0 * s.loadFraction, 0, 'f', 0);
+    const QString summary = tr("accurate %1: %2 Newton iterations, %3 ms, residual %4, max "
+                               "detail %5 m")
+                                .arg(outcome)
+                                .arg(s.newtonIterations)
+                                .arg(s.milliseconds, 0, 'f', 0)
+                                .arg(s.relativeResidual, 0, 'g', 2)
+                                .arg(largest, 0, 'g', 3);
+    panel_->showSolveIdle(summary);
+    emit logged(summary);
+    emit solved(summary);
+}
+
+} // namespace sf::gui

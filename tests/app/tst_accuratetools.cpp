@@ -1,0 +1,187 @@
+// The accurate stage in the window: the grid built from the panel off the GUI
+// thread and undone; "solve accurate" for a probe pressing the ball, whose skin
+// shows as a ghost with a heat map of the detail; a long solve cancelled.
+#include "../core/ShapeFixtures.h"
+
+#include "AccurateTools.h"
+#include "CoarseEdit.h"
+#include "CoarseTools.h"
+#include "InteractiveProbe.h"
+#include "MainWindow.h"
+#include "ProjectDocument.h"
+
+#include "io/ProjectFile.h"
+#include "panels/AccuratePanel.h"
+#include "viewport/Viewport.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace sf;
+
+Q_DECLARE_METATYPE(sf::gui::AccurateSolveResult)
+
+namespace {
+
+double maxDisplacement(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+    double m = 0.0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+        m = std::max(m, (a[i] - b[i]).norm());
+    return m;
+}
+
+Project ballProject() {
+    Project p;
+    p.name = "ball";
+    p.skin = test::icosphere(3);
+    p.skinSource = {"ball.obj", "obj", {}};
+    gui::CoarseRequest request;
+    request.skin = p.skin;
+    request.gridOptions.cellsAlongLongestAxis = 5;
+    p.coarse = gui::buildCoarseSetup(request).setup;
+    return p;
+}
+
+} // namespace
+
+class TestAccurateTools : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir dir_;
+    std::unique_ptr<gui::MainWindow> window_;
+    gui::AccurateTools* tools() { return window_->accurateTools(); }
+    widgets::AccuratePanel* panel() { return window_->findChild<widgets::AccuratePanel*>(); }
+    widgets::Viewport* viewport() { return window_->viewport(); }
+    bool buildAccurate(int cells);
+    // With STAMPFORGE_TEST_SHOTS=DIR set, the window as it looks, for a person to check.
+    void saveShot(const QString& name) {
+        const QString shots = qEnvironmentVariable("STAMPFORGE_TEST_SHOTS");
+        if (!shots.isEmpty())
+            window_->grab().save(shots + "/" + name + ".png");
+    }
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        qRegisterMetaType<gui::AccurateSolveResult>();
+    }
+    void init();
+    void cleanup() { window_.reset(); }
+    void buildIsUndoableAndSaved();
+    void solveWhilePressingShowsTheDetail();
+    void longSolveCanBeCancelled();
+};
+
+void TestAccurateTools::init() {
+    window_ = std::make_unique<gui::MainWindow>();
+    window_->setInteractive(false);
+    window_->resize(1000, 700);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    const QString path = dir_.filePath("ball.sfproj");
+    saveProject(ballProject(), path.toStdString());
+    QVERIFY(window_->openProject(path));
+    viewport()->grabFramebuffer();
+}
+
+bool TestAccurateTools::buildAccurate(int cells) {
+    panel()->findChild<QSpinBox*>("accurateCells")->setValue(cells);
+    QSignalSpy built(tools(), &gui::AccurateTools::built);
+    QTest::mouseClick(panel()->findChild<QPushButton*>("buildAccurate"), Qt::LeftButton);
+    return built.wait(60000) && built.first().first().toBool();
+}
+
+void TestAccurateTools::buildIsUndoableAndSaved() {
+    QVERIFY(!tools()->solveAction()->isEnabled()); // nothing to solve yet
+    QVERIFY(buildAccurate(10));
+    const auto& accurate = window_->document()->project().accurate;
+    QVERIFY(accurate);
+    QVERIFY(accurate->grid.elementCount() > window_->document()->project().coarse->grid.elementCount());
+    QVERIFY(!accurate->settings.fixedNodes.empty()); // the coarse bottom support, carried over
+    QVERIFY(tools()->solveAction()->isEnabled());
+    QVERIFY(panel()->summary().contains(QString("%1 elements").arg(accurate->grid.elementCount())));
+    const QString saved = dir_.filePath("accurate.sfproj");
+    QVERIFY(window_->saveProjectAs(saved));
+    QVERIFY(loadProject(saved.toStdString()).accurate == accurate);
+    window_->document()->undoStack()->undo();
+    QVERIFY(!window_->document()->project().accurate);
+    QVERIFY(!tools()->solveAction()->isEnabled());
+}
+
+void TestAccurateTools::solveWhilePressingShowsTheDetail() {
+    QVERIFY(buildAccurate(10));
+    window_->coarseTools()->probeAction()->trigger();
+    gui::InteractiveProbe* probe = window_->coarseTools()->probe();
+    const QPoint centre(viewport()->width() / 2, viewport()->height() / 2);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
+    QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().contactSet.size() >= 1, 3000);
+    QTest::qWait(300); // pressed in
+    QSignalSpy done(tools()->solveJob(), &gui::AccurateSolveJob::finished);
+    QSignalSpy progress(tools()->solveJob(), &gui::AccurateSolveJob::progressed);
+    tools()->solveAction()->trigger();
+    QVERIFY(!tools()->solveAction()->isEnabled()); // one solve at a time
+    QVERIFY(done.wait(60000));
+    const auto result = done.first().first().value<gui::AccurateSolveResult>();
+    QVERIFY2(result.ok(), result.error.c_str());
+    QVERIFY(result.stats.converged);
+    QVERIFY(result.stats.newtonIterations > 0);
+    QVERIFY(progress.count() > 0);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < result.accurateSkin.size(); ++i) {
+        QVERIFY(result.accurateSkin[i].allFinite());
+        largest = std::max(largest, (result.accurateSkin[i] - result.coarseSkin[i]).norm());
+    }
+    QVERIFY2(largest > 1e-4, qPrintable(QString::number(largest))); // the models differ somewhere
+    QVERIFY(viewport()->ghostSkinShown());
+    QVERIFY(viewport()->heatMapShown());
+    QVERIFY(panel()->solveResult().contains("converged"));
+    saveShot("accurate-solved");
+    QVERIFY(tools()->solveAction()->isEnabled());
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
+    window_->coarseTools()->probeAction()->trigger();
+}
+
+void TestAccurateTools::longSolveCanBeCancelled() {
+    QVERIFY(buildAccurate(12));
+    window_->coarseTools()->probeAction()->trigger();
+    gui::InteractiveProbe* probe = window_->coarseTools()->probe();
+    const QPoint centre(viewport()->width() / 2, viewport()->height() / 2);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
+    // Pressed in far enough that the accurate model has work to do.
+    const std::vector<Eigen::Vector3d>& rest = window_->document()->project().skin.positions;
+    QTRY_VERIFY_WITH_TIMEOUT(!probe->shownFrame().contactSet.empty() &&
+                                 maxDisplacement(probe->shownFrame().skin, rest) > 0.05,
+                             5000);
+    QSignalSpy done(tools()->solveJob(), &gui::AccurateSolveJob::finished);
+    tools()->solveAction()->trigger();
+    // Cancelled at once, as a user who clicked by mistake: the solver stops at its
+    // first check, between Newton iterations, and keeps the state it started from.
+    QTest::mouseClick(panel()->findChild<QPushButton*>("cancelSolve"), Qt::LeftButton);
+    QVERIFY(done.count() > 0 || done.wait(120000));
+    const auto result = done.first().first().value<gui::AccurateSolveResult>();
+    QVERIFY(result.ok());
+    QVERIFY(result.stats.cancelled);
+    QVERIFY(!result.stats.converged);
+    QCOMPARE(result.stats.newtonIterations, 0);
+    QVERIFY(maxDisplacement(result.accurateSkin, rest) < 1e-9); // still where it started: at rest
+    QVERIFY(panel()->solveResult().contains("cancelled"));
+    QVERIFY(tools()->solveAction()->isEnabled()); // ready for the next
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
+}
+
+int main(int argc, char** argv) {
+    widgets::Viewport::prepareSurfaceFormat();
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("StampForgeTests");
+    TestAccurateTools test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_accuratetools.moc"
