@@ -5,6 +5,7 @@ add_executable(stampforge-cli
   MeshCommands.cpp
   ShowCommand.cpp
   CoarseCommands.cpp
+  AccurateCommand.cpp
   CoarseOptions.cpp
   AccurateOptions.cpp
   Progress.cpp

@@ -4,6 +4,7 @@
 #include "CliArgs.h"
 #include "CoarseOptions.h"
 #include "Commands.h"
+#include "FrameStats.h"
 #include "Progress.h"
 #include "Report.h"
 #include "TrajectoryChoice.h"
@@ -19,18 +20,6 @@
 
 namespace sf::cli {
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-        .count();
-}
-
-double median(std::vector<double> v) {
-    if (v.empty())
-        return 0.0;
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-}
 
 // Pieces are the user's to know about: kept silently, they would surprise.
 void checkComponents(const GridReport& report, const HexGridOptions& options) {
@@ -176,7 +165,7 @@ int runSimulate(const Args& argv) {
     report.set("trajectory", QString::fromStdString(trajectory.name));
     report.set("coarse_elements", coarse.grid.elementCount());
     report.set("step_ms", median(stepMs));
-    report.set("step_max_ms", stepMs.empty() ? 0.0 : *std::max_element(stepMs.begin(), stepMs.end()));
+    report.set("step_max_ms", maximum(stepMs));
     report.set("solver_iterations", median(iterations));
     report.set("solver_tolerance", settings.solverTolerance);
     report.set("max_displacement", maxDisplacement);

@@ -22,6 +22,7 @@ int runNew(const Args& args);
 int runShow(const Args& args);
 int runGrid(const Args& args);
 int runSimulate(const Args& args);
+int runAccurate(const Args& args);
 
 const std::vector<Command>& commands();
 

@@ -39,6 +39,12 @@ const std::vector<Command>& commands() {
          "                   [--depth F] [--radius R] [--friction MU] [--settle S] [--store]\n"
          "                   [material and time-step options of grid] [--json] [--quiet]",
          runSimulate},
+        {"accurate", "run the coarse and the accurate model in tandem along a probe trajectory",
+         "stampforge-cli accurate PROJECT [--trajectory press|slide|NAME|FILE] [--frames N]\n"
+         "                   [--depth F] [--radius R] [--friction MU] [--newton-tolerance T]\n"
+         "                   [--newton-max-iterations N] [--tandem-stiffness K]\n"
+         "                   [--load-halvings N] [--threads N] [--json] [--quiet]",
+         runAccurate},
     };
     return list;
 }

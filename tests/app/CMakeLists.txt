@@ -23,3 +23,6 @@ stampforge_add_test(tst_accuratetools
   SOURCES tst_accuratetools.cpp ../core/ShapeFixtures.cpp
   LIBS stampforge_gui
   LABEL app)
+
+stampforge_add_test(tst_cli_accurate SOURCES tst_cli_accurate.cpp LABEL app)
+add_dependencies(tst_cli_accurate stampforge-cli)

@@ -1,0 +1,120 @@
+// accurate PROJECT: the coarse and the accurate model in tandem along a probe
+// trajectory (method.md, pre-computation steps 1-3), reporting the accurate
+// solves and the detail d = sa - sc they give.
+#include "AccurateOptions.h"
+#include "CliArgs.h"
+#include "Commands.h"
+#include "FrameStats.h"
+#include "Progress.h"
+#include "Report.h"
+#include "TrajectoryChoice.h"
+
+#include "common/Error.h"
+#include "io/ProjectFile.h"
+#include "sim/TandemSimulation.h"
+
+#include <cstdio>
+#include <string>
+
+namespace sf::cli {
+namespace {
+
+struct Totals {
+    std::vector<double> solveMs, iterations;
+    std::vector<int> failed; // frames that did not converge
+    double maxDetail = 0.0, maxConstraintError = 0.0, maxResidual = 0.0;
+    int contactFrames = 0;
+    bool finite = true;
+};
+
+void add(Totals& t, int index, const TandemFrame& f) {
+    const AccurateSolveStats& s = f.accurate;
+    t.solveMs.push_back(s.milliseconds);
+    t.iterations.push_back(s.newtonIterations);
+    if (!s.converged)
+        t.failed.push_back(index);
+    t.maxResidual = std::max(t.maxResidual, s.relativeResidual);
+    t.maxConstraintError = std::max(t.maxConstraintError, s.maxConstraintErrorRelative);
+    t.contactFrames += !f.contactVertices.empty();
+    for (std::size_t i = 0; i < f.sa.size(); ++i) {
+        t.finite = t.finite && f.sa[i].allFinite() && f.sc[i].allFinite();
+        t.maxDetail = std::max(t.maxDetail, f.detail[i].norm());
+    }
+    t.finite = t.finite && f.coarse.finite;
+}
+
+std::string frameList(const std::vector<int>& frames) {
+    std::string text;
+    for (std::size_t i = 0; i < frames.size() && i < 20; ++i)
+        text += (i ? ", " : "") + std::to_string(frames[i]);
+    return frames.size() > 20 ? text + ", ..." : text;
+}
+
+} // namespace
+
+int runAccurate(const Args& argv) {
+    std::set<std::string> options = accurateSolverOptions();
+    options.insert({"trajectory", "frames", "depth", "radius", "friction"});
+    const CliArgs args(argv, options, {"json", "quiet"});
+    if (args.positional().size() != 1)
+        throw UsageError{"accurate: expects one project (stampforge-cli accurate PROJECT)"};
+    const std::string& path = args.positional()[0];
+    const Project project = loadProject(path);
+    if (!project.coarse || !project.accurate)
+        throw InvalidParameter(path, "has no accurate grid yet (stampforge-cli grid " + path + ")");
+    const CoarseSetup& coarse = *project.coarse;
+    const AccurateSettings settings = solverSettingsFrom(args, project.accurate->settings);
+    const double radius = args.parameter(kToolRadius, project.probe.radiusFor(project.skin));
+    ContactSettings contact = project.probe.contact;
+    contact.friction = args.parameter(kFriction, contact.friction);
+    const Trajectory trajectory =
+        chooseTrajectory(project, args, radius, coarse.settings.timeStep);
+    TandemSimulation tandem(coarse.grid, coarse.settings, project.accurate->grid, settings,
+                            project.skin, radius, contact);
+
+    Progress progress("accurate", trajectory.frameCount(), args.flag("quiet") || args.flag("json"));
+    Totals totals;
+    tandem.run(trajectory, [&](int i, const TandemFrame& f) {
+        add(totals, i, f);
+        progress.advance(i + 1);
+    });
+    progress.finish();
+
+    Report report;
+    report.set("frames", trajectory.frameCount());
+    report.set("trajectory", QString::fromStdString(trajectory.name));
+    report.set("accurate_elements", project.accurate->grid.elementCount());
+    report.set("threads", tandem.accurate().threadCount());
+    report.set("solve_ms", median(totals.solveMs));
+    report.set("solve_max_ms", maximum(totals.solveMs));
+    double iterationSum = 0.0;
+    for (double n : totals.iterations)
+        iterationSum += n;
+    report.set("newton_iterations", iterationSum);
+    report.set("newton_iterations_median", median(totals.iterations));
+    report.set("newton_iterations_max", maximum(totals.iterations));
+    report.set("newton_tolerance", settings.newtonTolerance);
+    report.set("converged_frames", trajectory.frameCount() - int(totals.failed.size()));
+    QJsonArray failed;
+    for (int f : totals.failed)
+        failed.append(f);
+    report.set("failed_frames", failed);
+    report.set("max_relative_residual", totals.maxResidual);
+    report.set("contact_frames", totals.contactFrames);
+    report.set("max_constraint_error_cells", totals.maxConstraintError);
+    report.set("max_detail", totals.maxDetail);
+    report.set("max_detail_relative", totals.maxDetail / project.skin.bounds().diagonal());
+    report.set("all_finite", totals.finite);
+    report.print(args.flag("json"));
+    if (!totals.failed.empty()) {
+        std::fprintf(stderr,
+                     "error: %s: %zu of %d frames did not converge (frames %s); each kept its last "
+                     "converged state\n",
+                     path.c_str(), totals.failed.size(), trajectory.frameCount(),
+                     frameList(totals.failed).c_str());
+        return 1;
+    }
+    return totals.finite ? 0 : 1;
+}
+
+} // namespace sf::cli

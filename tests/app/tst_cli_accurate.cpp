@@ -1,0 +1,158 @@
+// stampforge-cli accurate: the coarse and the accurate model in tandem along a
+// press and a slide, on the bundled sample and on a real-world mesh; the
+// contract fields; a frame that cannot converge reported with exit 1; bad
+// options refused with exit 2; the project never changed.
+#include <QCryptographicHash>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class TestCliAccurate : public QObject {
+    Q_OBJECT
+
+private:
+    struct Result {
+        int exitCode;
+        QJsonObject json;
+        QByteArray err;
+    };
+    QTemporaryDir dir_;
+    QString capsule_;
+
+    Result run(const QStringList& args) {
+        QProcess p;
+        p.start(STAMPFORGE_BINARY_DIR "/bin/stampforge-cli", args);
+        if (!p.waitForFinished(300000)) {
+            p.kill();
+            p.waitForFinished();
+            return {-1, {}, "timeout"};
+        }
+        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2,
+                QJsonDocument::fromJson(p.readAllStandardOutput()).object(),
+                p.readAllStandardError()};
+    }
+    static QByteArray digest(const QString& path) {
+        QFile f(path);
+        f.open(QIODevice::ReadOnly);
+        return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256);
+    }
+    QString project(const QString& name, const QString& mesh, const QStringList& gridArgs) {
+        const QString path = dir_.filePath(name + ".sfproj");
+        if (run({"new", path, "--mesh", mesh}).exitCode != 0)
+            return {};
+        if (run(QStringList{"grid", path, "--support", "bottom"} + gridArgs).exitCode != 0)
+            return {};
+        return path;
+    }
+
+private slots:
+    void initTestCase();
+    void pressAndSlide_data();
+    void pressAndSlide();
+    void realWorldMeshPress();
+    void frameThatCannotConvergeExitsOne();
+    void badOptionsExitTwo_data();
+    void badOptionsExitTwo();
+    void needsTheAccurateGrid();
+};
+
+void TestCliAccurate::initTestCase() {
+    capsule_ = project("capsule", STAMPFORGE_SOURCE_DIR "/resources/samples/bumpy-capsule.obj",
+                       {"--cells", "5", "--accurate-cells", "12", "--shell-thickness", "0.05",
+                        "--shell-stiffness", "5"});
+    QVERIFY(!capsule_.isEmpty());
+}
+
+void TestCliAccurate::pressAndSlide_data() {
+    QTest::addColumn<QString>("trajectory");
+    QTest::newRow("press") << "press";
+    QTest::newRow("slide") << "slide";
+}
+
+void TestCliAccurate::pressAndSlide() {
+    QFETCH(QString, trajectory);
+    const QByteArray before = digest(capsule_);
+    const Result r = run({"accurate", capsule_, "--trajectory", trajectory, "--frames", "24",
+                          "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(r.json["frames"].toInt(), 24);
+    QCOMPARE(r.json["converged_frames"].toInt(), 24);
+    QVERIFY(r.json["failed_frames"].toArray().isEmpty());
+    QCOMPARE(r.json["all_finite"].toBool(), true);
+    QVERIFY(r.json["contact_frames"].toInt() > 0);
+    QVERIFY(r.json["newton_iterations"].toDouble() > 0);
+    QVERIFY(r.json["solve_ms"].toDouble() > 0.0);
+    QVERIFY(r.json["max_relative_residual"].toDouble() <= r.json["newton_tolerance"].toDouble());
+    // The tandem constraint holds on the contact set; elsewhere the models differ.
+    QVERIFY(r.json["max_constraint_error_cells"].toDouble() < 1e-3);
+    QVERIFY(r.json["max_detail"].toDouble() > 0.0);
+    QCOMPARE(digest(capsule_), before); // a run changes nothing
+}
+
+void TestCliAccurate::realWorldMeshPress() {
+    const QString mesh = "/usr/share/assimp/models/PLY/Wuson.ply"; // Debian's assimp-testmodels
+    if (!QFile::exists(mesh))
+        QSKIP("assimp-testmodels is not installed (scripts/deps.sh installs it)");
+    const QString path = project("wuson", mesh, {"--accurate-cells", "18"});
+    QVERIFY(!path.isEmpty());
+    const Result r = run({"accurate", path, "--trajectory", "press", "--frames", "30", "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(r.json["converged_frames"].toInt(), r.json["frames"].toInt());
+    QCOMPARE(r.json["all_finite"].toBool(), true);
+    QVERIFY(r.json["contact_frames"].toInt() > 0);
+}
+
+void TestCliAccurate::frameThatCannotConvergeExitsOne() {
+    // One Newton iteration and no load halving: the pressed frames cannot converge.
+    const Result r = run({"accurate", capsule_, "--frames", "24", "--newton-max-iterations", "1",
+                          "--load-halvings", "0", "--newton-tolerance", "1e-10", "--json"});
+    QCOMPARE(r.exitCode, 1);
+    const QJsonArray failed = r.json["failed_frames"].toArray();
+    QVERIFY(!failed.isEmpty());
+    QCOMPARE(r.json["converged_frames"].toInt(), 24 - int(failed.size()));
+    QCOMPARE(r.json["all_finite"].toBool(), true); // the last converged state, never NaN
+    QVERIFY2(r.err.contains("did not converge (frames " +
+                            QByteArray::number(failed.first().toInt())),
+             r.err.constData());
+}
+
+void TestCliAccurate::badOptionsExitTwo_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("tolerance 0") << QStringList{"--newton-tolerance", "0"} << "--newton-tolerance";
+    QTest::newRow("iterations 0") << QStringList{"--newton-max-iterations", "0"}
+                                  << "--newton-max-iterations";
+    QTest::newRow("fractional") << QStringList{"--newton-max-iterations", "2.5"}
+                                << "--newton-max-iterations";
+    QTest::newRow("threads") << QStringList{"--threads", "-1"} << "--threads";
+    QTest::newRow("frames") << QStringList{"--frames", "2"} << "--frames";
+    QTest::newRow("unknown") << QStringList{"--accurate-cells", "4"} << "accurate-cells";
+}
+
+void TestCliAccurate::badOptionsExitTwo() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const QByteArray before = digest(capsule_);
+    const Result r = run(QStringList{"accurate", capsule_} + args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.startsWith("error: ") && r.err.contains(message.toUtf8()), r.err.constData());
+    QCOMPARE(digest(capsule_), before);
+}
+
+void TestCliAccurate::needsTheAccurateGrid() {
+    const QString path = dir_.filePath("bare.sfproj");
+    QCOMPARE(run({"new", path, "--mesh",
+                  STAMPFORGE_SOURCE_DIR "/resources/samples/bumpy-capsule.obj"})
+                 .exitCode,
+             0);
+    const Result r = run({"accurate", path});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("has no accurate grid yet"), r.err.constData());
+}
+
+QTEST_GUILESS_MAIN(TestCliAccurate)
+#include "tst_cli_accurate.moc"
