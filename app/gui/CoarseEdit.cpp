@@ -14,7 +14,11 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request) {
     try {
         CoarseSetup setup;
         setup.gridOptions = request.gridOptions;
-        setup.grid = buildHexGrid(request.skin, request.gridOptions).grid;
+        HexGridResult built = buildHexGrid(request.skin, request.gridOptions);
+        if (built.report.components > 1)
+            result.warning = "the grid fell apart into " + std::to_string(built.report.components) +
+                             " pieces; the largest was kept (use more cells to keep them joined)";
+        setup.grid = std::move(built.grid);
         if (request.previous) {
             const SupportRegion oldBottom = bottomLayerSupport(request.previous->grid);
             for (const SupportRegion& r : request.previous->supports)

@@ -26,7 +26,8 @@ struct CoarseRequest {
 
 struct CoarseResult {
     std::optional<CoarseSetup> setup;
-    std::string error; // "WHAT: WHY" when setup is empty
+    std::string error;   // "WHAT: WHY" when setup is empty
+    std::string warning; // what the user should know about a grid that was built
 };
 
 // Voxelises, resolves the supports and validates; runs on a worker thread.

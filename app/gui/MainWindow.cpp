@@ -109,6 +109,8 @@ MainWindow::MainWindow(QWidget* parent)
             emit coarseBuilt(false);
             return;
         }
+        if (!result.warning.empty())
+            log(tr("Warning: %1").arg(QString::fromStdString(result.warning)));
         document_->undoStack()->push(new SetCoarseCommand(document_, result.setup));
         log(tr("Built the coarse grid: %1 elements, %2 nodes")
                 .arg(result.setup->grid.elementCount())
