@@ -2,11 +2,11 @@
 // statuses, and "error: FILE: reason" for every kind of bad input, including
 // files that crash or hang Debian's assimp.
 #include "../core/MeshFixtures.h"
+#include "CliRunner.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -14,13 +14,11 @@ class TestCli : public QObject {
     Q_OBJECT
 
 private:
-    struct Result {
-        int exitCode;
-        QByteArray out;
-        QByteArray err;
-    };
+    using Result = sf::test::CliResult;
     QTemporaryDir dir_;
-    Result run(const QStringList& args, int timeoutMs = 60000);
+    static Result run(const QStringList& args, int timeoutMs = 60000) {
+        return sf::test::runCli(args, timeoutMs);
+    }
     QString written(const QString& name, const QByteArray& data) {
         const QString path = dir_.filePath(name);
         if (!sf::test::writeFile(path, data))
@@ -40,18 +38,6 @@ private slots:
     void showOnCorruptProjectExitsTwo();
     void usageErrors();
 };
-
-TestCli::Result TestCli::run(const QStringList& args, int timeoutMs) {
-    QProcess p;
-    p.start(STAMPFORGE_BINARY_DIR "/bin/stampforge-cli", args);
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-        return {-1, {}, "timeout"};
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, p.readAllStandardOutput(),
-            p.readAllStandardError()};
-}
 
 void TestCli::infoPrintsTheContractFields() {
     const Result r = run({"info", written("cube.ply", sf::test::cubePlyAscii()), "--json"});

@@ -2,12 +2,12 @@
 // press and a slide, on the bundled sample and on a real-world mesh; the
 // contract fields; a frame that cannot converge reported with exit 1; bad
 // options refused with exit 2; the project never changed.
-#include <QCryptographicHash>
+#include "CliRunner.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -15,31 +15,11 @@ class TestCliAccurate : public QObject {
     Q_OBJECT
 
 private:
-    struct Result {
-        int exitCode;
-        QJsonObject json;
-        QByteArray err;
-    };
+    using Result = sf::test::CliResult;
+    static Result run(const QStringList& args) { return sf::test::runCli(args, 300000); }
+    static QByteArray digest(const QString& path) { return sf::test::fileDigest(path); }
     QTemporaryDir dir_;
-    QString capsule_;
-
-    Result run(const QStringList& args) {
-        QProcess p;
-        p.start(STAMPFORGE_BINARY_DIR "/bin/stampforge-cli", args);
-        if (!p.waitForFinished(300000)) {
-            p.kill();
-            p.waitForFinished();
-            return {-1, {}, "timeout"};
-        }
-        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2,
-                QJsonDocument::fromJson(p.readAllStandardOutput()).object(),
-                p.readAllStandardError()};
-    }
-    static QByteArray digest(const QString& path) {
-        QFile f(path);
-        f.open(QIODevice::ReadOnly);
-        return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256);
-    }
+    QString capsule_; // a project made from the bundled sample mesh
     QString project(const QString& name, const QString& mesh, const QStringList& gridArgs) {
         const QString path = dir_.filePath(name + ".sfproj");
         if (run({"new", path, "--mesh", mesh}).exitCode != 0)

@@ -2,10 +2,11 @@
 // only on success, and exit status 2 with "error: ..." for every bad setup.
 #include "../core/MeshFixtures.h"
 
-#include <QCryptographicHash>
+#include "CliRunner.h"
+
+#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -13,31 +14,11 @@ class TestCliCoarse : public QObject {
     Q_OBJECT
 
 private:
-    struct Result {
-        int exitCode;
-        QJsonObject json;
-        QByteArray err;
-    };
+    using Result = sf::test::CliResult;
+    static Result run(const QStringList& args) { return sf::test::runCli(args, 120000); }
+    static QByteArray digest(const QString& path) { return sf::test::fileDigest(path); }
     QTemporaryDir dir_;
     QString capsule_; // a project made from the bundled sample mesh
-
-    Result run(const QStringList& args) {
-        QProcess p;
-        p.start(STAMPFORGE_BINARY_DIR "/bin/stampforge-cli", args);
-        if (!p.waitForFinished(120000)) {
-            p.kill();
-            p.waitForFinished();
-            return {-1, {}, "timeout"};
-        }
-        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2,
-                QJsonDocument::fromJson(p.readAllStandardOutput()).object(),
-                p.readAllStandardError()};
-    }
-    static QByteArray digest(const QString& path) {
-        QFile f(path);
-        f.open(QIODevice::ReadOnly);
-        return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256);
-    }
     QString freshProject(const QString& name) {
         const QString path = dir_.filePath(name + ".sfproj");
         QFile::remove(path);
