@@ -61,12 +61,14 @@ find_package(Threads REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(stampforge_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(stampforge_core PUBLIC Threads::Threads PRIVATE ${CHOLMOD_LIBRARY})
+target_link_libraries(stampforge_core PUBLIC Threads::Threads PRIVATE ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
 target_sources(stampforge_core PRIVATE
   sim/StableNeoHookean.cpp
   sim/NeoHookeanHex.cpp
   sim/WorkerPool.cpp
   sim/HexSparsity.cpp
+  sim/CholeskyFactor.cpp
+  sim/PreconditionedCg.cpp
   sim/AccurateSettings.cpp
   sim/AccurateModel.cpp
   sim/QuasiStaticSolve.cpp

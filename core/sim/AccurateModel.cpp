@@ -5,6 +5,7 @@
 #include "common/Error.h"
 #include "sim/CholeskyFactor.h"
 #include "sim/HexSparsity.h"
+#include "sim/PreconditionedCg.h"
 #include "sim/StableNeoHookean.h"
 #include "sim/WorkerPool.h"
 
@@ -54,8 +55,9 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     for (int dof : settings_.fixedDofs)
         fixedDof_[std::size_t(dof)] = 1;
     sparsity_ = std::make_unique<HexSparsity>(elements_, nodeCount_, fixedDof_);
-    factor_ = std::make_unique<CholeskyFactor>();
-    factor_->analyzePattern(sparsity_->matrix());
+    factor_ = std::make_unique<CholeskyFactor>(sparsity_->matrix());
+    cg_ = std::make_unique<PreconditionedCg>();
+    cg_->resize(3 * nodeCount_);
     pool_ = std::make_unique<WorkerPool>(settings_.threads);
     for (Eigen::VectorXd* y : {&externalForce_, &load_, &startLoad_, &convergedLoad_, &fullLoad_, &convergedX_, &fixedTarget_,
                                &gradient_, &step_, &trial_, &start_, &rhs_, &permutedStep_})

@@ -31,7 +31,8 @@ namespace sf {
 
 class HexSparsity;
 class WorkerPool;
-struct CholeskyFactor;
+class CholeskyFactor;
+class PreconditionedCg;
 
 // One frame's tandem constraints: skin vertex vertices[i] goes to positions[i].
 struct TandemTargets {
@@ -58,6 +59,8 @@ struct AccurateSolveStats {
     int newtonIterations = 0; // all load steps
     int lineSearchHalvings = 0;
     int projectedIterations = 0; // that needed the PSD-projected Hessian
+    int factorizations = 0;      // numeric Cholesky factorisations (the rest reuse the last)
+    int cgIterations = 0;        // preconditioned CG iterations on directions reusing a factor
     int loadSteps = 0;         // converged ones
     int loadHalvings = 0;
     double loadFraction = 0.0; // 1 when converged
@@ -128,6 +131,7 @@ private:
     void checkTargets(const TandemTargets& targets) const;
     bool newton(const SolveControl& control, AccurateSolveStats& stats, double loadFraction);
     bool lineSearch(double energy0, int inverted0, AccurateSolveStats& stats);
+    bool direction(AccurateSolveStats& stats, double& penalty);
     bool factorize(bool shiftIfSingular, AccurateSolveStats& stats);
     void setLoadStep(const TandemTargets& targets, double fraction);
     void summarise(const TandemTargets& targets, AccurateSolveStats& stats) const;
@@ -145,6 +149,8 @@ private:
     std::vector<char> fixedDof_;
     std::unique_ptr<HexSparsity> sparsity_;
     std::unique_ptr<CholeskyFactor> factor_;
+    std::unique_ptr<PreconditionedCg> cg_;
+    bool refactor_ = true; // the factor is stale as a preconditioner
     std::unique_ptr<WorkerPool> pool_;
 
     Eigen::VectorXd x0_, x_, externalForce_, nodalGravity_;

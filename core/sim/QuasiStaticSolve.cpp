@@ -4,6 +4,7 @@
 #include "sim/AccurateModel.h"
 #include "sim/CholeskyFactor.h"
 #include "sim/HexSparsity.h"
+#include "sim/PreconditionedCg.h"
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +23,15 @@ double millisecondsSince(Clock::time_point start) {
 // Armijo's sufficient decrease, c = 1e-4 (Nocedal & Wright, 3.1).
 constexpr double kArmijo = 1e-4;
 constexpr int kMaxLineSearchHalvings = 40;
+
+// Inexact Newton (Eisenstat & Walker 1996): a linear residual below both
+// 1e-4 and the relative residual of the gradient keeps Newton quadratic, and
+// the iteration count of exact solves. A factor is
+// cheaper than ~40 of its solves only for small systems; past 20 iterations
+// the next direction is factorised afresh.
+constexpr double kCgTolerance = 1e-4;
+constexpr int kCgMaxIterations = 40;
+constexpr int kCgStaleIterations = 20;
 
 } // namespace
 
@@ -173,21 +183,8 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
             stats.cancelled = true;
             return false;
         }
-        // The exact Hessian where it is definite (quadratic convergence near
-        // the solution); else the per-quadrature-point projected one, which
-        // is positive semi-definite by construction (a descent direction).
-        if (!factorize(false, stats)) {
-            assemble(x_, true);
-            penalty = addPenaltyAndLoads(x_);
-            ++stats.projectedIterations;
-            if (!factorize(true, stats))
-                return false;
-        }
-        for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
-            rhs_[sparsity_->permuted(int(dof))] = -gradient_[dof];
-        permutedStep_ = factor_->solve(rhs_);
-        for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
-            step_[dof] = permutedStep_[sparsity_->permuted(int(dof))];
+        if (!direction(stats, penalty))
+            return false;
         double elastic = 0.0;
         int inverted = 0;
         for (std::size_t e = 0; e < elementEnergy_.size(); ++e) {
@@ -200,15 +197,49 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
     }
 }
 
+// The Newton direction into step_. First by conjugate gradients on the exact
+// Hessian, preconditioned by the last factor (PreconditionedCg.h); when there
+// is none, CG does not converge or meets negative curvature, the Hessian is
+// factorised afresh: the exact one where it is definite (quadratic
+// convergence near the solution), else the per-quadrature-point projected
+// one, positive semi-definite by construction (a descent direction).
+bool AccurateModel::direction(AccurateSolveStats& stats, double& penalty) {
+    for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
+        rhs_[sparsity_->permuted(int(dof))] = -gradient_[dof];
+    bool solved = false;
+    if (factor_->valid() && !refactor_) {
+        const CgResult cg = cg_->solve(sparsity_->matrix(), *factor_, rhs_, permutedStep_,
+                                      std::min(kCgTolerance, stats.relativeResidual),
+                                      kCgMaxIterations);
+        stats.cgIterations += cg.iterations;
+        solved = cg.converged;
+        // A preconditioner that needs many iterations has gone stale.
+        refactor_ = !cg.converged || cg.iterations > kCgStaleIterations;
+    }
+    if (!solved) {
+        if (!factorize(false, stats)) {
+            assemble(x_, true);
+            penalty = addPenaltyAndLoads(x_);
+            ++stats.projectedIterations;
+            if (!factorize(true, stats))
+                return false;
+        }
+        factor_->solve(rhs_, permutedStep_);
+    }
+    for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
+        step_[dof] = permutedStep_[sparsity_->permuted(int(dof))];
+    return true;
+}
+
 // The projected Hessian is positive semi-definite; where it is singular (no
 // support, a free rigid mode) a growing diagonal shift makes it definite.
 bool AccurateModel::factorize(bool shiftIfSingular, AccurateSolveStats& stats) {
     const auto start = Clock::now();
     HexSparsity::Matrix& H = sparsity_->matrix();
-    factor_->factorize(H);
+    ++stats.factorizations;
+    bool ok = factor_->factorize(H);
     double shift = 0.0;
-    for (int attempt = 0; shiftIfSingular && factor_->info() != Eigen::Success && attempt < 6;
-         ++attempt) {
+    for (int attempt = 0; shiftIfSingular && !ok && attempt < 6; ++attempt) {
         double largest = 0.0;
         for (int c = 0; c < H.cols(); ++c)
             largest = std::max(largest, H.valuePtr()[H.outerIndexPtr()[c + 1] - 1]);
@@ -216,10 +247,12 @@ bool AccurateModel::factorize(bool shiftIfSingular, AccurateSolveStats& stats) {
         for (int c = 0; c < H.cols(); ++c)
             H.valuePtr()[H.outerIndexPtr()[c + 1] - 1] += next - shift;
         shift = next;
-        factor_->factorize(H);
+        ++stats.factorizations;
+        ok = factor_->factorize(H);
     }
     stats.factorMilliseconds += millisecondsSince(start);
-    return factor_->info() == Eigen::Success;
+    refactor_ = !ok;
+    return ok;
 }
 
 // Backtracking from the full Newton step: accepted when the energy is finite,

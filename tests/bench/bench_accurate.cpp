@@ -41,7 +41,7 @@ void warmFrames(int nx, int ny, int nz, int frames, int threads) {
     AccurateModel model(grid, s, embedPoints(grid.nodes, grid));
     TandemTargets targets;
     targets.vertices = patch;
-    std::vector<double> ms, iterations, factor;
+    std::vector<double> ms, iterations, factor, factorizations, cg;
     for (int f = 0; f < frames; ++f) {
         targets.positions.clear();
         for (int n : patch) // 1% of the thickness deeper each frame
@@ -51,13 +51,16 @@ void warmFrames(int nx, int ny, int nz, int frames, int threads) {
         if (f > 0) {
             ms.push_back(stats.milliseconds);
             iterations.push_back(stats.newtonIterations);
-            factor.push_back(stats.factorMilliseconds / std::max(1, stats.newtonIterations));
+            factor.push_back(stats.factorMilliseconds / std::max(1, stats.factorizations));
+            factorizations.push_back(stats.factorizations);
+            cg.push_back(stats.cgIterations);
         }
         if (!stats.converged)
             std::printf("  frame %d did not converge (residual %.1e)\n", f, stats.relativeResidual);
     }
-    std::printf("| warm frame | %d | %d | %d | %.0f | %.1f | %.1f |\n", model.elementCount(),
-                3 * model.nodeCount(), threads, median(iterations), median(ms), median(factor));
+    std::printf("| warm frame | %d | %d | %d | %.0f | %.0f | %.0f | %.1f | %.1f |\n", model.elementCount(),
+                3 * model.nodeCount(), threads, median(iterations), median(factorizations), median(cg),
+                median(ms), median(factor));
 }
 
 void coldCompression(int n, double nu) {
@@ -74,26 +77,26 @@ void coldCompression(int n, double nu) {
         x[3 * node + 2] -= 0.1;
     model.setPositions(x);
     const AccurateSolveStats stats = model.solve({});
-    std::printf("| cold 10%% compression, nu %.3f | %d | %d | %s | %d (%d projected) | %.1f | %.1e |\n",
+    std::printf("| cold 10%% compression, nu %.3f | %d | %d | %s | %d (%d projected) | %d | %d | %.1f | %.1e |\n",
                 nu, model.elementCount(), 3 * model.nodeCount(), stats.converged ? "yes" : "no",
-                stats.newtonIterations, stats.projectedIterations, stats.milliseconds,
-                stats.relativeResidual);
+                stats.newtonIterations, stats.projectedIterations, stats.factorizations,
+                stats.cgIterations, stats.milliseconds, stats.relativeResidual);
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     const int maxElements = argc > 1 ? std::atoi(argv[1]) : 30000;
-    std::printf("| case | elements | DOFs | threads | Newton iterations | ms per frame | factor ms per iteration |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+    std::printf("| case | elements | DOFs | threads | Newton iterations | factorisations | CG iterations | ms per frame | ms per factorisation |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (int threads : {1, 2})
         warmFrames(12, 12, 6, 8, threads); // 864 elements
     if (maxElements >= 7000)
         warmFrames(30, 30, 8, 4, 2); // 7,200
     if (maxElements >= 28000)
         warmFrames(60, 60, 8, 3, 2); // 28,800: a pillow-like slab
-    std::printf("\n| case | elements | DOFs | converged | Newton iterations | ms | relative residual |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+    std::printf("\n| case | elements | DOFs | converged | Newton iterations | factorisations | CG iterations | ms | relative residual |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (double nu : {0.3, 0.45, 0.49})
         coldCompression(8, nu);
     return 0;
