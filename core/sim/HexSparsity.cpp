@@ -100,13 +100,38 @@ double* HexSparsity::entry(int e, int a, int b, int i, int j) {
     return nullptr;
 }
 
+// Node pair by node pair, each 3 x 3 block's columns contiguous in the
+// value array (entry() per scalar cost as much as the element Hessian).
 void HexSparsity::addElement(int e, const HexStiffness& K) {
-    for (int b = 0; b < 8; ++b)
-        for (int a = 0; a < 8; ++a)
-            for (int j = 0; j < 3; ++j)
-                for (int i = 0; i < 3; ++i)
-                    if (double* value = entry(e, a, b, i, j))
-                        *value += K(3 * a + i, 3 * b + j);
+    const auto& element = elements_[std::size_t(e)];
+    std::array<int, 8> position{};
+    std::array<std::array<bool, 3>, 8> free{};
+    for (std::size_t a = 0; a < 8; ++a) {
+        position[a] = nodePosition_[std::size_t(element[a])];
+        for (std::size_t i = 0; i < 3; ++i)
+            free[a][i] = !fixedDof_[std::size_t(3 * element[a]) + i];
+    }
+    double* values = matrix_.valuePtr();
+    const int* outer = matrix_.outerIndexPtr();
+    for (int b = 0; b < 8; ++b) {
+        const int pb = position[std::size_t(b)];
+        for (int a = 0; a < 8; ++a) {
+            const int pa = position[std::size_t(a)];
+            if (pa > pb)
+                continue;
+            for (int j = 0; j < 3; ++j) {
+                if (!free[std::size_t(b)][std::size_t(j)])
+                    continue;
+                // Above the diagonal block at the pair's offset; the diagonal
+                // block closes its column.
+                double* column = pa < pb ? values + outer[3 * pb + j] + offset(e, a, b)
+                                         : values + outer[3 * pb + j + 1] - (j + 1);
+                for (int i = 0; i < (pa < pb ? 3 : j + 1); ++i)
+                    if (free[std::size_t(a)][std::size_t(i)])
+                        column[i] += K(3 * a + i, 3 * b + j);
+            }
+        }
+    }
 }
 
 void HexSparsity::addNodePairScalar(int e, int a, int b, double s) {

@@ -23,16 +23,18 @@ void addGradient(const Eigen::Matrix3d& P, const HexGradients& G, double w, HexV
 
 // out += w B^T A B, with B(3 j + i, 3 a + i) = G(j, a) applied as loops over its
 // three non-zeros per column (a dense 9 x 24 product would cost three times more).
+// Column c of B^T (A B), read as a 3 x 8 matrix (axis, node), is the 9-vector
+// (A B)_c read as a 3 x 3 matrix times G: fixed-size, contiguous, vectorised
+// (row updates of the column-major K were strided and took 28% of a solve).
 void addHessian(const Matrix9d& A, const HexGradients& G, double w, HexStiffness& K) {
     Eigen::Matrix<double, 9, 24> AB;
     for (int a = 0; a < 8; ++a)
         for (int i = 0; i < 3; ++i)
             AB.col(3 * a + i) =
-                A.col(i) * G(0, a) + A.col(3 + i) * G(1, a) + A.col(6 + i) * G(2, a);
-    for (int a = 0; a < 8; ++a)
-        for (int i = 0; i < 3; ++i)
-            K.row(3 * a + i) +=
-                w * (G(0, a) * AB.row(i) + G(1, a) * AB.row(3 + i) + G(2, a) * AB.row(6 + i));
+                w * (A.col(i) * G(0, a) + A.col(3 + i) * G(1, a) + A.col(6 + i) * G(2, a));
+    for (int c = 0; c < 24; ++c)
+        Eigen::Map<Eigen::Matrix<double, 3, 8>>(K.col(c).data()).noalias() +=
+            Eigen::Map<const Eigen::Matrix3d>(AB.col(c).data()) * G;
 }
 
 Matrix9d formHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool project) {
