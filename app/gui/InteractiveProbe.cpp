@@ -53,6 +53,7 @@ void InteractiveProbe::stop() {
     viewport_->updateSkinPositions(scene_.skin.positions);
     viewport_->updateGridNodes(restNodes_);
     viewport_->setToolSphere(Eigen::Vector3d::Zero(), 0.0, false);
+    viewport_->clearDetail();
 }
 
 const InteractiveFrame& InteractiveProbe::shownFrame() const {
@@ -77,6 +78,7 @@ void InteractiveProbe::pressed(const QPoint& pos) {
         return; // pressed beside the object
     anchor_ = pick->point;
     normal_ = pick->normal;
+    viewport_->clearDetail(); // an accurate solve shown belongs to the last press
     // The thickness of the object at rest under the press point, from just outside it.
     const double thickness = thicknessAlong(scene_.skin, anchor_ + 1e-6 * scene_.toolRadius * normal_,
                                             -normal_);

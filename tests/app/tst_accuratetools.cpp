@@ -145,6 +145,11 @@ void TestAccurateTools::solveWhilePressingShowsTheDetail() {
     saveShot("accurate-solved");
     QVERIFY(tools()->solveAction()->isEnabled());
     QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
+    // A new press makes the solve shown stale: the detail goes.
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
+    QVERIFY(!viewport()->ghostSkinShown());
+    QVERIFY(!viewport()->heatMapShown());
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
     window_->coarseTools()->probeAction()->trigger();
 }
 
