@@ -59,7 +59,7 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     cg_ = std::make_unique<PreconditionedCg>();
     cg_->resize(3 * nodeCount_);
     pool_ = std::make_unique<WorkerPool>(settings_.threads);
-    for (Eigen::VectorXd* y : {&externalForce_, &load_, &startLoad_, &convergedLoad_, &fullLoad_, &convergedX_, &fixedTarget_,
+    for (Eigen::VectorXd* y : {&lift_, &externalForce_, &load_, &startLoad_, &convergedLoad_, &fullLoad_, &convergedX_, &fixedTarget_,
                                &gradient_, &step_, &trial_, &start_, &rhs_, &permutedStep_})
         y->setZero(3 * nodeCount_);
     elementEnergy_.assign(elements_.size(), 0.0);
@@ -170,6 +170,10 @@ void AccurateModel::assemble(const Eigen::VectorXd& x, bool project) {
                                settings_.volumeIntegration, project, d);
                 elementEnergy_[std::size_t(e)] = d.energy;
                 elementInverted_[std::size_t(e)] = d.minDetF <= 0.0;
+                if (lifting_) { // the predictor's K_e times its supports' increment
+                    const HexNodes lift = gather(lift_, e);
+                    d.gradient.noalias() += d.hessian * Eigen::Map<const HexVector>(lift.data());
+                }
                 for (int a = 0; a < 8; ++a)
                     gradient_.segment<3>(3 * elements_[std::size_t(e)][std::size_t(a)]) +=
                         d.gradient.segment<3>(3 * a);

@@ -130,7 +130,8 @@ private:
     double addPenaltyAndLoads(const Eigen::VectorXd& x);
     void checkTargets(const TandemTargets& targets) const;
     bool newton(const SolveControl& control, AccurateSolveStats& stats, double loadFraction);
-    bool lineSearch(double energy0, int inverted0, AccurateSolveStats& stats);
+    bool lineSearch(double energy0, int inverted0, double slope, AccurateSolveStats& stats);
+    void predict(AccurateSolveStats& stats);
     bool direction(AccurateSolveStats& stats, double& penalty);
     bool factorize(bool shiftIfSingular, AccurateSolveStats& stats);
     void setLoadStep(const TandemTargets& targets, double fraction);
@@ -151,6 +152,10 @@ private:
     std::unique_ptr<CholeskyFactor> factor_;
     std::unique_ptr<PreconditionedCg> cg_;
     bool refactor_ = true; // the factor is stale as a preconditioner
+    // The load step's move of the fixed DOFs (zero at the free ones), while
+    // assemble() adds K lift_ to the gradient (predict()).
+    Eigen::VectorXd lift_;
+    bool lifting_ = false;
     std::unique_ptr<WorkerPool> pool_;
 
     Eigen::VectorXd x0_, x_, externalForce_, nodalGravity_;

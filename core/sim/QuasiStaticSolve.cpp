@@ -74,7 +74,15 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     while (done < 1.0 && !stats.cancelled) {
         const double fraction = std::min(1.0, done + increment);
         setLoadStep(targets, fraction);
+        // The fixed DOFs' move since the last converged load step (setPositions
+        // may have put them at their goal already).
+        for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
+            lift_[dof] = fixedDof_[std::size_t(dof)]
+                             ? (fraction - done) * (fixedTarget_[dof] - convergedX_[dof])
+                             : 0.0;
         start_ = x_;
+        if (!lift_.isZero(0.0))
+            predict(stats);
         if (newton(control, stats, done)) {
             done = fraction;
             ++stats.loadSteps;
@@ -165,6 +173,31 @@ double AccurateModel::addPenaltyAndLoads(const Eigen::VectorXd& x) {
     return energy;
 }
 
+// When supports move, moving only them leaves the elements next to them to
+// take the whole increment (a 10% compression of a cube of 8 cells put J = 0.2
+// in the top layer, and Newton then needed the projected Hessian for ~25
+// iterations). The linearised response from the last converged state,
+// K_ff dx_f = -(g_f + K_fc dx_c), moves the free DOFs with them (Dirichlet
+// lifting); it is taken along a line search in the new load step's energy,
+// from the supports-only state, and skipped when that finds no decrease.
+void AccurateModel::predict(AccurateSolveStats& stats) {
+    trial_ = x_ - lift_; // the last converged state
+    x_.swap(trial_);
+    lifting_ = true;
+    assemble(x_, false);
+    double penalty = addPenaltyAndLoads(x_);
+    const bool solved = direction(stats, penalty);
+    lifting_ = false;
+    x_.swap(trial_);
+    if (!solved)
+        return;
+    ++stats.newtonIterations;
+    int inverted = 0;
+    const double energy = totalEnergy(x_, &inverted);
+    if (std::isfinite(energy) && !lineSearch(energy, inverted, 0.0, stats))
+        x_ = start_;
+}
+
 // Newton iterations on the current load step; true when converged.
 bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stats,
                            double loadFraction) {
@@ -192,7 +225,8 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
             inverted += elementInverted_[e];
         }
         ++stats.newtonIterations;
-        if (!lineSearch(elastic - load_.dot(x_ - x0_) + penalty, inverted, stats))
+        if (!lineSearch(elastic - load_.dot(x_ - x0_) + penalty, inverted, gradient_.dot(step_),
+                        stats))
             return false;
     }
 }
@@ -258,8 +292,8 @@ bool AccurateModel::factorize(bool shiftIfSingular, AccurateSolveStats& stats) {
 // Backtracking from the full Newton step: accepted when the energy is finite,
 // decreases enough (Armijo, up to its round-off) and no element inverts that
 // was not inverted at the start.
-bool AccurateModel::lineSearch(double energy0, int inverted0, AccurateSolveStats& stats) {
-    const double slope = gradient_.dot(step_);
+bool AccurateModel::lineSearch(double energy0, int inverted0, double slope,
+                               AccurateSolveStats& stats) {
     const double roundOff = 1e-12 * std::abs(energy0);
     double alpha = 1.0;
     for (int halving = 0; halving <= kMaxLineSearchHalvings; ++halving, alpha *= 0.5) {

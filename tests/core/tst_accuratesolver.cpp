@@ -2,13 +2,17 @@
 // patch test, rigid motions, recovery from inverted states, agreement with the
 // coarse model's linear stiffness for small loads, a cantilever under a large
 // load under refinement, tandem targets, load stepping, determinism over
-// thread counts, no allocation per iteration, cancellation and parameters.
+// thread counts, no allocation per iteration, cancellation and parameters;
+// the inexact Newton (CG preconditioned by an old factor) and the predictor
+// for moved supports.
 #include "BoxGrid.h"
 #include "FiniteDifference.h"
 #include "common/Error.h"
 #include "mesh/Embedding.h"
 #include "sim/AccurateModel.h"
 #include "sim/HexElement.h"
+#include "sim/HexSparsity.h"
+#include "sim/PreconditionedCg.h"
 #include "sim/StableNeoHookean.h"
 
 #include <Eigen/Geometry>
@@ -137,6 +141,10 @@ private slots:
     void newtonIterationsAllocateNothing();
     void cancellationKeepsTheLastState();
     void invalidParametersAreNamed();
+    void preconditionedCgSolvesWithAnOldFactor();
+    void warmFramesReuseTheFactor();
+    void coldCompressionConvergesQuickly_data();
+    void coldCompressionConvergesQuickly();
 };
 
 void TestAccurateSolver::assembledDerivatives_data() {
@@ -509,6 +517,114 @@ void TestAccurateSolver::invalidParametersAreNamed() {
     QVERIFY(a == b);
     b.volumeIntegration = VolumeIntegration::Full;
     QVERIFY(!(a == b));
+}
+
+// Element matrices B^T B + I (symmetric positive definite) in a hex pattern
+// with fixed DOFs: CG on one such matrix, preconditioned by the factor of
+// another, reaches the direct solution; the upper-triangle product is A x.
+void TestAccurateSolver::preconditionedCgSolvesWithAnOldFactor() {
+    const HexGrid grid = boxGrid(3, 3, 2, 0.1);
+    std::vector<char> fixed(std::size_t(3 * grid.nodeCount()), 0);
+    for (int n : nodesAt(grid, 2, 0.0))
+        fixed[std::size_t(3 * n)] = fixed[std::size_t(3 * n + 1)] = fixed[std::size_t(3 * n + 2)] = 1;
+    HexSparsity sparsity(grid.elements, grid.nodeCount(), fixed);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    const auto fill = [&](double spread) {
+        sparsity.setZero();
+        for (int e = 0; e < int(grid.elements.size()); ++e) {
+            const Eigen::Matrix<double, 24, 24> B =
+                Eigen::Matrix<double, 24, 24>::NullaryExpr([&] { return spread * uniform(rng); });
+            sparsity.addElement(e, B.transpose() * B + HexStiffness::Identity());
+        }
+        sparsity.setFixedDiagonal();
+    };
+    fill(1.0);
+    CholeskyFactor factor(sparsity.matrix());
+    QVERIFY(factor.factorize(sparsity.matrix()));
+    fill(1.2); // another matrix of the pattern
+    const Eigen::Index n = sparsity.matrix().rows();
+    Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return uniform(rng); });
+    Eigen::VectorXd x(n), y(n);
+    symmetricProduct(sparsity.matrix(), b, y);
+    const Eigen::VectorXd full = sparsity.matrix().selfadjointView<Eigen::Upper>() * b;
+    QVERIFY((y - full).norm() <= 1e-13 * full.norm());
+    PreconditionedCg cg;
+    cg.resize(n);
+    const CgResult result = cg.solve(sparsity.matrix(), factor, b, x, 1e-12, 200);
+    QVERIFY(result.converged && !result.negativeCurvature);
+    QVERIFY(result.iterations > 1);
+    Eigen::VectorXd direct(n);
+    QVERIFY(factor.factorize(sparsity.matrix()));
+    factor.solve(b, direct);
+    QVERIFY((x - direct).norm() <= 1e-9 * direct.norm());
+}
+
+// A warm frame reuses the last frame's factor (CG only) and ends where a
+// fresh model, factorising, ends from the same state.
+void TestAccurateSolver::warmFramesReuseTheFactor() {
+    const HexGrid grid = boxGrid(5, 5, 3, 0.05);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.newtonTolerance = 1e-8; // the penalty's round-off is near 1e-10
+    TandemTargets targets;
+    for (int n : nodesAt(grid, 2, 0.15))
+        if ((grid.nodes[std::size_t(n)].head<2>() - Eigen::Vector2d(0.125, 0.125)).norm() < 0.06) {
+            targets.vertices.push_back(n);
+            targets.positions.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0, 0, 0.005));
+        }
+    AccurateModel warm(grid, s, embedPoints(grid.nodes, grid));
+    QVERIFY(warm.solve(targets).converged);
+    const Eigen::VectorXd first = warm.positions();
+    for (Eigen::Vector3d& p : targets.positions)
+        p.z() -= 0.005;
+    const AccurateSolveStats stats = warm.solve(targets);
+    QVERIFY(stats.converged);
+    QCOMPARE(stats.factorizations, 0);
+    QVERIFY(stats.cgIterations > 0);
+    AccurateModel fresh(grid, s, embedPoints(grid.nodes, grid));
+    fresh.setPositions(first);
+    const AccurateSolveStats freshStats = fresh.solve(targets);
+    QVERIFY(freshStats.converged && freshStats.factorizations > 0);
+    const double difference = (warm.positions() - fresh.positions()).cwiseAbs().maxCoeff();
+    qInfo("%d CG iterations; %.1e cells from the fresh model's", stats.cgIterations,
+          difference / grid.cellSize);
+    QVERIFY(difference < 1e-6 * grid.cellSize);
+}
+
+void TestAccurateSolver::coldCompressionConvergesQuickly_data() {
+    QTest::addColumn<double>("nu");
+    QTest::newRow("nu 0.3") << 0.3;
+    QTest::newRow("nu 0.45") << 0.45;
+    QTest::newRow("nu 0.49") << 0.49;
+}
+
+// A cube compressed 10% between plates in one step from rest: the predictor
+// moves the interior with the plates, and Newton on the exact Hessian reaches
+// 1e-8 in a few iterations, without load halving or the projected Hessian
+// (it needed 37, 26 of them projected, at nu 0.49 before).
+void TestAccurateSolver::coldCompressionConvergesQuickly() {
+    QFETCH(double, nu);
+    const HexGrid grid = boxGrid(6, 6, 6, 1.0 / 6);
+    AccurateSettings s = settingsFor(1e4, nu);
+    s.newtonTolerance = 1e-8;
+    const std::vector<int> top = nodesAt(grid, 2, 1.0);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.fixedNodes.insert(s.fixedNodes.end(), top.begin(), top.end());
+    AccurateModel model(grid, s);
+    Eigen::VectorXd x = model.restPositions();
+    for (int node : top)
+        x[3 * node + 2] -= 0.1;
+    model.setPositions(x);
+    const AccurateSolveStats stats = model.solve({});
+    qInfo("nu %.2f: %d iterations, %d projected, %d factorisations, %d CG iterations", nu,
+          stats.newtonIterations, stats.projectedIterations, stats.factorizations, stats.cgIterations);
+    QVERIFY(stats.converged);
+    QVERIFY(stats.relativeResidual <= 1e-8);
+    QVERIFY(stats.newtonIterations <= 12);
+    QCOMPARE(stats.projectedIterations, 0);
+    QCOMPARE(stats.loadHalvings, 0);
+    QCOMPARE(stats.invertedElements, 0);
 }
 
 QTEST_APPLESS_MAIN(TestAccurateSolver)
