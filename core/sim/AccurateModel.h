@@ -15,6 +15,13 @@
 // Cholesky factor whose pattern is analysed once, a backtracking line search
 // that rejects steps creating inverted elements or non-finite energy, a warm
 // start from the last state, and load halving when a step fails.
+//
+// Inexact Newton: each direction is first sought by conjugate gradients on the
+// exact Hessian preconditioned by the last factor, kept across iterations and
+// frames (PreconditionedCg.h); a new factor only when CG stalls or meets
+// negative curvature. A warm frame then costs its assemblies and a few dozen
+// triangular solves. When supports move, a predictor (the linearised response
+// to their move) carries the interior along before Newton starts.
 
 #include "mesh/Embedding.h"
 #include "mesh/HexGrid.h"

@@ -2,7 +2,9 @@
 //   bench_accurate [max_elements]
 // 1. Warm-started frames: a slab held at its bottom, a patch of its top
 //    pulled down through tandem targets a little further each frame (the
-//    training loop's pattern). Medians over the frames after the first.
+//    training loop's pattern). Medians over the frames after the first (they
+//    reuse its factor as CG's preconditioner); the first frame, which
+//    factorises, is shown apart.
 // 2. Cold start: a cube compressed 10% between plates in one step, Newton to
 //    a relative residual of 1e-8, at several Poisson ratios.
 #include "../core/BoxGrid.h"
@@ -42,13 +44,17 @@ void warmFrames(int nx, int ny, int nz, int frames, int threads) {
     TandemTargets targets;
     targets.vertices = patch;
     std::vector<double> ms, iterations, factor, factorizations, cg;
+    double firstMs = 0.0, firstFactorMs = 0.0;
     for (int f = 0; f < frames; ++f) {
         targets.positions.clear();
         for (int n : patch) // 1% of the thickness deeper each frame
             targets.positions.push_back(grid.nodes[std::size_t(n)] -
                                         Eigen::Vector3d(0, 0, 0.01 * (f + 1) * top));
         const AccurateSolveStats stats = model.solve(targets);
-        if (f > 0) {
+        if (f == 0) {
+            firstMs = stats.milliseconds;
+            firstFactorMs = stats.factorMilliseconds / std::max(1, stats.factorizations);
+        } else {
             ms.push_back(stats.milliseconds);
             iterations.push_back(stats.newtonIterations);
             factor.push_back(stats.factorMilliseconds / std::max(1, stats.factorizations));
@@ -58,9 +64,9 @@ void warmFrames(int nx, int ny, int nz, int frames, int threads) {
         if (!stats.converged)
             std::printf("  frame %d did not converge (residual %.1e)\n", f, stats.relativeResidual);
     }
-    std::printf("| warm frame | %d | %d | %d | %.0f | %.0f | %.0f | %.1f | %.1f |\n", model.elementCount(),
-                3 * model.nodeCount(), threads, median(iterations), median(factorizations), median(cg),
-                median(ms), median(factor));
+    std::printf("| warm frame | %d | %d | %d | %.0f | %.0f | %.0f | %.1f | %.1f | %.1f |\n",
+                model.elementCount(), 3 * model.nodeCount(), threads, median(iterations),
+                median(factorizations), median(cg), median(ms), firstMs, firstFactorMs);
 }
 
 void coldCompression(int n, double nu) {
@@ -87,8 +93,8 @@ void coldCompression(int n, double nu) {
 
 int main(int argc, char** argv) {
     const int maxElements = argc > 1 ? std::atoi(argv[1]) : 30000;
-    std::printf("| case | elements | DOFs | threads | Newton iterations | factorisations | CG iterations | ms per frame | ms per factorisation |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| case | elements | DOFs | threads | Newton iterations | factorisations | CG iterations | ms per frame | first frame ms | its ms per factorisation |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (int threads : {1, 2})
         warmFrames(12, 12, 6, 8, threads); // 864 elements
     if (maxElements >= 7000)
