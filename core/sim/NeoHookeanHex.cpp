@@ -2,6 +2,8 @@
 
 #include "mesh/HexGrid.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -37,8 +39,40 @@ void addHessian(const Matrix9d& A, const HexGradients& G, double w, HexStiffness
             Eigen::Map<const Eigen::Matrix3d>(AB.col(c).data()) * G;
 }
 
-Matrix9d formHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool project) {
-    return project ? projectedFHessian(F, form) : fHessian(F, form);
+// The exact out += w B^T (a I + b H_J + c g g^T) B without the 9 x 9 matrix:
+// with d^2 J / dF_ij dF_kl = e_ikm e_jln F_mn, node pair (p, q)'s block is
+//   a (G_p . G_q) I3 - b [F (G_p x G_q)]_x + c (C G)_p (C G)_q^T,  C = cof F,
+// a third of the general product's work; blocks (q, p) are the transposes.
+void addFormHessian(const Eigen::Matrix3d& F, const FHessianForm& form, const HexGradients& G,
+                    double w, HexStiffness& K) {
+    const Eigen::Matrix<double, 8, 8> GG = w * form.a * (G.transpose() * G);
+    const Eigen::Matrix<double, 3, 8> CG = cofactor(F) * G;
+    const Eigen::Matrix3d bF = w * form.b * F;
+    const double c = w * form.c;
+    for (int q = 0; q < 8; ++q)
+        for (int p = 0; p <= q; ++p) {
+            Eigen::Matrix3d block = c * CG.col(p) * CG.col(q).transpose();
+            block.diagonal().array() += GG(p, q);
+            if (p != q) {
+                const Eigen::Vector3d v = bF * G.col(p).cross(G.col(q));
+                block(0, 1) += v.z();
+                block(1, 0) -= v.z();
+                block(0, 2) -= v.y();
+                block(2, 0) += v.y();
+                block(1, 2) += v.x();
+                block(2, 1) -= v.x();
+                K.block<3, 3>(3 * q, 3 * p) += block.transpose();
+            }
+            K.block<3, 3>(3 * p, 3 * q) += block;
+        }
+}
+
+void addPointHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool project,
+                     const HexGradients& G, double w, HexStiffness& K) {
+    if (project)
+        addHessian(projectedFHessian(F, form), G, w, K);
+    else
+        addFormHessian(F, form, G, w, K);
 }
 
 } // namespace
@@ -102,16 +136,15 @@ void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterial
             form = {form.a + vol.a, form.b + vol.b, form.c + vol.c};
         }
         addGradient(P, q.gradients[p], q.weights[p], out.gradient);
-        addHessian(formHessian(F, form, projectHessian), q.gradients[p], q.weights[p],
-                   out.hessian);
+        addPointHessian(F, form, projectHessian, q.gradients[p], q.weights[p], out.hessian);
     }
     if (!full) {
         const Eigen::Matrix3d H = u * q.centreGradients.transpose();
         const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + H;
         addGradient(volumetricStress(H, m.lambda), q.centreGradients, q.centreWeight,
                     out.gradient);
-        addHessian(formHessian(F, volumetricHessianForm(F, m.lambda), projectHessian),
-                   q.centreGradients, q.centreWeight, out.hessian);
+        addPointHessian(F, volumetricHessianForm(F, m.lambda), projectHessian, q.centreGradients,
+                        q.centreWeight, out.hessian);
     }
 }
 

@@ -90,6 +90,7 @@ private slots:
     void elementDerivatives_data();
     void elementDerivatives();
     void projectedElementHessianIsPsd();
+    void structuredHessianIsTheGeneralProduct();
     void rigidMotionsHaveNoEnergyOrForce();
     void smallStrainIsLinearElasticity_data();
     void smallStrainIsLinearElasticity();
@@ -243,6 +244,39 @@ void TestNeoHookean::projectedElementHessianIsPsd() {
         QCOMPARE(projected.gradient, exact.gradient);
     }
     QVERIFY(indefinite > 10);
+}
+
+// The exact element Hessian is assembled from its node-pair structure
+// (a G.G I - b [F (G x G)]_x + c (C G)(C G)^T): it is the general product
+// sum_p w_p B_p^T A_p B_p with the 9 x 9 A_p = fHessian, to round-off.
+void TestNeoHookean::structuredHessianIsTheGeneralProduct() {
+    const HexNodes X = restShape(1);
+    const HexQuadrature q = hexQuadrature(X);
+    const HexMaterialPoint m = material(1e4, 0.45);
+    const auto product = [](const Eigen::Matrix3d& F, const FHessianForm& form,
+                            const HexGradients& G, double w) {
+        Eigen::Matrix<double, 9, 24> B = Eigen::Matrix<double, 9, 24>::Zero();
+        for (int a = 0; a < 8; ++a)
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j)
+                    B(3 * j + i, 3 * a + i) = G(j, a);
+        return HexStiffness(w * B.transpose() * fHessian(F, form) * B);
+    };
+    std::mt19937 rng(5);
+    for (int kind : {1, 2})
+        for (int trial = 0; trial < 3; ++trial) {
+            const HexNodes u = deformed(X, kind, rng) - X;
+            HexDerivatives d;
+            hexDerivatives(u, q, m, VolumeIntegration::SelectiveReduced, false, d);
+            HexStiffness K = HexStiffness::Zero();
+            for (std::size_t p = 0; p < 8; ++p) {
+                const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + u * q.gradients[p].transpose();
+                K += product(F, isochoricHessianForm(m.mu), q.gradients[p], q.weights[p]);
+            }
+            const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + u * q.centreGradients.transpose();
+            K += product(F, volumetricHessianForm(F, m.lambda), q.centreGradients, q.centreWeight);
+            QVERIFY((d.hessian - K).norm() < 1e-12 * K.norm());
+        }
 }
 
 // Rotations (up to 180 degrees) and translations: zero energy, zero force.
