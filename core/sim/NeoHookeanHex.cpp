@@ -39,40 +39,59 @@ void addHessian(const Matrix9d& A, const HexGradients& G, double w, HexStiffness
             Eigen::Map<const Eigen::Matrix3d>(AB.col(c).data()) * G;
 }
 
-// The exact out += w B^T (a I + b H_J + c g g^T) B without the 9 x 9 matrix:
-// with d^2 J / dF_ij dF_kl = e_ikm e_jln F_mn, node pair (p, q)'s block is
-//   a (G_p . G_q) I3 - b [F (G_p x G_q)]_x + c (C G)_p (C G)_q^T,  C = cof F,
-// a third of the general product's work; blocks (q, p) are the transposes.
+// The exact w B^T (a I + b H_J + c g g^T) B without the 9 x 9 matrix: with
+// d^2 J / dF_ij dF_kl = e_ikm e_jln F_mn, node pair (p, q)'s 3 x 3 block is
+//   a (G_p . G_q) I3 - b [F (G_p x G_q)]_x + c (C G)_p (C G)_q^T,  C = cof F.
+// The first two terms are a scalar and a vector per node pair: they are
+// summed over the quadrature points and expanded into K once per element
+// (expanding per point cost a quarter of a warm frame).
+struct PairTerms {
+    Eigen::Matrix<double, 8, 8> scalar = Eigen::Matrix<double, 8, 8>::Zero();
+    std::array<Eigen::Vector3d, 28> twist; // pairs p < q, q-major
+
+    PairTerms() {
+        for (Eigen::Vector3d& v : twist)
+            v.setZero();
+    }
+};
+
 void addFormHessian(const Eigen::Matrix3d& F, const FHessianForm& form, const HexGradients& G,
-                    double w, HexStiffness& K) {
-    const Eigen::Matrix<double, 8, 8> GG = w * form.a * (G.transpose() * G);
-    const Eigen::Matrix<double, 3, 8> CG = cofactor(F) * G;
-    const Eigen::Matrix3d bF = w * form.b * F;
-    const double c = w * form.c;
-    for (int q = 0; q < 8; ++q)
-        for (int p = 0; p <= q; ++p) {
-            Eigen::Matrix3d block = c * CG.col(p) * CG.col(q).transpose();
-            block.diagonal().array() += GG(p, q);
-            if (p != q) {
-                const Eigen::Vector3d v = bF * G.col(p).cross(G.col(q));
-                block(0, 1) += v.z();
-                block(1, 0) -= v.z();
-                block(0, 2) -= v.y();
-                block(2, 0) += v.y();
-                block(1, 2) += v.x();
-                block(2, 1) -= v.x();
-                K.block<3, 3>(3 * q, 3 * p) += block.transpose();
-            }
+                    double w, PairTerms& terms, HexStiffness& K) {
+    terms.scalar.noalias() += (w * form.a) * (G.transpose() * G);
+    if (form.b != 0.0) {
+        const Eigen::Matrix3d bF = w * form.b * F;
+        for (int q = 1, k = 0; q < 8; ++q)
+            for (int p = 0; p < q; ++p, ++k)
+                terms.twist[std::size_t(k)].noalias() += bF * G.col(p).cross(G.col(q));
+    }
+    if (form.c != 0.0) {
+        const Eigen::Matrix<double, 3, 8> CG = cofactor(F) * G;
+        const auto g = Eigen::Map<const HexVector>(CG.data());
+        K.noalias() += (w * form.c) * g * g.transpose();
+    }
+}
+
+void expand(const PairTerms& terms, HexStiffness& K) {
+    for (int q = 0, k = 0; q < 8; ++q) {
+        for (int p = 0; p < q; ++p, ++k) {
+            const Eigen::Vector3d& v = terms.twist[std::size_t(k)];
+            Eigen::Matrix3d block;
+            block << terms.scalar(p, q), v.z(), -v.y(), //
+                -v.z(), terms.scalar(p, q), v.x(),      //
+                v.y(), -v.x(), terms.scalar(p, q);
             K.block<3, 3>(3 * p, 3 * q) += block;
+            K.block<3, 3>(3 * q, 3 * p) += block.transpose();
         }
+        K.block<3, 3>(3 * q, 3 * q).diagonal().array() += terms.scalar(q, q);
+    }
 }
 
 void addPointHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool project,
-                     const HexGradients& G, double w, HexStiffness& K) {
+                     const HexGradients& G, double w, PairTerms& terms, HexStiffness& K) {
     if (project)
         addHessian(projectedFHessian(F, form), G, w, K);
     else
-        addFormHessian(F, form, G, w, K);
+        addFormHessian(F, form, G, w, terms, K);
 }
 
 } // namespace
@@ -125,6 +144,7 @@ void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterial
     out.gradient.setZero();
     out.hessian.setZero();
     out.energy = hexEnergy(u, q, m, integration, &out.minDetF);
+    PairTerms terms;
     for (std::size_t p = 0; p < 8; ++p) {
         const Eigen::Matrix3d H = u * q.gradients[p].transpose();
         const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + H;
@@ -136,7 +156,7 @@ void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterial
             form = {form.a + vol.a, form.b + vol.b, form.c + vol.c};
         }
         addGradient(P, q.gradients[p], q.weights[p], out.gradient);
-        addPointHessian(F, form, projectHessian, q.gradients[p], q.weights[p], out.hessian);
+        addPointHessian(F, form, projectHessian, q.gradients[p], q.weights[p], terms, out.hessian);
     }
     if (!full) {
         const Eigen::Matrix3d H = u * q.centreGradients.transpose();
@@ -144,8 +164,10 @@ void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterial
         addGradient(volumetricStress(H, m.lambda), q.centreGradients, q.centreWeight,
                     out.gradient);
         addPointHessian(F, volumetricHessianForm(F, m.lambda), projectHessian, q.centreGradients,
-                        q.centreWeight, out.hessian);
+                        q.centreWeight, terms, out.hessian);
     }
+    if (!projectHessian)
+        expand(terms, out.hessian);
 }
 
 } // namespace sf
