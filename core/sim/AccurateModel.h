@@ -158,7 +158,8 @@ private:
     std::unique_ptr<HexSparsity> sparsity_;
     std::unique_ptr<CholeskyFactor> factor_;
     std::unique_ptr<PreconditionedCg> cg_;
-    bool refactor_ = true; // the factor is stale as a preconditioner
+    bool refactor_ = true;           // the factor is stale as a preconditioner
+    std::vector<int> factorContact_; // the contact set the factor was made with
     // The load step's move of the fixed DOFs (zero at the free ones), while
     // assemble() adds K lift_ to the gradient (predict()).
     Eigen::VectorXd lift_;

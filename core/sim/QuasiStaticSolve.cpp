@@ -241,7 +241,10 @@ bool AccurateModel::direction(AccurateSolveStats& stats, double& penalty) {
     for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
         rhs_[sparsity_->permuted(int(dof))] = -gradient_[dof];
     bool solved = false;
-    if (factor_->valid() && !refactor_) {
+    // A changed contact set changes the Hessian by the penalty's k (1e6 times
+    // the elastic stiffness) at a few vertices: CG then needed 3-5 times the
+    // iterations (bench_accurate, growing contact), more than a new factor.
+    if (factor_->valid() && !refactor_ && contact_ == factorContact_) {
         const CgResult cg = cg_->solve(sparsity_->matrix(), *factor_, rhs_, permutedStep_,
                                       std::min(kCgTolerance, stats.relativeResidual),
                                       kCgMaxIterations);
@@ -286,6 +289,8 @@ bool AccurateModel::factorize(bool shiftIfSingular, AccurateSolveStats& stats) {
     }
     stats.factorMilliseconds += millisecondsSince(start);
     refactor_ = !ok;
+    if (ok)
+        factorContact_ = contact_;
     return ok;
 }
 

@@ -12,6 +12,7 @@
 #include "sim/AccurateModel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -27,29 +28,41 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-void warmFrames(int nx, int ny, int nz, int frames, int threads) {
+// Frame f's targets. Fixed patch: the top's centre disc (radius 0.15 of the
+// width) 1% of the thickness deeper each frame. Growing contact: a paraboloid
+// indenter, the same depth at the centre, its contact radius growing with the
+// square root of the depth (Hertz) up to 0.3 of the width: vertices join the
+// contact set every frame, as in training, and the old factor lacks their
+// penalty stiffness.
+void frameTargets(const HexGrid& grid, double width, double top, int f, int frames, bool growing,
+                  TandemTargets& targets) {
+    const double depth = 0.01 * (f + 1) * top;
+    const double radius = growing ? 0.3 * width * std::sqrt((f + 1.0) / frames) : 0.15 * width;
+    targets.vertices.clear();
+    targets.positions.clear();
+    for (int n : nodesAt(grid, 2, top)) {
+        const Eigen::Vector3d& p = grid.nodes[std::size_t(n)];
+        const double r = (p.head<2>() - Eigen::Vector2d(width / 2, width / 2)).norm();
+        if (r >= radius)
+            continue;
+        const double d = growing ? depth * (1.0 - r * r / (radius * radius)) : depth;
+        targets.vertices.push_back(n);
+        targets.positions.push_back(p - Eigen::Vector3d(0, 0, d));
+    }
+}
+
+void warmFrames(int nx, int nz, int frames, int threads, bool growing = false) {
     const double h = 0.01;
-    const HexGrid grid = boxGrid(nx, ny, nz, h);
+    const HexGrid grid = boxGrid(nx, nx, nz, h);
     AccurateSettings s;
     s.fixedNodes = nodesAt(grid, 2, 0.0);
     s.threads = threads;
-    const double top = nz * h;
-    std::vector<int> patch;
-    for (int n : nodesAt(grid, 2, top)) {
-        const Eigen::Vector3d& p = grid.nodes[std::size_t(n)];
-        if ((p.head<2>() - Eigen::Vector2d(nx * h / 2, ny * h / 2)).norm() < 0.15 * nx * h)
-            patch.push_back(n);
-    }
     AccurateModel model(grid, s, embedPoints(grid.nodes, grid));
     TandemTargets targets;
-    targets.vertices = patch;
     std::vector<double> ms, iterations, factor, factorizations, cg;
     double firstMs = 0.0, firstFactorMs = 0.0;
     for (int f = 0; f < frames; ++f) {
-        targets.positions.clear();
-        for (int n : patch) // 1% of the thickness deeper each frame
-            targets.positions.push_back(grid.nodes[std::size_t(n)] -
-                                        Eigen::Vector3d(0, 0, 0.01 * (f + 1) * top));
+        frameTargets(grid, nx * h, nz * h, f, frames, growing, targets);
         const AccurateSolveStats stats = model.solve(targets);
         if (f == 0) {
             firstMs = stats.milliseconds;
@@ -64,9 +77,10 @@ void warmFrames(int nx, int ny, int nz, int frames, int threads) {
         if (!stats.converged)
             std::printf("  frame %d did not converge (residual %.1e)\n", f, stats.relativeResidual);
     }
-    std::printf("| warm frame | %d | %d | %d | %.0f | %.0f | %.0f | %.1f | %.1f | %.1f |\n",
-                model.elementCount(), 3 * model.nodeCount(), threads, median(iterations),
-                median(factorizations), median(cg), median(ms), firstMs, firstFactorMs);
+    std::printf("| %s | %d | %d | %d | %.0f | %.0f | %.0f | %.1f | %.1f | %.1f |\n",
+                growing ? "warm frame, growing contact" : "warm frame", model.elementCount(),
+                3 * model.nodeCount(), threads, median(iterations), median(factorizations),
+                median(cg), median(ms), firstMs, firstFactorMs);
 }
 
 void coldCompression(int n, double nu) {
@@ -96,11 +110,16 @@ int main(int argc, char** argv) {
     std::printf("| case | elements | DOFs | threads | Newton iterations | factorisations | CG iterations | ms per frame | first frame ms | its ms per factorisation |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (int threads : {1, 2})
-        warmFrames(12, 12, 6, 8, threads); // 864 elements
-    if (maxElements >= 7000)
-        warmFrames(30, 30, 8, 4, 2); // 7,200
-    if (maxElements >= 28000)
-        warmFrames(60, 60, 8, 3, 2); // 28,800: a pillow-like slab
+        warmFrames(12, 6, 8, threads); // 864 elements
+    warmFrames(12, 6, 8, 2, true);
+    if (maxElements >= 7000) {
+        warmFrames(30, 8, 4, 2); // 7,200
+        warmFrames(30, 8, 4, 2, true);
+    }
+    if (maxElements >= 28000) {
+        warmFrames(60, 8, 3, 2); // 28,800: a pillow-like slab
+        warmFrames(60, 8, 3, 2, true);
+    }
     std::printf("\n| case | elements | DOFs | converged | Newton iterations | factorisations | CG iterations | ms | relative residual |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (double nu : {0.3, 0.45, 0.49})
