@@ -62,6 +62,7 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     for (Eigen::VectorXd* y : {&lift_, &externalForce_, &load_, &startLoad_, &convergedLoad_, &fullLoad_, &convergedX_, &fixedTarget_,
                                &gradient_, &step_, &trial_, &start_, &rhs_, &permutedStep_})
         y->setZero(3 * nodeCount_);
+    factorContact_.reserve(std::size_t(skin_.weights.rows())); // copied when factorising
     elementEnergy_.assign(elements_.size(), 0.0);
     elementInverted_.assign(elements_.size(), 0);
     reset();
