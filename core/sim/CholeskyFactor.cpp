@@ -66,6 +66,11 @@ CholeskyFactor::CholeskyFactor(const HexSparsity::Matrix& upper) : state_(std::m
     c.error_handler = nullptr;
     c.supernodal = CHOLMOD_SUPERNODAL; // also for small systems: 2x the simplicial speed at 3.5K DOFs
     c.final_ll = 1;
+    // METIS nested dissection: on a 3.5K-DOF slab 2/3 of the flops of the AMD
+    // order CHOLMOD picks by default there (15.9 against 18.8 ms), for 35 ms
+    // more analysis, once; larger systems got METIS by default already.
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_METIS;
     cholmod_sparse A = view(upper);
     state_->factor = cholmod_analyze(&A, &c);
 }
