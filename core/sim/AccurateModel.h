@@ -139,7 +139,7 @@ private:
     bool newton(const SolveControl& control, AccurateSolveStats& stats, double loadFraction);
     bool lineSearch(double energy0, int inverted0, double slope, AccurateSolveStats& stats);
     void predict(AccurateSolveStats& stats);
-    bool direction(AccurateSolveStats& stats, double& penalty);
+    bool direction(double tolerance, AccurateSolveStats& stats, double& penalty);
     bool factorize(bool shiftIfSingular, AccurateSolveStats& stats);
     void setLoadStep(const TandemTargets& targets, double fraction);
     void summarise(const TandemTargets& targets, AccurateSolveStats& stats) const;

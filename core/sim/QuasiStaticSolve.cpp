@@ -186,7 +186,7 @@ void AccurateModel::predict(AccurateSolveStats& stats) {
     lifting_ = true;
     assemble(x_, false);
     double penalty = addPenaltyAndLoads(x_);
-    const bool solved = direction(stats, penalty);
+    const bool solved = direction(kCgTolerance, stats, penalty);
     lifting_ = false;
     x_.swap(trial_);
     if (!solved)
@@ -216,7 +216,7 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
             stats.cancelled = true;
             return false;
         }
-        if (!direction(stats, penalty))
+        if (!direction(std::min(kCgTolerance, stats.relativeResidual), stats, penalty))
             return false;
         double elastic = 0.0;
         int inverted = 0;
@@ -232,12 +232,13 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
 }
 
 // The Newton direction into step_. First by conjugate gradients on the exact
-// Hessian, preconditioned by the last factor (PreconditionedCg.h); when there
+// Hessian, preconditioned by the last factor (PreconditionedCg.h), to the
+// relative `tolerance` in the factor's norm; when there
 // is none, CG does not converge or meets negative curvature, the Hessian is
 // factorised afresh: the exact one where it is definite (quadratic
 // convergence near the solution), else the per-quadrature-point projected
 // one, positive semi-definite by construction (a descent direction).
-bool AccurateModel::direction(AccurateSolveStats& stats, double& penalty) {
+bool AccurateModel::direction(double tolerance, AccurateSolveStats& stats, double& penalty) {
     for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
         rhs_[sparsity_->permuted(int(dof))] = -gradient_[dof];
     bool solved = false;
@@ -246,8 +247,7 @@ bool AccurateModel::direction(AccurateSolveStats& stats, double& penalty) {
     // iterations (bench_accurate, growing contact), more than a new factor.
     if (factor_->valid() && !refactor_ && contact_ == factorContact_) {
         const CgResult cg = cg_->solve(sparsity_->matrix(), *factor_, rhs_, permutedStep_,
-                                      std::min(kCgTolerance, stats.relativeResidual),
-                                      kCgMaxIterations);
+                                      tolerance, kCgMaxIterations);
         stats.cgIterations += cg.iterations;
         solved = cg.converged;
         // A preconditioner that needs many iterations has gone stale.
