@@ -5,6 +5,7 @@
 // thread counts, no allocation per iteration, cancellation and parameters;
 // the inexact Newton (CG preconditioned by an old factor) and the predictor
 // for moved supports.
+#include "AllocationCounter.h"
 #include "BoxGrid.h"
 #include "FiniteDifference.h"
 #include "common/Error.h"
@@ -20,27 +21,9 @@
 #include <QtTest>
 #include <algorithm>
 #include <atomic>
-#include <cstdlib>
 #include <functional>
-#include <new>
 #include <random>
 
-static std::atomic<bool> countAllocations{false};
-static std::atomic<long> allocations{0};
-
-void* operator new(std::size_t size) {
-    if (countAllocations)
-        ++allocations;
-    if (void* p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 using namespace sf;
 using sf::test::boxGrid;
@@ -451,13 +434,12 @@ void TestAccurateSolver::newtonIterationsAllocateNothing() {
     QVERIFY(model.solve(targets).converged);
     for (Eigen::Vector3d& p : targets.positions)
         p.z() -= 0.01;
-    allocations = 0;
-    countAllocations = true;
+    test::startCountingAllocations();
     const AccurateSolveStats stats = model.solve(targets);
-    countAllocations = false;
+    const long allocated = test::stopCountingAllocations();
     QVERIFY(stats.converged);
     QVERIFY(stats.newtonIterations >= 2);
-    QCOMPARE(allocations.load(), 0L);
+    QCOMPARE(allocated, 0L);
 }
 
 void TestAccurateSolver::cancellationKeepsTheLastState() {

@@ -2,6 +2,7 @@
 // decomposition, the rest preconditioner, and the co-rotational FEM's
 // invariants (rigid motions, momentum, a cantilever against beam theory,
 // constraints, sleep).
+#include "AllocationCounter.h"
 #include "BoxGrid.h"
 #include "common/Error.h"
 #include "sim/CoarseModel.h"
@@ -12,31 +13,11 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <QtTest>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <functional>
 #include <limits>
-#include <new>
 #include <random>
 
-// Counts heap allocations while `countAllocations` is set (step() must make none).
-static std::atomic<bool> countAllocations{false};
-static std::atomic<long> allocations{0};
-
-void* operator new(std::size_t size) {
-    if (countAllocations)
-        ++allocations;
-    if (void* p = std::malloc(size ? size : 1))
-        return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 Q_DECLARE_METATYPE(Eigen::Vector3d)
 
@@ -338,11 +319,9 @@ void TestCoarseModel::restPreconditionerSolvesRestSystem() {
     const Eigen::VectorXd r = Eigen::VectorXd::Random(n);
     const Eigen::VectorXd expected = Ak.ldlt().solve(r(kept));
     Eigen::VectorXd z = r;
-    allocations = 0;
-    countAllocations = true;
+    test::startCountingAllocations();
     P.apply(z, z);
-    countAllocations = false;
-    QCOMPARE(allocations.load(), 0L);
+    QCOMPARE(test::stopCountingAllocations(), 0L);
     for (int dof = 0; dof < n; ++dof)
         if (eliminated[std::size_t(dof)])
             QCOMPARE(z[dof], 0.0);
@@ -647,8 +626,7 @@ void TestCoarseModel::stepAllocatesNothing() {
         CoarseModel model(grid, settings);
         Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * grid.nodeCount());
         model.step();
-        allocations = 0;
-        countAllocations = true;
+        test::startCountingAllocations();
         for (int s = 0; s < 50; ++s) {
             f[f.size() - 1] = 0.01 * std::sin(0.3 * s);
             model.setExternalForces(f);
@@ -658,8 +636,7 @@ void TestCoarseModel::stepAllocatesNothing() {
             model.step();
             model.correctPositions(model.positions());
         }
-        countAllocations = false;
-        QCOMPARE(allocations.load(), 0L);
+        QCOMPARE(test::stopCountingAllocations(), 0L);
     }
 }
 
