@@ -32,8 +32,6 @@ public:
 
     // Press depth as a fraction of the object's thickness under the press point.
     void setDepthFraction(double fraction) { depthFraction_ = fraction; }
-    double depthFraction() const { return depthFraction_; }
-    double toolRadius() const { return scene_.toolRadius; }
     // The frame shown last (number 0: none yet).
     const InteractiveFrame& shownFrame() const;
     // The thread the model steps on (for tests: never the GUI thread).
