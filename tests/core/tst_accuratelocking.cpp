@@ -80,7 +80,10 @@ HexGrid cookMembrane(int n) {
 }
 
 // The tip's vertical displacement under a total shear load 1 on the right
-// edge, with E = 1, in the small-load limit: the load is scaled by 1e-3 and
+// edge, with E = 1, in the small-load limit. "Tip" is the midpoint (48, 52)
+// of the loaded edge, where the literature measures it (Simo & Rifai 1990,
+// FinEtools' cookstress): the upper corner (48, 60) moves ~5% more, 25.1
+// converged, which is no reference. The load is scaled by 1e-3 and
 // the displacement by 1e3, so the Neo-Hookean model answers linearly (to
 // ~1e-3; smaller loads hit the precision of positions ~50 m from the origin).
 // Plane strain: every z is held.
@@ -105,7 +108,7 @@ double cookTip(int n, double youngs, double nu, VolumeIntegration integration) {
     model.setExternalForces(f);
     if (!model.solve({}).converged)
         return NAN;
-    const int tip = n + (n + 1) * n; // (48, 60), z = 0
+    const int tip = n + (n + 1) * (n / 2); // (48, 52), z = 0
     return (model.positions()[3 * tip + 1] - model.restPositions()[3 * tip + 1]) / epsilon;
 }
 
@@ -153,10 +156,8 @@ void TestAccurateLocking::cookMembraneReachesReference_data() {
     QTest::newRow("plane strain") << false;
 }
 
-// The tip displacement converges: 32 x 32 within 1% of 64 x 64. The reference
-// 23.96 (e.g. Simo & Rifai 1990) is for plane stress, E = 1, nu = 1/3; this
-// discretisation converges to ~25.1 there, with full as well as selective
-// integration, so 4-5% above it: checked at 5% until the gap is explained.
+// The tip displacement converges: 32 x 32 within 1% of 64 x 64; and for
+// plane stress (E = 1, nu = 1/3) it is within 3% of the converged 23.96.
 void TestAccurateLocking::cookMembraneReachesReference() {
     QFETCH(bool, planeStress);
     const Eigen::Vector2d m = planeStress ? planeStressAsPlaneStrain(1.0, 1.0 / 3.0)
@@ -166,7 +167,7 @@ void TestAccurateLocking::cookMembraneReachesReference() {
     qInfo("32 x 32: tip %.3f, 64 x 64: %.3f", tip, fine);
     QVERIFY2(std::abs(tip / fine - 1.0) < 0.01, qPrintable(QString::number(tip / fine)));
     if (planeStress)
-        QVERIFY2(std::abs(tip / 23.96 - 1.0) < 0.05, qPrintable(QString::number(tip)));
+        QVERIFY2(std::abs(tip / 23.96 - 1.0) < 0.03, qPrintable(QString::number(tip)));
 }
 
 // At nu = 0.4999 (plane strain) fully integrated hexahedra lock: the tip hardly
