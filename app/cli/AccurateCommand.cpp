@@ -19,9 +19,19 @@
 namespace sf::cli {
 namespace {
 
+// A frame that did not converge, as its solve left it: how far from the
+// tolerance and after how much work, so a user can tell a nearly converged
+// frame (raise --newton-max-iterations) from a hopeless one.
+struct FailedFrame {
+    int frame = 0;
+    double relativeResidual = 0.0;
+    int newtonIterations = 0;
+    double loadFraction = 0.0; // of the frame's change kept
+};
+
 struct Totals {
     std::vector<double> solveMs, iterations;
-    std::vector<int> failed; // frames that did not converge
+    std::vector<FailedFrame> failed;
     double maxDetail = 0.0, maxConstraintError = 0.0, maxResidual = 0.0;
     int contactFrames = 0;
     bool finite = true;
@@ -32,7 +42,7 @@ void add(Totals& t, int index, const TandemFrame& f) {
     t.solveMs.push_back(s.milliseconds);
     t.iterations.push_back(s.newtonIterations);
     if (!s.converged)
-        t.failed.push_back(index);
+        t.failed.push_back({index, s.relativeResidual, s.newtonIterations, s.loadFraction});
     t.maxResidual = std::max(t.maxResidual, s.relativeResidual);
     t.maxConstraintError = std::max(t.maxConstraintError, s.maxConstraintErrorRelative);
     t.contactFrames += !f.contactVertices.empty();
@@ -43,11 +53,42 @@ void add(Totals& t, int index, const TandemFrame& f) {
     t.finite = t.finite && f.coarse.finite;
 }
 
-std::string frameList(const std::vector<int>& frames) {
+// stderr lists this many failed frames in full; a long failing run would
+// otherwise bury the summary.
+constexpr std::size_t kFramesListed = 20;
+
+std::string frameList(const std::vector<FailedFrame>& frames) {
     std::string text;
-    for (std::size_t i = 0; i < frames.size() && i < 20; ++i)
-        text += (i ? ", " : "") + std::to_string(frames[i]);
-    return frames.size() > 20 ? text + ", ..." : text;
+    for (std::size_t i = 0; i < frames.size() && i < kFramesListed; ++i)
+        text += (i ? ", " : "") + std::to_string(frames[i].frame);
+    return frames.size() > kFramesListed ? text + ", ..." : text;
+}
+
+void reportFailures(const std::string& path, const std::vector<FailedFrame>& frames,
+                    int frameCount) {
+    std::fprintf(stderr,
+                 "error: %s: %zu of %d frames did not converge (frames %s); each kept its last "
+                 "converged state\n",
+                 path.c_str(), frames.size(), frameCount, frameList(frames).c_str());
+    for (std::size_t i = 0; i < frames.size() && i < kFramesListed; ++i)
+        std::fprintf(stderr,
+                     "  frame %d: relative residual %.3g after %d Newton iteration%s; kept load "
+                     "fraction %.3g\n",
+                     frames[i].frame, frames[i].relativeResidual, frames[i].newtonIterations,
+                     frames[i].newtonIterations == 1 ? "" : "s", frames[i].loadFraction);
+    if (frames.size() > kFramesListed)
+        std::fprintf(stderr, "  ... and %zu more (all in the JSON report's failed_frame_details)\n",
+                     frames.size() - kFramesListed);
+}
+
+QJsonArray failedFrameDetails(const std::vector<FailedFrame>& frames) {
+    QJsonArray details;
+    for (const FailedFrame& f : frames)
+        details.append(QJsonObject{{"frame", f.frame},
+                                   {"relative_residual", f.relativeResidual},
+                                   {"newton_iterations", f.newtonIterations},
+                                   {"load_fraction", f.loadFraction}});
+    return details;
 }
 
 } // namespace
@@ -96,9 +137,10 @@ int runAccurate(const Args& argv) {
     report.set("newton_tolerance", settings.newtonTolerance);
     report.set("converged_frames", trajectory.frameCount() - int(totals.failed.size()));
     QJsonArray failed;
-    for (int f : totals.failed)
-        failed.append(f);
+    for (const FailedFrame& f : totals.failed)
+        failed.append(f.frame);
     report.set("failed_frames", failed);
+    report.set("failed_frame_details", failedFrameDetails(totals.failed));
     report.set("max_relative_residual", totals.maxResidual);
     report.set("contact_frames", totals.contactFrames);
     report.set("max_constraint_error_cells", totals.maxConstraintError);
@@ -107,11 +149,7 @@ int runAccurate(const Args& argv) {
     report.set("all_finite", totals.finite);
     report.print(args.flag("json"));
     if (!totals.failed.empty()) {
-        std::fprintf(stderr,
-                     "error: %s: %zu of %d frames did not converge (frames %s); each kept its last "
-                     "converged state\n",
-                     path.c_str(), totals.failed.size(), trajectory.frameCount(),
-                     frameList(totals.failed).c_str());
+        reportFailures(path, totals.failed, trajectory.frameCount());
         return 1;
     }
     return totals.finite ? 0 : 1;

@@ -1,15 +1,20 @@
 // stampforge-cli accurate: the coarse and the accurate model in tandem along a
 // press and a slide, on the bundled sample and on a real-world mesh; the
-// contract fields; a frame that cannot converge reported with exit 1; bad
-// options refused with exit 2; the project never changed.
+// contract fields; a frame that cannot converge reported with exit 1, its
+// residual and iteration count on stderr and in the JSON; bad options refused
+// with exit 2; the project never changed.
 #include "CliRunner.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMap>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <cmath>
 
 class TestCliAccurate : public QObject {
     Q_OBJECT
@@ -29,12 +34,34 @@ private:
         return path;
     }
 
+    // stderr's per-frame lines ("  frame 12: relative residual 3.1e-3 after 30
+    // Newton iterations; kept load fraction 0.5"), by frame.
+    struct FailureLine {
+        double residual, fraction;
+        int iterations;
+    };
+    static QMap<int, FailureLine> failureLines(const QByteArray& err) {
+        static const QRegularExpression line(
+            R"(^  frame (\d+): relative residual (\S+) after (\d+) Newton iterations?; kept load )"
+            R"(fraction (\S+)$)",
+            QRegularExpression::MultilineOption);
+        QMap<int, FailureLine> lines;
+        for (auto it = line.globalMatch(QString::fromUtf8(err)); it.hasNext();) {
+            const QRegularExpressionMatch m = it.next();
+            const FailureLine f{m.captured(2).toDouble(), m.captured(4).toDouble(),
+                                m.captured(3).toInt()};
+            lines.insert(m.captured(1).toInt(), f);
+        }
+        return lines;
+    }
+
 private slots:
     void initTestCase();
     void pressAndSlide_data();
     void pressAndSlide();
     void realWorldMeshPress();
     void frameThatCannotConvergeExitsOne();
+    void manyFailedFramesListedUpToTwenty();
     void badOptionsExitTwo_data();
     void badOptionsExitTwo();
     void needsTheAccurateGrid();
@@ -97,6 +124,49 @@ void TestCliAccurate::frameThatCannotConvergeExitsOne() {
     QCOMPARE(r.json["all_finite"].toBool(), true); // the last converged state, never NaN
     QVERIFY2(r.err.contains("did not converge (frames " +
                             QByteArray::number(failed.first().toInt())),
+             r.err.constData());
+
+    // Each failed frame with its own residual and iteration count, the same on
+    // stderr (3 digits) as in the JSON.
+    const double tolerance = r.json["newton_tolerance"].toDouble();
+    const QJsonArray details = r.json["failed_frame_details"].toArray();
+    const QMap<int, FailureLine> lines = failureLines(r.err);
+    QCOMPARE(details.size(), failed.size());
+    QCOMPARE(lines.size(), failed.size());
+    for (qsizetype i = 0; i < details.size(); ++i) {
+        const QJsonObject d = details[i].toObject();
+        const int frame = d["frame"].toInt();
+        QCOMPARE(frame, failed[i].toInt());
+        const double residual = d["relative_residual"].toDouble();
+        QVERIFY2(std::isfinite(residual) && residual > tolerance,
+                 qPrintable(QString::number(residual)));
+        QVERIFY(residual <= r.json["max_relative_residual"].toDouble());
+        QCOMPARE(d["newton_iterations"].toInt(), 1); // --newton-max-iterations 1
+        const double fraction = d["load_fraction"].toDouble(-1.0);
+        QVERIFY(fraction >= 0.0 && fraction < 1.0);
+        QVERIFY2(lines.contains(frame), r.err.constData());
+        const FailureLine& line = lines[frame];
+        QVERIFY2(std::abs(line.residual - residual) <= 1e-2 * residual, r.err.constData());
+        QCOMPARE(line.iterations, d["newton_iterations"].toInt());
+        QVERIFY2(std::abs(line.fraction - fraction) <= 1e-2, r.err.constData());
+    }
+}
+
+void TestCliAccurate::manyFailedFramesListedUpToTwenty() {
+    // A slide held to one Newton iteration fails more than 20 frames: stderr
+    // details the first 20 and counts the rest; the JSON has them all.
+    const Result r = run({"accurate", capsule_, "--trajectory", "slide", "--frames", "40",
+                          "--newton-max-iterations", "1", "--load-halvings", "0",
+                          "--newton-tolerance", "1e-10", "--json"});
+    QCOMPARE(r.exitCode, 1);
+    const QJsonArray failed = r.json["failed_frames"].toArray();
+    QVERIFY2(failed.size() > 20, "fewer than 21 frames failed: the cap is not reached");
+    QCOMPARE(r.json["failed_frame_details"].toArray().size(), failed.size());
+    const QMap<int, FailureLine> lines = failureLines(r.err);
+    QCOMPARE(lines.size(), 20);
+    QCOMPARE(lines.firstKey(), failed.first().toInt());
+    QCOMPARE(lines.lastKey(), failed[19].toInt());
+    QVERIFY2(r.err.contains("and " + QByteArray::number(failed.size() - 20) + " more"),
              r.err.constData());
 }
 
