@@ -1,6 +1,7 @@
 // The accurate stage in the window: the grid built from the panel off the GUI
 // thread and undone; "solve accurate" for a probe pressing the ball, whose skin
-// shows as a ghost with a heat map of the detail; a long solve cancelled.
+// shows as a ghost with a heat map of the detail, run off the GUI thread and
+// summarised in the status bar (Newton iterations, time); a long solve cancelled.
 #include "../core/ShapeFixtures.h"
 
 #include "AccurateTools.h"
@@ -17,10 +18,15 @@
 #include <QAction>
 #include <QApplication>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QScopeGuard>
+#include <QSemaphore>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
+#include <QThreadPool>
 #include <QtTest>
 
 using namespace sf;
@@ -125,14 +131,41 @@ void TestAccurateTools::solveWhilePressingShowsTheDetail() {
     QTest::qWait(300); // pressed in
     QSignalSpy done(tools()->solveJob(), &gui::AccurateSolveJob::finished);
     QSignalSpy progress(tools()->solveJob(), &gui::AccurateSolveJob::progressed);
-    tools()->solveAction()->trigger();
-    QVERIFY(!tools()->solveAction()->isEnabled()); // one solve at a time
+    {
+        // The solve is off the GUI thread: with the thread pool's one thread
+        // held here, "solve" returns at once and the solve waits its turn. A
+        // solve run in the action's slot would be over before trigger() returned.
+        QThreadPool* pool = QThreadPool::globalInstance();
+        const int threads = pool->maxThreadCount();
+        QSemaphore held, release;
+        const auto restore = qScopeGuard([&] {
+            release.release();
+            pool->setMaxThreadCount(threads);
+        });
+        pool->setMaxThreadCount(1);
+        pool->start([&] {
+            held.release();
+            release.acquire();
+        });
+        QVERIFY(held.tryAcquire(1, 10000));
+        tools()->solveAction()->trigger();
+        QVERIFY(tools()->solveJob()->running());
+        QVERIFY(!tools()->solveAction()->isEnabled()); // one solve at a time
+    }
     QVERIFY(done.wait(60000));
     const auto result = done.first().first().value<gui::AccurateSolveResult>();
     QVERIFY2(result.ok(), result.error.c_str());
     QVERIFY(result.stats.converged);
     QVERIFY(result.stats.newtonIterations > 0);
     QVERIFY(progress.count() > 0);
+    // The status bar gives the solve's own iteration count and time.
+    const QString status = window_->statusBar()->currentMessage();
+    const QRegularExpressionMatch m =
+        QRegularExpression(R"((\d+) Newton iterations?, (\d+) ms)").match(status);
+    QVERIFY2(m.hasMatch(), qPrintable(status));
+    QCOMPARE(m.captured(1).toInt(), result.stats.newtonIterations);
+    QVERIFY2(std::abs(m.captured(2).toDouble() - result.stats.milliseconds) <= 0.5 + 1e-9,
+             qPrintable(status + " vs " + QString::number(result.stats.milliseconds)));
     double largest = 0.0;
     for (std::size_t i = 0; i < result.accurateSkin.size(); ++i) {
         QVERIFY(result.accurateSkin[i].allFinite());
