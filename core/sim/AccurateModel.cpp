@@ -107,6 +107,7 @@ HexNodes AccurateModel::displacement(const Eigen::VectorXd& x, int e) const {
 void AccurateModel::reset() {
     x_ = x0_;
     convergedX_ = x0_;
+    fixedTarget_ = x0_;
     externalForce_.setZero();
     convergedLoad_.setZero();
 }
@@ -116,6 +117,7 @@ void AccurateModel::setPositions(const Eigen::VectorXd& x) {
         throw InvalidParameter("positions", "must be 3 x " + std::to_string(nodeCount_) +
                                                 " finite values");
     x_ = x;
+    fixedTarget_ = x;
 }
 
 void AccurateModel::setExternalForces(const Eigen::VectorXd& f) {

@@ -71,6 +71,8 @@ struct AccurateSolveStats {
     int loadSteps = 0;         // converged ones
     int loadHalvings = 0;
     double loadFraction = 0.0; // 1 when converged
+    // Of the state returned, against the frame's full targets and loads: when
+    // the solve failed, the kept state's distance from the frame's equilibrium.
     double relativeResidual = 0.0;
     double energy = 0.0;
     double maxConstraintError = 0.0;         // m, max_j |(Aa x)_j - target_j|
@@ -121,6 +123,19 @@ public:
     // The deformed volume: sum over elements and Gauss points of w det F.
     double volume(const Eigen::VectorXd& x) const;
 
+    // The system solve() minimises, by its own assembly (the colour-parallel
+    // element loop, the tandem penalty, the loads, the fixed DOFs eliminated),
+    // at x with `targets` at full weight: for the derivative tests. The energy,
+    // its gradient (zero at fixed DOFs) and its Hessian in the original DOF
+    // order (identity rows at fixed DOFs). Not during a solve.
+    struct Linearisation {
+        double energy = 0.0;
+        Eigen::VectorXd gradient;
+        Eigen::SparseMatrix<double> hessian;
+        int invertedElements = 0;
+    };
+    Linearisation linearise(const Eigen::VectorXd& x, const TandemTargets& targets, bool project);
+
 private:
     struct Shape {
         HexNodes offsets; // rest corners minus corner 0
@@ -141,8 +156,10 @@ private:
     void predict(AccurateSolveStats& stats);
     bool direction(double tolerance, AccurateSolveStats& stats, double& penalty);
     bool factorize(bool shiftIfSingular, AccurateSolveStats& stats);
-    void setLoadStep(const TandemTargets& targets, double fraction);
+    void setLoadStep(const TandemTargets& targets, double fraction); // targets and loads
+    void moveFixedDofs(double fraction);
     void summarise(const TandemTargets& targets, AccurateSolveStats& stats) const;
+    double relativeResidual(const Eigen::VectorXd& x);
     void addShape(const HexNodes& offsets);
 
     AccurateSettings settings_;
@@ -169,7 +186,9 @@ private:
     Eigen::VectorXd x0_, x_, externalForce_, nodalGravity_;
     // Loads and targets of the current load step; of the last converged one.
     Eigen::VectorXd load_, startLoad_, convergedLoad_, fullLoad_;
-    Eigen::VectorXd convergedX_, fixedTarget_; // the last solve's state; the fixed DOFs' goal
+    // The last solve's state; the fixed DOFs' goal (setPositions), kept until
+    // a solve gets there.
+    Eigen::VectorXd convergedX_, fixedTarget_;
     std::vector<int> contact_;
     std::vector<Eigen::Vector3d> target_, startTarget_;
     // Newton buffers, sized once.

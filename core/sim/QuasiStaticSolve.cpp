@@ -69,11 +69,11 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     if (settings_.gravityEnabled)
         fullLoad_ += nodalGravity_;
     startLoad_ = convergedLoad_;
-    fixedTarget_ = x_; // where the fixed DOFs go; they start from convergedX_
     double done = 0.0, increment = 1.0;
     while (done < 1.0 && !stats.cancelled) {
         const double fraction = std::min(1.0, done + increment);
         setLoadStep(targets, fraction);
+        moveFixedDofs(fraction);
         // The fixed DOFs' move since the last converged load step (setPositions
         // may have put them at their goal already).
         for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
@@ -94,21 +94,80 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
             increment *= 0.5;
         }
     }
+    // x_'s free DOFs are the last converged load step's; its fixed ones go
+    // where that step put them (a failed step had moved them further).
+    moveFixedDofs(done);
     convergedLoad_ = startLoad_ + done * (fullLoad_ - startLoad_);
     convergedX_ = x_;
     stats.loadFraction = done;
     stats.converged = done == 1.0;
+    if (!stats.converged) { // the last residual was of a rejected iterate
+        setLoadStep(targets, 1.0);
+        trial_ = x_;
+        for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
+            if (fixedDof_[std::size_t(dof)])
+                trial_[dof] = fixedTarget_[dof];
+        stats.relativeResidual = relativeResidual(trial_);
+    }
     setLoadStep(targets, done);
     summarise(targets, stats);
     stats.milliseconds = millisecondsSince(start);
     return stats;
 }
 
+// The net force on the free DOFs over the forces in play, at x for the
+// current load step's targets and loads.
+double AccurateModel::relativeResidual(const Eigen::VectorXd& x) {
+    assemble(x, false);
+    addPenaltyAndLoads(x);
+    return gradient_.norm() / residualScale_;
+}
+
+AccurateModel::Linearisation AccurateModel::linearise(const Eigen::VectorXd& x,
+                                                      const TandemTargets& targets, bool project) {
+    checkTargets(targets);
+    if (x.size() != x_.size())
+        throw InvalidParameter("positions", "must be 3 x " + std::to_string(nodeCount_) + " values");
+    contact_ = targets.vertices;
+    target_ = targets.positions;
+    load_ = externalForce_;
+    if (settings_.gravityEnabled)
+        load_ += nodalGravity_;
+    assemble(x, project);
+    Linearisation out;
+    out.energy = addPenaltyAndLoads(x) - load_.dot(x - x0_);
+    for (std::size_t e = 0; e < elementEnergy_.size(); ++e) {
+        out.energy += elementEnergy_[e];
+        out.invertedElements += elementInverted_[e];
+    }
+    out.gradient = gradient_;
+    // The upper triangle, permuted, back to the full matrix in DOF order.
+    std::vector<int> dofAt(std::size_t(x.size()));
+    for (int dof = 0; dof < int(x.size()); ++dof)
+        dofAt[std::size_t(sparsity_->permuted(dof))] = dof;
+    std::vector<Eigen::Triplet<double>> entries;
+    const HexSparsity::Matrix& H = sparsity_->matrix();
+    for (int c = 0; c < H.outerSize(); ++c)
+        for (HexSparsity::Matrix::InnerIterator it(H, c); it; ++it) {
+            const int row = dofAt[std::size_t(it.row())], col = dofAt[std::size_t(c)];
+            entries.emplace_back(row, col, it.value());
+            if (row != col)
+                entries.emplace_back(col, row, it.value());
+        }
+    out.hessian.resize(x.size(), x.size());
+    out.hessian.setFromTriplets(entries.begin(), entries.end());
+    return out;
+}
+
 void AccurateModel::setLoadStep(const TandemTargets& targets, double fraction) {
     for (std::size_t i = 0; i < contact_.size(); ++i)
         target_[i] = startTarget_[i] + fraction * (targets.positions[i] - startTarget_[i]);
     load_ = startLoad_ + fraction * (fullLoad_ - startLoad_);
-    // Moved supports are a load too: their DOFs go the same fraction of the way.
+}
+
+// Moved supports are a load too: their DOFs go the same fraction of the way
+// from where the last solve left them (convergedX_) to their goal.
+void AccurateModel::moveFixedDofs(double fraction) {
     for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
         if (fixedDof_[std::size_t(dof)])
             x_[dof] = convergedX_[dof] + fraction * (fixedTarget_[dof] - convergedX_[dof]);

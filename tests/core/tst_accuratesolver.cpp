@@ -111,6 +111,8 @@ class TestAccurateSolver : public QObject {
 private slots:
     void assembledDerivatives_data();
     void assembledDerivatives();
+    void solverSystemDerivatives_data();
+    void solverSystemDerivatives();
     void patchTest_data();
     void patchTest();
     void rigidMotionsStayPut();
@@ -120,6 +122,7 @@ private slots:
     void cantileverConvergesUnderRefinement();
     void tandemTargetsHold();
     void failedStepsAreHalved();
+    void failedSolveKeepsTheLastConvergedStep();
     void threadCountGivesIdenticalResults();
     void newtonIterationsAllocateNothing();
     void cancellationKeepsTheLastState();
@@ -164,6 +167,93 @@ void TestAccurateSolver::assembledDerivatives() {
                                         finiteDifferenceJacobian(gradient, x, 1e-7));
     QVERIFY2(gError < 1e-6, qPrintable(QString::number(gError)));
     QVERIFY2(hError < 1e-6, qPrintable(QString::number(hError)));
+}
+
+void TestAccurateSolver::solverSystemDerivatives_data() {
+    QTest::addColumn<bool>("general");
+    QTest::addColumn<bool>("invert");
+    QTest::newRow("voxel grid") << false << false;
+    QTest::newRow("voxel grid, inverted element") << false << true;
+    QTest::newRow("distorted mesh, inverted element") << true << true;
+}
+
+// The system Newton solves, through the solver's own assembly (parallel
+// colours, the scatter into the permuted pattern, the tandem penalty, loads,
+// fixed DOFs): its gradient and Hessian against central differences of its
+// energy, on the free DOFs.
+void TestAccurateSolver::solverSystemDerivatives() {
+    QFETCH(bool, general);
+    QFETCH(bool, invert);
+    const HexGrid box = boxGrid(3, 3, 2, 0.1);
+    const HexGrid grid = general ? distorted(box, 0.15) : box;
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.gravityEnabled = true;
+    s.threads = 2;
+    s.tandemStiffness = 10.0; // stiff enough to matter, soft enough for differences
+    std::vector<Eigen::Vector3d> skin;
+    for (int n : nodesAt(grid, 2, 0.2))
+        skin.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0.01, 0.02, 0.03));
+    AccurateModel model(grid, s, embedPoints(skin, grid));
+    TandemTargets targets;
+    for (int j : {0, 5, 7}) {
+        targets.vertices.push_back(j);
+        targets.positions.push_back(skin[std::size_t(j)] + Eigen::Vector3d(0.0, 0.01, -0.02));
+    }
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * model.nodeCount());
+    f[3 * (model.nodeCount() - 1) + 1] = 50.0;
+    model.setExternalForces(f);
+    std::mt19937 rng(11);
+    std::normal_distribution<double> normal(0.0, 0.01);
+    Eigen::VectorXd x = model.restPositions();
+    std::vector<int> free;
+    std::vector<char> fixed(std::size_t(x.size()), 0);
+    for (int n : s.fixedNodes)
+        for (int axis = 0; axis < 3; ++axis)
+            fixed[std::size_t(3 * n + axis)] = 1;
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (!fixed[std::size_t(i)]) {
+            x[i] += normal(rng);
+            free.push_back(int(i));
+        }
+    if (invert) // a top corner pushed through its element
+        x.segment<3>(3 * (model.nodeCount() - 1)) -= Eigen::Vector3d(0.15, 0.15, 0.15);
+    const AccurateModel::Linearisation at = model.linearise(x, targets, false);
+    QCOMPARE(at.invertedElements > 0, invert);
+    QVERIFY(at.gradient.norm() > 1.0);
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (fixed[std::size_t(i)])
+            QCOMPARE(at.gradient[i], 0.0);
+    const auto onFree = [&](const Eigen::VectorXd& y) {
+        Eigen::VectorXd out(Eigen::Index(free.size()));
+        for (std::size_t k = 0; k < free.size(); ++k)
+            out[Eigen::Index(k)] = y[free[k]];
+        return out;
+    };
+    const auto embed = [&](const Eigen::VectorXd& yFree) {
+        Eigen::VectorXd y = x;
+        for (std::size_t k = 0; k < free.size(); ++k)
+            y[free[k]] = yFree[Eigen::Index(k)];
+        return y;
+    };
+    const auto energy = [&](const Eigen::VectorXd& y) { return model.linearise(embed(y), targets, false).energy; };
+    const auto gradient = [&](const Eigen::VectorXd& y) {
+        return onFree(model.linearise(embed(y), targets, false).gradient);
+    };
+    const Eigen::VectorXd xFree = onFree(x);
+    const double gError = relativeError(onFree(at.gradient), finiteDifferenceGradient(energy, xFree, 1e-7));
+    Eigen::MatrixXd H(free.size(), free.size());
+    const Eigen::MatrixXd full(at.hessian);
+    for (std::size_t a = 0; a < free.size(); ++a)
+        for (std::size_t b = 0; b < free.size(); ++b)
+            H(Eigen::Index(a), Eigen::Index(b)) = full(free[a], free[b]);
+    const double hError = relativeError(H, finiteDifferenceJacobian(gradient, xFree, 1e-7));
+    qInfo("gradient %.2e, Hessian %.2e", gError, hError);
+    QVERIFY2(gError < 1e-6, qPrintable(QString::number(gError)));
+    QVERIFY2(hError < 1e-6, qPrintable(QString::number(hError)));
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (fixed[std::size_t(i)])
+            QCOMPARE(full(i, i), 1.0);
 }
 
 void TestAccurateSolver::patchTest_data() {
@@ -400,6 +490,56 @@ void TestAccurateSolver::failedStepsAreHalved() {
     QVERIFY((results[0] - results[1]).cwiseAbs().maxCoeff() < 1e-5 * grid.cellSize);
 }
 
+// A solve that fails part of the way keeps the last converged load step:
+// its free nodes and its supports together (the supports' goal is kept for
+// the next solve), and reports that state's residual against the whole frame.
+void TestAccurateSolver::failedSolveKeepsTheLastConvergedStep() {
+    const HexGrid grid = boxGrid(3, 3, 3, 0.1);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    const std::vector<int> top = nodesAt(grid, 2, 0.3);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.fixedNodes.insert(s.fixedNodes.end(), top.begin(), top.end());
+    s.newtonMaxIterations = 2;
+    s.loadHalvings = 3;
+    AccurateModel model(grid, s);
+    Eigen::VectorXd goal = model.restPositions();
+    for (int n : top)
+        goal[3 * n + 2] -= 0.15; // 50% compression: not in 2 iterations per step
+    model.setPositions(goal);
+    const AccurateSolveStats failed = model.solve({});
+    qInfo("kept load fraction %.4f, residual %.2e after %d iterations", failed.loadFraction,
+          failed.relativeResidual, failed.newtonIterations);
+    QVERIFY(!failed.converged);
+    QVERIFY(failed.loadFraction > 0.0 && failed.loadFraction < 1.0);
+    QVERIFY(failed.relativeResidual > s.newtonTolerance && std::isfinite(failed.relativeResidual));
+    const Eigen::VectorXd kept = model.positions();
+    QVERIFY(kept.allFinite());
+    for (int n : top) // the supports where the kept step put them
+        QVERIFY(std::abs(kept[3 * n + 2] - (0.3 - failed.loadFraction * 0.15)) < 1e-12);
+    // That state is an equilibrium of its load step: a solve with the
+    // supports held there converges at once.
+    {
+        AccurateSettings t = s;
+        t.newtonMaxIterations = 30;
+        AccurateModel check(grid, t);
+        check.setPositions(kept);
+        const AccurateSolveStats again = check.solve({});
+        QVERIFY(again.converged);
+        QVERIFY((check.positions() - kept).cwiseAbs().maxCoeff() < 1e-6 * grid.cellSize);
+    }
+    // The goal is not forgotten: with more iterations the next solve gets there.
+    AccurateSettings more = s;
+    more.newtonMaxIterations = 30;
+    AccurateModel reference(grid, more);
+    reference.setPositions(goal);
+    QVERIFY(reference.solve({}).converged);
+    for (int attempt = 0; attempt < 20 && !model.solve({}).converged; ++attempt) {
+    }
+    for (int n : top)
+        QVERIFY(std::abs(model.positions()[3 * n + 2] - goal[3 * n + 2]) < 1e-12);
+    QVERIFY((model.positions() - reference.positions()).cwiseAbs().maxCoeff() < 1e-4 * grid.cellSize);
+}
+
 void TestAccurateSolver::threadCountGivesIdenticalResults() {
     const HexGrid grid = boxGrid(6, 5, 4, 0.05);
     Eigen::VectorXd reference;
@@ -465,8 +605,9 @@ void TestAccurateSolver::cancellationKeepsTheLastState() {
     QVERIFY(stats.cancelled);
     QCOMPARE(stats.newtonIterations, 1);
     QCOMPARE(int(residuals.size()), 2);
-    QCOMPARE(residuals.back(), stats.relativeResidual);
-    QVERIFY(model.positions().allFinite());
+    // The iteration is undone: the state kept is the start, and so is the residual.
+    QCOMPARE(stats.relativeResidual, residuals.front());
+    QVERIFY(model.positions() == model.restPositions());
     // Not cancelled, it converges.
     control = {};
     QVERIFY(model.solve({}, control).converged);
