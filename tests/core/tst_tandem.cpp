@@ -66,37 +66,71 @@ private slots:
     void cancelStopsTheRun();
 };
 
-void TestTandem::accurateSkinFollowsTheContact() {
-    const Scene s = ballScene(true);
-    TandemSimulation tandem(s.coarseGrid, s.coarse, s.accurateGrid, s.accurate, s.skin, 0.02);
+namespace {
+
+struct PressFigures {
     int contactFrames = 0;
-    double worstConstraint = 0.0, contactDetail = 0.0, freeDetail = 0.0, maxMove = 0.0;
+    bool allConverged = true;
+    double worstConstraint = 0.0; // cells
+    double contactDetail = 0.0, freeDetail = 0.0, maxMove = 0.0; // m
+    std::vector<std::vector<Eigen::Vector3d>> sa;                 // per contact frame
+};
+
+PressFigures runPress(const Scene& s) {
+    TandemSimulation tandem(s.coarseGrid, s.coarse, s.accurateGrid, s.accurate, s.skin, 0.02);
+    PressFigures p;
     tandem.run(s.press, [&](int, const TandemFrame& frame) {
-        QVERIFY(frame.accurate.converged);
-        QCOMPARE(frame.detail.size(), s.skin.positions.size());
+        p.allConverged = p.allConverged && frame.accurate.converged &&
+                         frame.detail.size() == s.skin.positions.size();
         if (frame.contactVertices.empty())
             return;
-        ++contactFrames;
-        worstConstraint = std::max(worstConstraint, frame.accurate.maxConstraintErrorRelative);
+        ++p.contactFrames;
+        p.sa.push_back(frame.sa);
+        p.worstConstraint = std::max(p.worstConstraint, frame.accurate.maxConstraintErrorRelative);
         std::vector<char> inContact(frame.detail.size(), 0);
         for (int j : frame.contactVertices) {
             inContact[std::size_t(j)] = 1;
-            contactDetail = std::max(contactDetail, frame.detail[std::size_t(j)].norm());
+            p.contactDetail = std::max(p.contactDetail, frame.detail[std::size_t(j)].norm());
         }
         for (std::size_t j = 0; j < frame.detail.size(); ++j) {
-            maxMove = std::max(maxMove, (frame.sc[j] - s.skin.positions[j]).norm());
+            p.maxMove = std::max(p.maxMove, (frame.sc[j] - s.skin.positions[j]).norm());
             if (!inContact[j])
-                freeDetail = std::max(freeDetail, frame.detail[j].norm());
+                p.freeDetail = std::max(p.freeDetail, frame.detail[j].norm());
         }
     });
-    qInfo("%d contact frames: constraint error %.2e cells, detail %.2e m in contact, %.2e m "
-          "elsewhere, coarse skin moved %.2e m",
-          contactFrames, worstConstraint, contactDetail, freeDetail, maxMove);
-    QVERIFY(contactFrames >= 4);
-    QVERIFY(maxMove > 1e-3);
-    QVERIFY(worstConstraint < 1e-4);
-    QVERIFY(contactDetail < 1e-4 * s.accurateGrid.cellSize);
-    QVERIFY(freeDetail > 0.02 * maxMove); // the layered object deforms its own way
+    return p;
+}
+
+} // namespace
+
+// The constraint holds to the penalty's ~1e-6 cells (kTandemStiffness), and
+// away from the contact the accurate skin differs from the coarse one. That
+// detail has two causes, both the method's to capture: the accurate model
+// itself (finer, non-linear: a homogeneous ball shows it too) and the
+// material; the stiff shell changes the accurate skin by a good part of it.
+void TestTandem::accurateSkinFollowsTheContact() {
+    const Scene layeredBall = ballScene(true);
+    const PressFigures layered = runPress(layeredBall);
+    const PressFigures homogeneous = runPress(ballScene(false));
+    double shellEffect = 0.0;
+    for (std::size_t f = 0; f < std::min(layered.sa.size(), homogeneous.sa.size()); ++f)
+        for (std::size_t j = 0; j < layered.sa[f].size(); ++j)
+            shellEffect = std::max(shellEffect, (layered.sa[f][j] - homogeneous.sa[f][j]).norm());
+    for (const PressFigures& p : {layered, homogeneous})
+        qInfo("%d contact frames: constraint error %.2e cells, detail %.2e m in contact, %.2e m "
+              "elsewhere, coarse skin moved %.2e m",
+              p.contactFrames, p.worstConstraint, p.contactDetail, p.freeDetail, p.maxMove);
+    qInfo("layered against homogeneous accurate skin: up to %.2e m", shellEffect);
+    for (const PressFigures& p : {layered, homogeneous}) {
+        QVERIFY(p.allConverged);
+        QVERIFY(p.contactFrames >= 4);
+        QVERIFY(p.maxMove > 1e-3);
+        QVERIFY2(p.worstConstraint < 1e-5, qPrintable(QString::number(p.worstConstraint)));
+        QVERIFY(p.contactDetail < 1e-5 * layeredBall.accurateGrid.cellSize);
+        QVERIFY(p.freeDetail > 0.02 * p.maxMove);
+    }
+    QCOMPARE(layered.sa.size(), homogeneous.sa.size());
+    QVERIFY2(shellEffect > 0.2 * layered.freeDetail, qPrintable(QString::number(shellEffect)));
 }
 
 void TestTandem::cancelStopsTheRun() {
