@@ -118,10 +118,11 @@ void AccurateTools::showResult(const AccurateSolveResult& result) {
                             : s.converged ? tr("converged")
                                           : tr("not converged (kept %1% of the load)")
                                                 .arg(100.0 * s.loadFraction, 0, 'f', 0);
-    const QString summary = tr("accurate %1: %2 Newton iterations, %3 ms, residual %4, max "
-                               "detail %5 m")
-                                .arg(outcome)
-                                .arg(s.newtonIterations)
+    const QString iterations = s.newtonIterations == 1
+                                   ? tr("1 Newton iteration")
+                                   : tr("%1 Newton iterations").arg(s.newtonIterations);
+    const QString summary = tr("accurate %1: %2, %3 ms, residual %4, max detail %5 m")
+                                .arg(outcome, iterations)
                                 .arg(s.milliseconds, 0, 'f', 0)
                                 .arg(s.relativeResidual, 0, 'g', 2)
                                 .arg(largest, 0, 'g', 3);

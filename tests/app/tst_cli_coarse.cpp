@@ -142,6 +142,10 @@ void TestCliCoarse::badSetupsExitTwoAndKeepTheProject_data() {
     QTest::newRow("bad support") << QStringList{"--support", "circle:1"} << "--support";
     QTest::newRow("time step") << QStringList{"--time-step", "0"} << "--time-step";
     QTest::newRow("accurate cells 0") << QStringList{"--accurate-cells", "0"} << "--accurate-cells";
+    QTest::newRow("too many accurate cells") << QStringList{"--accurate-cells", "5000"}
+                                             << "--accurate-cells";
+    QTest::newRow("negative accurate density") << QStringList{"--accurate-density", "-1"}
+                                               << "--accurate-density";
     QTest::newRow("accurate nu 0.5") << QStringList{"--accurate-poisson-ratio", "0.5"}
                                      << "--accurate-poisson-ratio";
     QTest::newRow("accurate E 0") << QStringList{"--accurate-youngs-modulus", "0"}
