@@ -69,8 +69,10 @@ private:
     // With STAMPFORGE_TEST_SHOTS=DIR set, the window as it looks, for a person to check.
     void saveShot(const QString& name) {
         const QString shots = qEnvironmentVariable("STAMPFORGE_TEST_SHOTS");
-        if (!shots.isEmpty())
-            window_->grab().save(shots + "/" + name + ".png");
+        if (shots.isEmpty())
+            return;
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest); // as the event loop would
+        window_->grab().save(shots + "/" + name + ".png");
     }
 
 private slots:

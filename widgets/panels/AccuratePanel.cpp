@@ -9,6 +9,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QVBoxLayout>
 
 #include <algorithm>
 
@@ -24,7 +25,11 @@ const ParameterInfo* const kPanelParameters[] = {&kShellThickness, &kShellStiffn
 
 AccuratePanel::AccuratePanel(QWidget* parent) : QWidget(parent) {
     setObjectName("accuratePanel");
-    auto* form = new QFormLayout(this);
+    // Parameters in a form; the buttons, progress and wrapped result lines in a
+    // column below it, which skips hidden rows and gives wrapped text its height.
+    auto* column = new QVBoxLayout(this);
+    auto* form = new QFormLayout;
+    column->addLayout(form);
     cells_ = new QSpinBox(this);
     cells_->setObjectName("accurateCells");
     cells_->setRange(int(kAccurateCells.minimum), 400);
@@ -45,23 +50,24 @@ AccuratePanel::AccuratePanel(QWidget* parent) : QWidget(parent) {
     build_->setObjectName("buildAccurate");
     build_->setToolTip(tr("Voxelise the skin finely, carry the coarse supports over and apply "
                           "the material (undoable)"));
-    form->addRow(build_);
+    column->addWidget(build_);
     summary_ = new QLabel(this);
     summary_->setWordWrap(true);
-    form->addRow(summary_);
+    column->addWidget(summary_);
     solve_ = new QPushButton(this);
-    form->addRow(solve_);
+    column->addWidget(solve_);
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 0);
     progress_->setVisible(false);
     cancel_ = new QPushButton(tr("Cancel"), this);
     cancel_->setObjectName("cancelSolve");
     cancel_->setVisible(false);
-    form->addRow(progress_);
-    form->addRow(cancel_);
+    column->addWidget(progress_);
+    column->addWidget(cancel_);
     solveResult_ = new QLabel(this);
     solveResult_->setWordWrap(true);
-    form->addRow(solveResult_);
+    column->addWidget(solveResult_);
+    column->addStretch();
     connect(build_, &QPushButton::clicked, this, &AccuratePanel::buildRequested);
     connect(cancel_, &QPushButton::clicked, this, &AccuratePanel::cancelSolveRequested);
     showSetup(nullptr, {});

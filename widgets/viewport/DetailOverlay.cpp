@@ -68,9 +68,10 @@ DetailOverlay::DetailOverlay(vtkRenderer* scene, vtkPolyData* skin, vtkPolyDataM
     fillCoolWarm(p->lut);
     p->bar->SetLookupTable(p->lut);
     p->bar->SetNumberOfLabels(3);
-    p->bar->SetWidth(0.08);
+    // Far enough from the right edge for the labels and the centred title.
+    p->bar->SetWidth(0.1);
     p->bar->SetHeight(0.4);
-    p->bar->SetPosition(0.9, 0.05);
+    p->bar->SetPosition(0.8, 0.05);
     p->bar->UnconstrainedFontSizeOn();
     p->bar->GetTitleTextProperty()->SetFontSize(13);
     p->bar->GetLabelTextProperty()->SetFontSize(12);
