@@ -130,7 +130,17 @@ void TestAccurateTools::solveWhilePressingShowsTheDetail() {
     const QPoint centre(viewport()->width() / 2, viewport()->height() / 2);
     QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
     QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().contactSet.size() >= 1, 3000);
-    QTest::qWait(300); // pressed in
+    // Pressed in (by 2 cm, however slowly a loaded machine runs the probe),
+    // so that the solve has something to do.
+    const auto pressedBy = [&] {
+        const std::vector<Eigen::Vector3d>& rest = window_->document()->project().skin.positions;
+        const std::vector<Eigen::Vector3d>& now = probe->shownFrame().skin;
+        double largest = 0.0;
+        for (std::size_t i = 0; i < std::min(rest.size(), now.size()); ++i)
+            largest = std::max(largest, (now[i] - rest[i]).norm());
+        return largest;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(pressedBy() > 0.02 && !probe->shownFrame().contactSet.empty(), 10000);
     QSignalSpy done(tools()->solveJob(), &gui::AccurateSolveJob::finished);
     QSignalSpy progress(tools()->solveJob(), &gui::AccurateSolveJob::progressed);
     {

@@ -21,6 +21,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QElapsedTimer>
 #include <QtTest>
 
 using namespace sf;
@@ -127,10 +128,15 @@ void TestCoarseTools::probePressesTheSkinOffTheGuiThread() {
 
     QSignalSpy frames(probe, &gui::InteractiveProbe::frameShown);
     QTest::mousePress(viewport(), Qt::LeftButton, {}, centre());
-    // The front of the ball faces the camera: pressed for half a second of real time.
+    // The front of the ball faces the camera: pressed for half a second of real
+    // time, or until the skin has moved 2 cm if a loaded machine runs it slower.
     int maxContacts = 0;
     double maxForce = 0.0;
-    for (int i = 0; i < 25; ++i) {
+    QElapsedTimer pressing;
+    pressing.start();
+    while (pressing.elapsed() < 500 ||
+           (maxDistance(probe->shownFrame().skin, before.skin.positions) <= 0.02 &&
+            pressing.elapsed() < 10000)) {
         QTest::qWait(20);
         maxContacts = std::max(maxContacts, probe->shownFrame().probe.contactVertices);
         maxForce = std::max(maxForce, probe->shownFrame().probe.toolForce.norm());
@@ -163,10 +169,9 @@ void TestCoarseTools::probeSlidesWithTheMouse() {
     QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolActive, 2000);
     const Eigen::Vector3d start = probe->shownFrame().toolCentre;
     dragTo(viewport(), centre(), centre() + QPoint(60, 0), 10);
-    QTest::qWait(300);
-    const Eigen::Vector3d moved = probe->shownFrame().toolCentre;
     // Front view: screen right is +x; the tool slid that way, in the tangent plane.
-    QVERIFY2(moved.x() - start.x() > 0.05, qPrintable(QString::number(moved.x() - start.x())));
+    QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolCentre.x() - start.x() > 0.05, 5000);
+    const Eigen::Vector3d moved = probe->shownFrame().toolCentre;
     QVERIFY(std::abs(moved.y() - start.y()) < 0.05);
     QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre() + QPoint(60, 0));
     tools()->probeAction()->trigger();
