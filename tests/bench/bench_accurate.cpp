@@ -28,30 +28,46 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// Frame f's targets. Fixed patch: the top's centre disc (radius 0.15 of the
-// width) 1% of the thickness deeper each frame. Growing contact: a paraboloid
-// indenter, the same depth at the centre, its contact radius growing with the
-// square root of the depth (Hertz) up to 0.3 of the width: vertices join the
-// contact set every frame, as in training, and the old factor lacks their
-// penalty stiffness.
-void frameTargets(const HexGrid& grid, double width, double top, int f, int frames, bool growing,
-                  TandemTargets& targets) {
-    const double depth = 0.01 * (f + 1) * top;
-    const double radius = growing ? 0.3 * width * std::sqrt((f + 1.0) / frames) : 0.15 * width;
+enum class Contact { Fixed, Growing, Sliding };
+
+const char* caseName(Contact contact) {
+    switch (contact) {
+    case Contact::Fixed: return "warm frame";
+    case Contact::Growing: return "warm frame, growing contact";
+    case Contact::Sliding: return "warm frame, sliding contact";
+    }
+    return "";
+}
+
+// Frame f's targets. Fixed: the top's centre disc (radius 0.15 of the width)
+// 1% of the thickness deeper each frame. Growing: a paraboloid indenter, the
+// same depth at the centre, its contact radius growing with the square root
+// of the depth (Hertz) up to 0.3 of the width: vertices join the contact set
+// every frame and the old factor lacks their penalty stiffness. Sliding: the
+// fixed case's disc, 5% deep, moved along x by half a cell each frame (a
+// probe dragged over the skin, as in training): a ring of vertices comes and
+// goes each frame.
+void frameTargets(const HexGrid& grid, double width, double top, int f, int frames,
+                  Contact contact, TandemTargets& targets) {
+    const double depth = contact == Contact::Sliding ? 0.05 * top : 0.01 * (f + 1) * top;
+    const double radius = contact == Contact::Growing ? 0.3 * width * std::sqrt((f + 1.0) / frames)
+                                                      : 0.15 * width;
+    const Eigen::Vector2d centre(width / 2 + (contact == Contact::Sliding ? 0.5 * f * grid.cellSize : 0.0),
+                                 width / 2);
     targets.vertices.clear();
     targets.positions.clear();
     for (int n : nodesAt(grid, 2, top)) {
         const Eigen::Vector3d& p = grid.nodes[std::size_t(n)];
-        const double r = (p.head<2>() - Eigen::Vector2d(width / 2, width / 2)).norm();
+        const double r = (p.head<2>() - centre).norm();
         if (r >= radius)
             continue;
-        const double d = growing ? depth * (1.0 - r * r / (radius * radius)) : depth;
+        const double d = contact == Contact::Growing ? depth * (1.0 - r * r / (radius * radius)) : depth;
         targets.vertices.push_back(n);
         targets.positions.push_back(p - Eigen::Vector3d(0, 0, d));
     }
 }
 
-void warmFrames(int nx, int nz, int frames, int threads, bool growing = false) {
+void warmFrames(int nx, int nz, int frames, int threads, Contact contact = Contact::Fixed) {
     const double h = 0.01;
     const HexGrid grid = boxGrid(nx, nx, nz, h);
     AccurateSettings s;
@@ -62,7 +78,7 @@ void warmFrames(int nx, int nz, int frames, int threads, bool growing = false) {
     std::vector<double> ms, iterations, factor, factorizations, cg;
     double firstMs = 0.0, firstFactorMs = 0.0;
     for (int f = 0; f < frames; ++f) {
-        frameTargets(grid, nx * h, nz * h, f, frames, growing, targets);
+        frameTargets(grid, nx * h, nz * h, f, frames, contact, targets);
         const AccurateSolveStats stats = model.solve(targets);
         if (f == 0) {
             firstMs = stats.milliseconds;
@@ -78,7 +94,7 @@ void warmFrames(int nx, int nz, int frames, int threads, bool growing = false) {
             std::printf("  frame %d did not converge (residual %.1e)\n", f, stats.relativeResidual);
     }
     std::printf("| %s | %d | %d | %d | %.0f | %.0f | %.0f | %.1f | %.1f | %.1f |\n",
-                growing ? "warm frame, growing contact" : "warm frame", model.elementCount(),
+                caseName(contact), model.elementCount(),
                 3 * model.nodeCount(), threads, median(iterations), median(factorizations),
                 median(cg), median(ms), firstMs, firstFactorMs);
 }
@@ -111,14 +127,17 @@ int main(int argc, char** argv) {
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (int threads : {1, 2})
         warmFrames(12, 6, 8, threads); // 864 elements
-    warmFrames(12, 6, 8, 2, true);
+    warmFrames(12, 6, 8, 2, Contact::Growing);
+    warmFrames(12, 6, 8, 2, Contact::Sliding);
     if (maxElements >= 7000) {
         warmFrames(30, 8, 4, 2); // 7,200
-        warmFrames(30, 8, 4, 2, true);
+        warmFrames(30, 8, 4, 2, Contact::Growing);
+        warmFrames(30, 8, 4, 2, Contact::Sliding);
     }
     if (maxElements >= 28000) {
         warmFrames(60, 8, 3, 2); // 28,800: a pillow-like slab
-        warmFrames(60, 8, 3, 2, true);
+        warmFrames(60, 8, 3, 2, Contact::Growing);
+        warmFrames(60, 8, 4, 2, Contact::Sliding);
     }
     std::printf("\n| case | elements | DOFs | converged | Newton iterations | factorisations | CG iterations | ms | relative residual |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
