@@ -69,6 +69,7 @@ target_sources(stampforge_core PRIVATE
   sim/HexSparsity.cpp
   sim/CholeskyFactor.cpp
   sim/PreconditionedCg.cpp
+  sim/LocalCorrection.cpp
   sim/AccurateSettings.cpp
   sim/AccurateModel.cpp
   sim/QuasiStaticSolve.cpp

@@ -5,6 +5,7 @@
 #include "common/Error.h"
 #include "sim/CholeskyFactor.h"
 #include "sim/HexSparsity.h"
+#include "sim/LocalCorrection.h"
 #include "sim/PreconditionedCg.h"
 #include "sim/StableNeoHookean.h"
 #include "sim/WorkerPool.h"
@@ -57,6 +58,7 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     sparsity_ = std::make_unique<HexSparsity>(elements_, nodeCount_, fixedDof_);
     factor_ = std::make_unique<CholeskyFactor>(sparsity_->matrix());
     cg_ = std::make_unique<PreconditionedCg>();
+    local_ = std::make_unique<LocalCorrection>();
     cg_->resize(3 * nodeCount_);
     pool_ = std::make_unique<WorkerPool>(settings_.threads);
     for (Eigen::VectorXd* y : {&lift_, &externalForce_, &load_, &startLoad_, &convergedLoad_, &fullLoad_, &convergedX_, &fixedTarget_,

@@ -20,8 +20,11 @@
 // exact Hessian preconditioned by the last factor, kept across iterations and
 // frames (PreconditionedCg.h); a new factor only when CG stalls or meets
 // negative curvature. A warm frame then costs its assemblies and a few dozen
-// triangular solves. When supports move, a predictor (the linearised response
-// to their move) carries the interior along before Newton starts.
+// triangular solves. When the contact set has changed since the factor, an
+// exact factor of a small region around the vertices that joined or left it
+// corrects the old one (LocalCorrection.h) instead of a new global factor. When supports move, a
+// predictor (the linearised response to their move) carries the interior along before Newton
+// starts.
 
 #include "mesh/Embedding.h"
 #include "mesh/HexGrid.h"
@@ -40,6 +43,7 @@ class HexSparsity;
 class WorkerPool;
 class CholeskyFactor;
 class PreconditionedCg;
+class LocalCorrection;
 
 // One frame's tandem constraints: skin vertex vertices[i] goes to positions[i].
 struct TandemTargets {
@@ -156,6 +160,7 @@ private:
     void predict(AccurateSolveStats& stats);
     bool direction(double tolerance, AccurateSolveStats& stats, double& penalty);
     bool factorize(bool shiftIfSingular, AccurateSolveStats& stats);
+    bool prepareLocalCorrection();
     void setLoadStep(const TandemTargets& targets, double fraction); // targets and loads
     void moveFixedDofs(double fraction);
     void summarise(const TandemTargets& targets, AccurateSolveStats& stats) const;
@@ -177,6 +182,11 @@ private:
     std::unique_ptr<PreconditionedCg> cg_;
     bool refactor_ = true;           // the factor is stale as a preconditioner
     std::vector<int> factorContact_; // the contact set the factor was made with
+    // The exact local correction around the vertices whose contact changed
+    // since the factor (LocalCorrection.h), and the contact set it was made for.
+    std::unique_ptr<LocalCorrection> local_;
+    std::vector<int> localContact_;
+    std::vector<int> nodeElementStart_, nodeElements_; // node -> elements, CSR
     // The load step's move of the fixed DOFs (zero at the free ones), while
     // assemble() adds K lift_ to the gradient (predict()).
     Eigen::VectorXd lift_;

@@ -26,13 +26,21 @@ void PreconditionedCg::resize(Eigen::Index n) {
         v->setZero(n);
 }
 
-CgResult PreconditionedCg::solve(const HexSparsity::Matrix& upper, CholeskyFactor& preconditioner,
+CgResult PreconditionedCg::solve(const HexSparsity::Matrix& upper, CholeskyFactor& factor,
                                  const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                                  int maxIterations) {
+    return solve(
+        upper, [&factor](const Eigen::VectorXd& r, Eigen::VectorXd& z) { factor.solve(r, z); }, b,
+        x, tolerance, maxIterations);
+}
+
+CgResult PreconditionedCg::solve(const HexSparsity::Matrix& upper,
+                                 const Preconditioner& preconditioner, const Eigen::VectorXd& b,
+                                 Eigen::VectorXd& x, double tolerance, int maxIterations) {
     CgResult result;
     x.setZero();
     r_ = b;
-    preconditioner.solve(r_, z_);
+    preconditioner(r_, z_);
     p_ = z_;
     double rz = r_.dot(z_);
     const double goal = tolerance * tolerance * rz;
@@ -48,7 +56,7 @@ CgResult PreconditionedCg::solve(const HexSparsity::Matrix& upper, CholeskyFacto
         const double alpha = rz / curvature;
         x += alpha * p_;
         r_ -= alpha * q_;
-        preconditioner.solve(r_, z_);
+        preconditioner(r_, z_);
         const double rzNext = r_.dot(z_);
         p_ = z_ + (rzNext / rz) * p_;
         rz = rzNext;

@@ -10,6 +10,7 @@
 #include "sim/HexSparsity.h"
 
 #include <Eigen/Core>
+#include <functional>
 
 namespace sf {
 
@@ -28,6 +29,11 @@ public:
     // tandem penalty makes A ~1e6 times stiffer on a few DOFs than elsewhere,
     // and |r| would then let the soft DOFs' error through.
     CgResult solve(const HexSparsity::Matrix& upper, CholeskyFactor& preconditioner,
+                   const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
+                   int maxIterations);
+    // The same with any SPD preconditioner z = M^-1 r (LocalCorrection.h).
+    using Preconditioner = std::function<void(const Eigen::VectorXd& r, Eigen::VectorXd& z)>;
+    CgResult solve(const HexSparsity::Matrix& upper, const Preconditioner& preconditioner,
                    const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                    int maxIterations);
 

@@ -4,11 +4,13 @@
 #include "sim/AccurateModel.h"
 #include "sim/CholeskyFactor.h"
 #include "sim/HexSparsity.h"
+#include "sim/LocalCorrection.h"
 #include "sim/PreconditionedCg.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 namespace sf {
@@ -32,6 +34,14 @@ constexpr int kMaxLineSearchHalvings = 40;
 constexpr double kCgTolerance = 1e-4;
 constexpr int kCgMaxIterations = 40;
 constexpr int kCgStaleIterations = 20;
+
+// The local correction's region (LocalCorrection.h): the nodes of the
+// vertices whose contact changed since the factor and this many element
+// layers around them (at 28,800 elements: 16 CG iterations a growing-contact
+// frame with 2, 21 with 1, 12 with 3 but a 3x larger local factor); a new
+// factor instead when the region would exceed this share of the DOFs.
+constexpr int kLocalLayers = 2;
+constexpr double kLocalMaxShare = 0.25;
 
 } // namespace
 
@@ -304,9 +314,24 @@ bool AccurateModel::direction(double tolerance, AccurateSolveStats& stats, doubl
     // A changed contact set changes the Hessian by the penalty's k (1e6 times
     // the elastic stiffness) at a few vertices: CG then needed 3-5 times the
     // iterations (bench_accurate, growing contact), more than a new factor.
-    if (factor_->valid() && !refactor_ && contact_ == factorContact_) {
-        const CgResult cg = cg_->solve(sparsity_->matrix(), *factor_, rhs_, permutedStep_,
-                                      tolerance, kCgMaxIterations);
+    // Then an exact factor of a small region around those vertices corrects
+    // the old one (LocalCorrection.h).
+    bool sameContact = contact_ == factorContact_;
+    bool local = false;
+    if (factor_->valid() && !refactor_ && !sameContact) {
+        local = prepareLocalCorrection();
+        sameContact = contact_ == factorContact_; // the same vertices in another order
+    }
+    if (factor_->valid() && !refactor_ && (sameContact || local)) {
+        HexSparsity::Matrix& H = sparsity_->matrix();
+        const CgResult cg =
+            local ? cg_->solve(
+                        H,
+                        [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+                            local_->apply(H, *factor_, r, z);
+                        },
+                        rhs_, permutedStep_, tolerance, kCgMaxIterations)
+                  : cg_->solve(H, *factor_, rhs_, permutedStep_, tolerance, kCgMaxIterations);
         stats.cgIterations += cg.iterations;
         solved = cg.converged;
         // A preconditioner that needs many iterations has gone stale.
@@ -348,8 +373,78 @@ bool AccurateModel::factorize(bool shiftIfSingular, AccurateSolveStats& stats) {
     }
     stats.factorMilliseconds += millisecondsSince(start);
     refactor_ = !ok;
-    if (ok)
+    if (ok) {
         factorContact_ = contact_;
+        local_->clear();
+    }
+    return ok;
+}
+
+// The local correction for the current contact set against the factor's:
+// its region (once per contact set) and its factor of the current Hessian.
+// False when the region is too large or its matrix not definite.
+bool AccurateModel::prepareLocalCorrection() {
+    HexSparsity::Matrix& H = sparsity_->matrix();
+    if (!local_->active() || contact_ != localContact_) {
+        local_->clear();
+        localContact_ = contact_;
+        if (nodeElementStart_.empty()) {
+            nodeElementStart_.assign(std::size_t(nodeCount_ + 1), 0);
+            for (const auto& element : elements_)
+                for (int n : element)
+                    ++nodeElementStart_[std::size_t(n + 1)];
+            for (int n = 0; n < nodeCount_; ++n)
+                nodeElementStart_[std::size_t(n + 1)] += nodeElementStart_[std::size_t(n)];
+            nodeElements_.resize(std::size_t(nodeElementStart_.back()));
+            std::vector<int> fill(nodeElementStart_.begin(), nodeElementStart_.end() - 1);
+            for (int e = 0; e < elementCount(); ++e)
+                for (int n : elements_[std::size_t(e)])
+                    nodeElements_[std::size_t(fill[std::size_t(n)]++)] = e;
+        }
+        std::vector<int> now = contact_, before = factorContact_, changed;
+        std::sort(now.begin(), now.end());
+        std::sort(before.begin(), before.end());
+        std::set_symmetric_difference(now.begin(), now.end(), before.begin(), before.end(),
+                                      std::back_inserter(changed));
+        if (changed.empty()) { // the factor's contact set in another order
+            factorContact_ = contact_;
+            return false;
+        }
+        std::vector<char> in(std::size_t(nodeCount_), 0);
+        std::vector<int> region, frontier, next;
+        using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
+        for (int j : changed)
+            for (Row it(skin_.weights, j); it; ++it)
+                if (it.value() != 0.0 && !in[std::size_t(it.col())]) {
+                    in[std::size_t(it.col())] = 1;
+                    frontier.push_back(int(it.col()));
+                }
+        region = frontier;
+        for (int layer = 0; layer < kLocalLayers; ++layer) {
+            next.clear();
+            for (int n : frontier)
+                for (int k = nodeElementStart_[std::size_t(n)];
+                     k < nodeElementStart_[std::size_t(n + 1)]; ++k)
+                    for (int m : elements_[std::size_t(nodeElements_[std::size_t(k)])])
+                        if (!in[std::size_t(m)]) {
+                            in[std::size_t(m)] = 1;
+                            next.push_back(m);
+                        }
+            region.insert(region.end(), next.begin(), next.end());
+            frontier.swap(next);
+        }
+        if (3.0 * double(region.size()) > kLocalMaxShare * double(3 * nodeCount_))
+            return false;
+        std::vector<int> dofs;
+        dofs.reserve(3 * region.size());
+        for (int n : region)
+            for (int i = 0; i < 3; ++i)
+                dofs.push_back(sparsity_->permuted(3 * n + i));
+        local_->setRegion(H, std::move(dofs));
+    }
+    const bool ok = local_->factorize(H);
+    if (!ok)
+        local_->clear();
     return ok;
 }
 
