@@ -22,9 +22,9 @@
 // negative curvature. A warm frame then costs its assemblies and a few dozen
 // triangular solves. When the contact set has changed since the factor, an
 // exact factor of a small region around the vertices that joined or left it
-// corrects the old one (LocalCorrection.h) instead of a new global factor. When supports move, a
-// predictor (the linearised response to their move) carries the interior along before Newton
-// starts.
+// corrects the old one (LocalCorrection.h) instead of a new global factor.
+// When supports move, a predictor (the linearised response to their move)
+// carries the interior along before Newton starts.
 
 #include "mesh/Embedding.h"
 #include "mesh/HexGrid.h"

@@ -129,6 +129,7 @@ private slots:
     void invalidParametersAreNamed();
     void preconditionedCgSolvesWithAnOldFactor();
     void warmFramesReuseTheFactor();
+    void changedContactIsCorrectedLocally();
     void coldCompressionConvergesQuickly_data();
     void coldCompressionConvergesQuickly();
 };
@@ -713,6 +714,51 @@ void TestAccurateSolver::warmFramesReuseTheFactor() {
     qInfo("%d CG iterations; %.1e cells from the fresh model's", stats.cgIterations,
           difference / grid.cellSize);
     QVERIFY(difference < 1e-6 * grid.cellSize);
+}
+
+// A contact set that grows every frame: the old factor with an exact local
+// correction around the vertices that joined (LocalCorrection.h) preconditions
+// CG, no new factor, and each frame's answer is that of a model factorising
+// afresh from the same start.
+void TestAccurateSolver::changedContactIsCorrectedLocally() {
+    const HexGrid grid = boxGrid(20, 20, 4, 0.05);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.newtonTolerance = 1e-8;
+    const Embedding skin = embedPoints(grid.nodes, grid);
+    AccurateModel warm(grid, s, skin);
+    const double top = 0.2, half = 0.5;
+    std::size_t lastContact = 0;
+    for (int f = 0; f < 3; ++f) { // a fourth frame's region passes the 25% share: a new factor
+        TandemTargets targets;
+        const double radius = 0.15 + 0.05 * f, depth = 0.01 * (f + 1);
+        for (int n : nodesAt(grid, 2, top)) {
+            const Eigen::Vector3d& p = grid.nodes[std::size_t(n)];
+            const double r = (p.head<2>() - Eigen::Vector2d(half, half)).norm();
+            if (r < radius) {
+                targets.vertices.push_back(n);
+                targets.positions.push_back(p - Eigen::Vector3d(0, 0, depth * (1 - r * r / (radius * radius))));
+            }
+        }
+        QVERIFY(targets.vertices.size() > lastContact); // vertices join every frame
+        lastContact = targets.vertices.size();
+        AccurateModel fresh(grid, s, skin);
+        fresh.setPositions(warm.positions());
+        const AccurateSolveStats w = warm.solve(targets);
+        const AccurateSolveStats r = fresh.solve(targets);
+        const double difference = (warm.positions() - fresh.positions()).cwiseAbs().maxCoeff();
+        qInfo("frame %d: %zu in contact; warm %d factorisations, %d CG iterations; fresh %d "
+              "factorisations; difference %.1e cells",
+              f, targets.vertices.size(), w.factorizations, w.cgIterations, r.factorizations,
+              difference / grid.cellSize);
+        QVERIFY(w.converged && r.converged);
+        QVERIFY(r.factorizations > 0);
+        if (f > 0) {
+            QCOMPARE(w.factorizations, 0);
+            QVERIFY(w.cgIterations > 0);
+        }
+        QVERIFY2(difference < 1e-7 * grid.cellSize, qPrintable(QString::number(difference)));
+    }
 }
 
 void TestAccurateSolver::coldCompressionConvergesQuickly_data() {
