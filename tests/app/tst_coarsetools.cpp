@@ -129,13 +129,15 @@ void TestCoarseTools::probePressesTheSkinOffTheGuiThread() {
     QSignalSpy frames(probe, &gui::InteractiveProbe::frameShown);
     QTest::mousePress(viewport(), Qt::LeftButton, {}, centre());
     // The front of the ball faces the camera: pressed for half a second of real
-    // time, or until the skin has moved 2 cm if a loaded machine runs it slower.
+    // time, or until the skin has moved 2 cm and a few frames were shown if a
+    // loaded machine runs it slower.
     int maxContacts = 0;
     double maxForce = 0.0;
     QElapsedTimer pressing;
     pressing.start();
     while (pressing.elapsed() < 500 ||
-           (maxDistance(probe->shownFrame().skin, before.skin.positions) <= 0.02 &&
+           ((maxDistance(probe->shownFrame().skin, before.skin.positions) <= 0.02 ||
+             frames.count() <= 5) &&
             pressing.elapsed() < 10000)) {
         QTest::qWait(20);
         maxContacts = std::max(maxContacts, probe->shownFrame().probe.contactVertices);
