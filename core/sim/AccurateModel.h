@@ -9,11 +9,12 @@
 // over the free DOFs, the fixed ones held where they are. The tandem
 // constraints (Aa xa)_j = (Ac xc)_j are a stiff penalty (AccurateSettings.h,
 // tandemStiffness): the violation, reported per solve, is about the vertex's
-// force over k, ~1e-6 of a cell for the default. Newton's method with the
+// force over k, ~1e-4 of a cell for the default where the accurate grid can
+// meet the targets. Newton's method with the
 // exact Hessian where it is positive definite and the per-quadrature-point
 // PSD-projected one where not (StableNeoHookean.h), a sparse
 // Cholesky factor whose pattern is analysed once, a backtracking line search
-// that rejects steps creating inverted elements or non-finite energy, a warm
+// that rejects non-finite energy (not inversion: QuasiStaticSolve.cpp), a warm
 // start from the last state, and load halving when a step fails.
 //
 // Inexact Newton: each direction is first sought by conjugate gradients on the
@@ -69,6 +70,7 @@ struct AccurateSolveStats {
     bool cancelled = false;
     int newtonIterations = 0; // all load steps
     int lineSearchHalvings = 0;
+    int invertingSteps = 0; // taken although they inverted elements (lineSearch)
     int projectedIterations = 0; // that needed the PSD-projected Hessian
     int factorizations = 0;      // numeric Cholesky factorisations (the rest reuse the last)
     int cgIterations = 0;        // preconditioned CG iterations on directions reusing a factor

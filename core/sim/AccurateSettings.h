@@ -37,10 +37,15 @@ inline constexpr ParameterInfo kNewtonMaxIterations{
     .maximumIncluded = true,
     .defaultValue = 30.0,
     .tooltip = "Upper bound on Newton iterations per load step; past it the load step is halved."};
-// k = tandem_stiffness * mu * cell size per contact vertex: with 1e6 a vertex
+// k = tandem_stiffness * mu * cell size per contact vertex: with 1e4 a vertex
 // carrying a force of mu h^2 (a 100% strain on one cell face) is off its target
-// by 1e-6 of a cell, while the Cholesky factor stays accurate (condition ~1e6
-// times the elastic one, far from 1 / double epsilon).
+// by 1e-4 of a cell. Stiffer is not better: a fine skin puts dozens of contact
+// vertices in one or two accurate elements, whose trilinear field cannot meet
+// all of the coarse field's targets (it kinks across coarse cells), and the
+// misfit times k is a force on those elements. At 1e6 it crushed them inside
+// out and Newton stalled (Wuson, 24 accurate cells: 25 of 30 press frames
+// failed; 1e5: 3); at 1e4 every frame converges in at most 9 iterations, with
+// the misfit at 0.036 cells where it was 0.4 at 1e6.
 inline constexpr ParameterInfo kTandemStiffness{
     .key = "tandem_stiffness",
     .label = "Tandem constraint stiffness",
@@ -49,7 +54,7 @@ inline constexpr ParameterInfo kTandemStiffness{
     .maximum = 1e10,
     .minimumIncluded = true,
     .maximumIncluded = true,
-    .defaultValue = 1e6,
+    .defaultValue = 1e4,
     .tooltip = "Penalty stiffness holding the accurate skin on the coarse skin in the contact "
                "region, in units of shear modulus times cell size."};
 inline constexpr ParameterInfo kLoadHalvings{

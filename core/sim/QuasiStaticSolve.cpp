@@ -448,9 +448,13 @@ bool AccurateModel::prepareLocalCorrection() {
     return ok;
 }
 
-// Backtracking from the full Newton step: accepted when the energy is finite,
-// decreases enough (Armijo, up to its round-off) and no element inverts that
-// was not inverted at the start.
+// Backtracking from the full Newton step: accepted when the energy is finite
+// and decreases enough (Armijo, up to its round-off). Steps that invert
+// elements are not refused: the targets can demand inversion (a deep press
+// folds the coarse skin, whose elements invert, and the accurate skin must
+// follow), and refusing them left Newton at det F = 0 with the constraint
+// unmet, or crawling by steps short of it (Wuson, 24 accurate cells: 25 of 30
+// press frames failed). Stable Neo-Hookean is defined and pushes back there.
 bool AccurateModel::lineSearch(double energy0, int inverted0, double slope,
                                AccurateSolveStats& stats) {
     const double roundOff = 1e-12 * std::abs(energy0);
@@ -461,10 +465,11 @@ bool AccurateModel::lineSearch(double energy0, int inverted0, double slope,
             return false; // the step is below the positions' precision: a stall
         int inverted = 0;
         const double energy = trial_.allFinite() ? totalEnergy(trial_, &inverted) : NAN;
-        if (std::isfinite(energy) && inverted <= inverted0 &&
+        if (std::isfinite(energy) &&
             energy <= energy0 + kArmijo * alpha * std::min(slope, 0.0) + roundOff) {
             x_.swap(trial_);
             stats.lineSearchHalvings += halving;
+            stats.invertingSteps += inverted > inverted0;
             return true;
         }
     }

@@ -438,7 +438,8 @@ void TestAccurateSolver::cantileverConvergesUnderRefinement() {
 }
 
 // Points on the top face pulled down by a fifth of a cell: the penalty holds
-// them to 1e-5 of a cell, and the rest of the grid follows.
+// them to 1e-3 of a cell (its force over k: kTandemStiffness), and the rest of
+// the grid follows.
 void TestAccurateSolver::tandemTargetsHold() {
     const HexGrid grid = boxGrid(4, 4, 2, 0.05);
     std::vector<Eigen::Vector3d> points;
@@ -459,7 +460,7 @@ void TestAccurateSolver::tandemTargetsHold() {
     qInfo("constraint error %.2e cells, residual %.1e, %d iterations", stats.maxConstraintErrorRelative,
           stats.relativeResidual, stats.newtonIterations);
     QVERIFY(stats.converged);
-    QVERIFY(stats.maxConstraintErrorRelative < 1e-5);
+    QVERIFY(stats.maxConstraintErrorRelative < 1e-3);
     std::vector<Eigen::Vector3d> skin;
     model.skinPositions(skin);
     QVERIFY(std::abs(skin[0].z() - 0.1) > 1e-5); // a corner point, not constrained, moved too

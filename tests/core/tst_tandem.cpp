@@ -103,7 +103,7 @@ PressFigures runPress(const Scene& s) {
 
 } // namespace
 
-// The constraint holds to the penalty's ~1e-6 cells (kTandemStiffness), and
+// The constraint holds to the penalty's ~1e-4 cells (kTandemStiffness), and
 // away from the contact the accurate skin differs from the coarse one. That
 // detail has two causes, both the method's to capture: the accurate model
 // itself (finer, non-linear: a homogeneous ball shows it too) and the
@@ -125,8 +125,8 @@ void TestTandem::accurateSkinFollowsTheContact() {
         QVERIFY(p.allConverged);
         QVERIFY(p.contactFrames >= 4);
         QVERIFY(p.maxMove > 1e-3);
-        QVERIFY2(p.worstConstraint < 1e-5, qPrintable(QString::number(p.worstConstraint)));
-        QVERIFY(p.contactDetail < 1e-5 * layeredBall.accurateGrid.cellSize);
+        QVERIFY2(p.worstConstraint < 1e-3, qPrintable(QString::number(p.worstConstraint)));
+        QVERIFY(p.contactDetail < 1e-3 * layeredBall.accurateGrid.cellSize);
         QVERIFY(p.freeDetail > 0.02 * p.maxMove);
     }
     QCOMPARE(layered.sa.size(), homogeneous.sa.size());
