@@ -70,7 +70,6 @@ struct AccurateSolveStats {
     bool cancelled = false;
     int newtonIterations = 0; // all load steps
     int lineSearchHalvings = 0;
-    int invertingSteps = 0; // taken although they inverted elements (lineSearch)
     int projectedIterations = 0; // that needed the PSD-projected Hessian
     int factorizations = 0;      // numeric Cholesky factorisations (the rest reuse the last)
     int cgIterations = 0;        // preconditioned CG iterations on directions reusing a factor
@@ -158,7 +157,7 @@ private:
     double addPenaltyAndLoads(const Eigen::VectorXd& x);
     void checkTargets(const TandemTargets& targets) const;
     bool newton(const SolveControl& control, AccurateSolveStats& stats, double loadFraction);
-    bool lineSearch(double energy0, int inverted0, double slope, AccurateSolveStats& stats);
+    bool lineSearch(double energy0, double slope, AccurateSolveStats& stats);
     void predict(AccurateSolveStats& stats);
     bool direction(double tolerance, AccurateSolveStats& stats, double& penalty);
     bool factorize(bool shiftIfSingular, AccurateSolveStats& stats);

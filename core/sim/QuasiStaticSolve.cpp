@@ -261,9 +261,8 @@ void AccurateModel::predict(AccurateSolveStats& stats) {
     if (!solved)
         return;
     ++stats.newtonIterations;
-    int inverted = 0;
-    const double energy = totalEnergy(x_, &inverted);
-    if (std::isfinite(energy) && !lineSearch(energy, inverted, 0.0, stats))
+    const double energy = totalEnergy(x_, nullptr);
+    if (std::isfinite(energy) && !lineSearch(energy, 0.0, stats))
         x_ = start_;
 }
 
@@ -288,14 +287,10 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
         if (!direction(std::min(kCgTolerance, stats.relativeResidual), stats, penalty))
             return false;
         double elastic = 0.0;
-        int inverted = 0;
-        for (std::size_t e = 0; e < elementEnergy_.size(); ++e) {
-            elastic += elementEnergy_[e];
-            inverted += elementInverted_[e];
-        }
+        for (double e : elementEnergy_)
+            elastic += e;
         ++stats.newtonIterations;
-        if (!lineSearch(elastic - load_.dot(x_ - x0_) + penalty, inverted, gradient_.dot(step_),
-                        stats))
+        if (!lineSearch(elastic - load_.dot(x_ - x0_) + penalty, gradient_.dot(step_), stats))
             return false;
     }
 }
@@ -455,21 +450,18 @@ bool AccurateModel::prepareLocalCorrection() {
 // follow), and refusing them left Newton at det F = 0 with the constraint
 // unmet, or crawling by steps short of it (Wuson, 24 accurate cells: 25 of 30
 // press frames failed). Stable Neo-Hookean is defined and pushes back there.
-bool AccurateModel::lineSearch(double energy0, int inverted0, double slope,
-                               AccurateSolveStats& stats) {
+bool AccurateModel::lineSearch(double energy0, double slope, AccurateSolveStats& stats) {
     const double roundOff = 1e-12 * std::abs(energy0);
     double alpha = 1.0;
     for (int halving = 0; halving <= kMaxLineSearchHalvings; ++halving, alpha *= 0.5) {
         trial_ = x_ + alpha * step_;
         if (trial_ == x_)
             return false; // the step is below the positions' precision: a stall
-        int inverted = 0;
-        const double energy = trial_.allFinite() ? totalEnergy(trial_, &inverted) : NAN;
+        const double energy = trial_.allFinite() ? totalEnergy(trial_, nullptr) : NAN;
         if (std::isfinite(energy) &&
             energy <= energy0 + kArmijo * alpha * std::min(slope, 0.0) + roundOff) {
             x_.swap(trial_);
             stats.lineSearchHalvings += halving;
-            stats.invertingSteps += inverted > inverted0;
             return true;
         }
     }
