@@ -70,6 +70,7 @@ struct AccurateSolveStats {
     bool cancelled = false;
     int newtonIterations = 0; // all load steps
     int lineSearchHalvings = 0;
+    int stepDoublings = 0;       // of projected directions, while the energy fell
     int projectedIterations = 0; // that needed the PSD-projected Hessian
     int factorizations = 0;      // numeric Cholesky factorisations (the rest reuse the last)
     int cgIterations = 0;        // preconditioned CG iterations on directions reusing a factor
@@ -156,8 +157,11 @@ private:
     Eigen::Vector3d skinPosition(const Eigen::VectorXd& x, int vertex) const;
     double addPenaltyAndLoads(const Eigen::VectorXd& x);
     void checkTargets(const TandemTargets& targets) const;
-    bool newton(const SolveControl& control, AccurateSolveStats& stats, double loadFraction);
-    bool lineSearch(double energy0, double slope, AccurateSolveStats& stats);
+    bool newton(const SolveControl& control, AccurateSolveStats& stats, double loadFraction,
+                int maxIterations);
+    bool changeScales(const TandemTargets& targets) const;
+    bool lineSearch(double energy0, double slope, bool expand, AccurateSolveStats& stats);
+    void extendStep(double energy, AccurateSolveStats& stats);
     void predict(AccurateSolveStats& stats);
     bool direction(double tolerance, AccurateSolveStats& stats, double& penalty);
     bool factorize(bool shiftIfSingular, AccurateSolveStats& stats);

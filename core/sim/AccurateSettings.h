@@ -36,7 +36,9 @@ inline constexpr ParameterInfo kNewtonMaxIterations{
     .minimumIncluded = true,
     .maximumIncluded = true,
     .defaultValue = 30.0,
-    .tooltip = "Upper bound on Newton iterations per load step; past it the load step is halved."};
+    .tooltip = "Upper bound on Newton iterations per load step; past it the load step is halved "
+               "(a frame that only releases contact, with nothing to halve, gets the iterations "
+               "of all its halvings at once)."};
 // k = tandem_stiffness * mu * cell size per contact vertex: with 1e4 a vertex
 // carrying a force of mu h^2 (a 100% strain on one cell face) is off its target
 // by 1e-4 of a cell. Stiffer is not better: a fine skin puts dozens of contact

@@ -25,6 +25,7 @@ double millisecondsSince(Clock::time_point start) {
 // Armijo's sufficient decrease, c = 1e-4 (Nocedal & Wright, 3.1).
 constexpr double kArmijo = 1e-4;
 constexpr int kMaxLineSearchHalvings = 40;
+constexpr int kMaxStepDoublings = 10;
 
 // Inexact Newton (Eisenstat & Walker 1996): a linear residual below both
 // 1e-4 and the relative residual of the gradient keeps Newton quadratic, and
@@ -79,6 +80,9 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     if (settings_.gravityEnabled)
         fullLoad_ += nodalGravity_;
     startLoad_ = convergedLoad_;
+    const int iterations = changeScales(targets)
+                               ? settings_.newtonMaxIterations
+                               : settings_.newtonMaxIterations * (settings_.loadHalvings + 1);
     double done = 0.0, increment = 1.0;
     while (done < 1.0 && !stats.cancelled) {
         const double fraction = std::min(1.0, done + increment);
@@ -93,7 +97,7 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
         start_ = x_;
         if (!lift_.isZero(0.0))
             predict(stats);
-        if (newton(control, stats, done)) {
+        if (newton(control, stats, done, iterations)) {
             done = fraction;
             ++stats.loadSteps;
             increment *= 2.0; // the halving was local: grow back
@@ -123,6 +127,22 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     summarise(targets, stats);
     stats.milliseconds = millisecondsSince(start);
     return stats;
+}
+
+// Whether a load step scales any of the frame's change: its targets, loads or
+// supports. A frame that only releases contact has none, and a halved step
+// would repeat the same Newton iterations: it gets those of all its halvings
+// at once instead (relaxing a crushed element takes more than one step's).
+bool AccurateModel::changeScales(const TandemTargets& targets) const {
+    if (fullLoad_ != startLoad_)
+        return true;
+    for (std::size_t i = 0; i < contact_.size(); ++i)
+        if (targets.positions[i] != startTarget_[i])
+            return true;
+    for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
+        if (fixedDof_[std::size_t(dof)] && fixedTarget_[dof] != convergedX_[dof])
+            return true;
+    return false;
 }
 
 // The net force on the free DOFs over the forces in play, at x for the
@@ -262,13 +282,13 @@ void AccurateModel::predict(AccurateSolveStats& stats) {
         return;
     ++stats.newtonIterations;
     const double energy = totalEnergy(x_, nullptr);
-    if (std::isfinite(energy) && !lineSearch(energy, 0.0, stats))
+    if (std::isfinite(energy) && !lineSearch(energy, 0.0, false, stats))
         x_ = start_;
 }
 
 // Newton iterations on the current load step; true when converged.
 bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stats,
-                           double loadFraction) {
+                           double loadFraction, int maxIterations) {
     for (int iteration = 0;; ++iteration) {
         assemble(x_, false);
         double penalty = addPenaltyAndLoads(x_);
@@ -278,19 +298,22 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
             control.progress({stats.newtonIterations, stats.relativeResidual, loadFraction});
         if (stats.relativeResidual <= settings_.newtonTolerance)
             return true;
-        if (iteration >= settings_.newtonMaxIterations)
+        if (iteration >= maxIterations)
             return false;
         if (control.cancel && control.cancel->load()) {
             stats.cancelled = true;
             return false;
         }
+        const int projectedBefore = stats.projectedIterations;
         if (!direction(std::min(kCgTolerance, stats.relativeResidual), stats, penalty))
             return false;
+        const bool projected = stats.projectedIterations != projectedBefore;
         double elastic = 0.0;
         for (double e : elementEnergy_)
             elastic += e;
         ++stats.newtonIterations;
-        if (!lineSearch(elastic - load_.dot(x_ - x0_) + penalty, gradient_.dot(step_), stats))
+        if (!lineSearch(elastic - load_.dot(x_ - x0_) + penalty, gradient_.dot(step_), projected,
+                        stats))
             return false;
     }
 }
@@ -450,7 +473,8 @@ bool AccurateModel::prepareLocalCorrection() {
 // follow), and refusing them left Newton at det F = 0 with the constraint
 // unmet, or crawling by steps short of it (Wuson, 24 accurate cells: 25 of 30
 // press frames failed). Stable Neo-Hookean is defined and pushes back there.
-bool AccurateModel::lineSearch(double energy0, double slope, AccurateSolveStats& stats) {
+bool AccurateModel::lineSearch(double energy0, double slope, bool expand,
+                               AccurateSolveStats& stats) {
     const double roundOff = 1e-12 * std::abs(energy0);
     double alpha = 1.0;
     for (int halving = 0; halving <= kMaxLineSearchHalvings; ++halving, alpha *= 0.5) {
@@ -462,10 +486,31 @@ bool AccurateModel::lineSearch(double energy0, double slope, AccurateSolveStats&
             energy <= energy0 + kArmijo * alpha * std::min(slope, 0.0) + roundOff) {
             x_.swap(trial_);
             stats.lineSearchHalvings += halving;
+            if (expand && halving == 0)
+                extendStep(energy, stats);
             return true;
         }
     }
     return false;
+}
+
+// After a full step along a direction of the projected Hessian, steps twice
+// as long while the energy keeps falling. Projection drops the negative
+// curvature a saddle has, so its steps are short where the energy falls
+// fastest: from a snapping element (Wuson, 30 accurate cells, frame 8) Newton
+// crept out by steps growing a tenth per iteration, 42 of them to converge
+// (29 with this).
+void AccurateModel::extendStep(double energy, AccurateSolveStats& stats) {
+    double taken = 1.0;
+    for (int doubling = 0; doubling < kMaxStepDoublings; ++doubling, taken *= 2.0) {
+        trial_ = x_ + taken * step_;
+        const double next = trial_.allFinite() ? totalEnergy(trial_, nullptr) : NAN;
+        if (!(next < energy))
+            return;
+        x_.swap(trial_);
+        energy = next;
+        ++stats.stepDoublings;
+    }
 }
 
 } // namespace sf

@@ -59,6 +59,7 @@ private slots:
     void initTestCase();
     void pressAndSlide_data();
     void pressAndSlide();
+    void realWorldMeshPress_data();
     void realWorldMeshPress();
     void frameThatCannotConvergeExitsOne();
     void manyFailedFramesListedUpToTwenty();
@@ -102,13 +103,26 @@ void TestCliAccurate::pressAndSlide() {
     QCOMPARE(digest(capsule_), before); // a run changes nothing
 }
 
+void TestCliAccurate::realWorldMeshPress_data() {
+    QTest::addColumn<int>("cells");
+    // 24 cells (857 elements): a fine skin puts ~30 contact vertices in one
+    // accurate element, which a stiffer penalty crushed (kTandemStiffness).
+    QTest::newRow("24 accurate cells") << 24;
+    // 30 (1,473): that element snaps through a saddle; Newton's projected steps
+    // crept out of it until they were let grow (AccurateModel::extendStep).
+    QTest::newRow("30 accurate cells") << 30;
+    // 36 (2,409): the release after the press relaxes a crushed element, longer
+    // than one load step's iterations, with nothing to halve (changeScales).
+    QTest::newRow("36 accurate cells") << 36;
+}
+
 void TestCliAccurate::realWorldMeshPress() {
+    QFETCH(int, cells);
     const QString mesh = "/usr/share/assimp/models/PLY/Wuson.ply"; // Debian's assimp-testmodels
     if (!QFile::exists(mesh))
         QSKIP("assimp-testmodels is not installed (scripts/deps.sh installs it)");
-    // 24 cells: a fine skin puts ~30 contact vertices in two accurate
-    // elements, which a stiffer penalty crushed (kTandemStiffness).
-    const QString path = project("wuson", mesh, {"--accurate-cells", "24"});
+    const QString path = project(QString("wuson-%1").arg(cells), mesh,
+                                 {"--accurate-cells", QString::number(cells)});
     QVERIFY(!path.isEmpty());
     const Result r = run({"accurate", path, "--trajectory", "press", "--frames", "30", "--json"});
     QVERIFY2(r.exitCode == 0, r.err.constData());

@@ -116,6 +116,7 @@ private slots:
     void patchTest_data();
     void patchTest();
     void rigidMotionsStayPut();
+    void recoversFromInversion_data();
     void recoversFromInversion();
     void smallLoadsAgreeWithCoarseStiffness_data();
     void smallLoadsAgreeWithCoarseStiffness();
@@ -326,10 +327,20 @@ void TestAccurateSolver::rigidMotionsStayPut() {
 
 // The top layer pushed through the fixed bottom: every element inverted.
 // The solver untangles it and comes back to the rest shape.
+void TestAccurateSolver::recoversFromInversion_data() {
+    QTest::addColumn<int>("cap");
+    QTest::newRow("default iteration cap") << int(kNewtonMaxIterations.defaultValue);
+    // The recovery takes 11 iterations. With no loads, targets or supports to
+    // scale, halving cannot help: the solve gets all its halvings' iterations.
+    QTest::newRow("4 iterations per load step") << 4;
+}
+
 void TestAccurateSolver::recoversFromInversion() {
+    QFETCH(int, cap);
     const HexGrid grid = boxGrid(3, 3, 3, 0.1);
     AccurateSettings s = settingsFor(1e4, 0.45);
     s.fixedNodes = nodesAt(grid, 2, 0.0);
+    s.newtonMaxIterations = cap;
     AccurateModel model(grid, s);
     Eigen::VectorXd x = model.restPositions();
     for (int n = 0; n < grid.nodeCount(); ++n)
@@ -337,9 +348,14 @@ void TestAccurateSolver::recoversFromInversion() {
     model.setPositions(x);
     QVERIFY(model.elasticGradient(x).norm() > 1.0);
     const AccurateSolveStats stats = model.solve({});
-    qInfo("inverted start: %d iterations, %d load halvings, %d inverted after", stats.newtonIterations,
+    qInfo("inverted start: %d iterations (%d projected, %d step doublings), %d load halvings, %d "
+          "inverted after",
+          stats.newtonIterations, stats.projectedIterations, stats.stepDoublings,
           stats.loadHalvings, stats.invertedElements);
     QVERIFY(stats.converged);
+    QCOMPARE(stats.loadHalvings, 0);
+    if (cap == 4)
+        QVERIFY(stats.newtonIterations > cap); // the halvings' budget was needed
     QCOMPARE(stats.invertedElements, 0);
     QVERIFY(model.positions().allFinite());
     QVERIFY((model.positions() - model.restPositions()).cwiseAbs().maxCoeff() < 1e-6);
