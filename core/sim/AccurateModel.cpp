@@ -64,7 +64,15 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     for (Eigen::VectorXd* y : {&lift_, &externalForce_, &load_, &startLoad_, &convergedLoad_, &fullLoad_, &convergedX_, &fixedTarget_,
                                &gradient_, &step_, &trial_, &start_, &rhs_, &permutedStep_})
         y->setZero(3 * nodeCount_);
-    factorContact_.reserve(std::size_t(skin_.weights.rows())); // copied when factorising
+    // Sized once for every skin vertex: a solve's contact bookkeeping allocates nothing.
+    const std::size_t skinVertices = std::size_t(skin_.weights.rows());
+    factorContact_.reserve(skinVertices); // copied when factorising
+    for (std::vector<int>* v : {&contact_, &heldVertices_, &heldTargets_})
+        v->reserve(skinVertices);
+    target_.reserve(skinVertices);
+    startTarget_.reserve(skinVertices);
+    weight_.reserve(skinVertices);
+    inTargets_.assign(skinVertices, 0);
     elementEnergy_.assign(elements_.size(), 0.0);
     elementInverted_.assign(elements_.size(), 0);
     reset();
@@ -112,6 +120,8 @@ void AccurateModel::reset() {
     fixedTarget_ = x0_;
     externalForce_.setZero();
     convergedLoad_.setZero();
+    heldVertices_.clear();
+    heldScale_ = 0.0;
 }
 
 void AccurateModel::setPositions(const Eigen::VectorXd& x) {
@@ -120,6 +130,7 @@ void AccurateModel::setPositions(const Eigen::VectorXd& x) {
                                                 " finite values");
     x_ = x;
     fixedTarget_ = x;
+    heldScale_ = 0.0; // not a state a solve left
 }
 
 void AccurateModel::setExternalForces(const Eigen::VectorXd& f) {

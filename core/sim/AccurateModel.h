@@ -106,7 +106,9 @@ public:
 
     // From the current positions (the warm start): targets and loads are
     // applied, fixed DOFs go where setPositions put them (in load steps from
-    // where the last solve left them). Never leaves a non-finite state; on failure
+    // where the last solve left them), and the vertices the last solve held
+    // that these targets do not are let go of over the load steps too. Never
+    // leaves a non-finite state; on failure
     // the last converged load step's state is kept (stats.loadFraction).
     AccurateSolveStats solve(const TandemTargets& targets, const SolveControl& control = {});
 
@@ -160,12 +162,14 @@ private:
     bool newton(const SolveControl& control, AccurateSolveStats& stats, double loadFraction,
                 int maxIterations);
     bool changeScales(const TandemTargets& targets) const;
+    double cgTolerance(double relativeResidual) const;
     bool lineSearch(double energy0, double slope, bool expand, AccurateSolveStats& stats);
     void extendStep(double energy, AccurateSolveStats& stats);
     void predict(AccurateSolveStats& stats);
     bool direction(double tolerance, AccurateSolveStats& stats, double& penalty);
     bool factorize(bool shiftIfSingular, AccurateSolveStats& stats);
     bool prepareLocalCorrection();
+    void setContact(const TandemTargets& targets);
     void setLoadStep(const TandemTargets& targets, double fraction); // targets and loads
     void moveFixedDofs(double fraction);
     void summarise(const TandemTargets& targets, AccurateSolveStats& stats) const;
@@ -186,7 +190,9 @@ private:
     std::unique_ptr<CholeskyFactor> factor_;
     std::unique_ptr<PreconditionedCg> cg_;
     bool refactor_ = true;           // the factor is stale as a preconditioner
-    std::vector<int> factorContact_; // the contact set the factor was made with
+    // The vertices held at full weight (the targets'), and those the factor
+    // was made with: released ones count as changed for the local correction.
+    std::vector<int> heldTargets_, factorContact_;
     // The exact local correction around the vertices whose contact changed
     // since the factor (LocalCorrection.h), and the contact set it was made for.
     std::unique_ptr<LocalCorrection> local_;
@@ -204,12 +210,19 @@ private:
     // The last solve's state; the fixed DOFs' goal (setPositions), kept until
     // a solve gets there.
     Eigen::VectorXd convergedX_, fixedTarget_;
-    std::vector<int> contact_;
+    // The penalised vertices (the targets', then the released ones), their
+    // targets and weights; the vertices held when the last solve ended.
+    std::vector<int> contact_, heldVertices_;
     std::vector<Eigen::Vector3d> target_, startTarget_;
+    std::vector<double> weight_;
+    std::vector<char> inTargets_; // per skin vertex, scratch for setContact
     // Newton buffers, sized once.
     Eigen::VectorXd gradient_, step_, trial_, start_, rhs_, permutedStep_;
     mutable std::vector<double> elementEnergy_;
     mutable std::vector<char> elementInverted_;
+    // The residual's scale (addPenaltyAndLoads): of this state's forces in
+    // play, of those the last solve left (a relaxing body's), and their maximum.
+    double stateScale_ = 0.0, heldScale_ = 0.0, startScale_ = 0.0;
     double residualScale_ = 0.0;
     double forceFloor_ = 0.0;
 };

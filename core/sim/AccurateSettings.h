@@ -35,10 +35,10 @@ inline constexpr ParameterInfo kNewtonMaxIterations{
     .maximum = 1000.0,
     .minimumIncluded = true,
     .maximumIncluded = true,
-    .defaultValue = 30.0,
+    .defaultValue = 60.0,
     .tooltip = "Upper bound on Newton iterations per load step; past it the load step is halved "
-               "(a frame that only releases contact, with nothing to halve, gets the iterations "
-               "of all its halvings at once)."};
+               "(a solve with nothing to halve, such as a body relaxing from where it was put, "
+               "gets the iterations of all its halvings at once)."};
 // k = tandem_stiffness * mu * cell size per contact vertex: with 1e4 a vertex
 // carrying a force of mu h^2 (a 100% strain on one cell face) is off its target
 // by 1e-4 of a cell. Stiffer is not better: a fine skin puts dozens of contact

@@ -27,12 +27,12 @@ constexpr double kArmijo = 1e-4;
 constexpr int kMaxLineSearchHalvings = 40;
 constexpr int kMaxStepDoublings = 10;
 
-// Inexact Newton (Eisenstat & Walker 1996): a linear residual below both
-// 1e-4 and the relative residual of the gradient keeps Newton quadratic, and
-// the iteration count of exact solves. A factor is
-// cheaper than ~40 of its solves only for small systems; past 20 iterations
-// the next direction is factorised afresh.
+// Inexact Newton (Eisenstat & Walker 1996): CG's relative tolerance for a
+// direction (cgTolerance). A factor is cheaper than ~40 of its solves only
+// for small systems; past 20 iterations the next direction is factorised
+// afresh. The predictor solves to kCgTolerance.
 constexpr double kCgTolerance = 1e-4;
+constexpr double kCgLoosest = 1e-2;
 constexpr int kCgMaxIterations = 40;
 constexpr int kCgStaleIterations = 20;
 
@@ -71,11 +71,8 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     const auto start = Clock::now();
     checkTargets(targets);
     AccurateSolveStats stats;
-    contact_ = targets.vertices;
-    target_.resize(contact_.size());
-    startTarget_.resize(contact_.size());
-    for (std::size_t i = 0; i < contact_.size(); ++i)
-        startTarget_[i] = skinPosition(x_, contact_[i]);
+    setContact(targets);
+    startScale_ = heldScale_;
     fullLoad_ = externalForce_;
     if (settings_.gravityEnabled)
         fullLoad_ += nodalGravity_;
@@ -111,6 +108,12 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     // x_'s free DOFs are the last converged load step's; its fixed ones go
     // where that step put them (a failed step had moved them further).
     moveFixedDofs(done);
+    // The vertices in contact from here: a failed solve leaves the released
+    // ones partly held (their weight 1 - done), to be released again.
+    const auto heldEnd = done == 1.0
+                             ? contact_.begin() + std::ptrdiff_t(targets.vertices.size())
+                             : contact_.end();
+    heldVertices_.assign(contact_.begin(), heldEnd);
     convergedLoad_ = startLoad_ + done * (fullLoad_ - startLoad_);
     convergedX_ = x_;
     stats.loadFraction = done;
@@ -125,18 +128,22 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     }
     setLoadStep(targets, done);
     summarise(targets, stats);
+    // The next solve's start scale: the forces in play at the last residual
+    // evaluated, the kept state's when converged (else the frame's, near it).
+    heldScale_ = stateScale_;
+    startScale_ = 0.0;
     stats.milliseconds = millisecondsSince(start);
     return stats;
 }
 
-// Whether a load step scales any of the frame's change: its targets, loads or
-// supports. A frame that only releases contact has none, and a halved step
-// would repeat the same Newton iterations: it gets those of all its halvings
-// at once instead (relaxing a crushed element takes more than one step's).
+// Whether a load step scales any of the frame's change: its targets, loads,
+// supports or released vertices. A frame with none (a body left to relax, as
+// from an inverted start) would repeat the same Newton iterations in a halved
+// step: it gets those of all its halvings at once instead.
 bool AccurateModel::changeScales(const TandemTargets& targets) const {
-    if (fullLoad_ != startLoad_)
+    if (fullLoad_ != startLoad_ || contact_.size() != targets.vertices.size())
         return true;
-    for (std::size_t i = 0; i < contact_.size(); ++i)
+    for (std::size_t i = 0; i < targets.vertices.size(); ++i)
         if (targets.positions[i] != startTarget_[i])
             return true;
     for (Eigen::Index dof = 0; dof < x_.size(); ++dof)
@@ -160,6 +167,7 @@ AccurateModel::Linearisation AccurateModel::linearise(const Eigen::VectorXd& x,
         throw InvalidParameter("positions", "must be 3 x " + std::to_string(nodeCount_) + " values");
     contact_ = targets.vertices;
     target_ = targets.positions;
+    weight_.assign(contact_.size(), 1.0);
     load_ = externalForce_;
     if (settings_.gravityEnabled)
         load_ += nodalGravity_;
@@ -189,9 +197,38 @@ AccurateModel::Linearisation AccurateModel::linearise(const Eigen::VectorXd& x,
     return out;
 }
 
-void AccurateModel::setLoadStep(const TandemTargets& targets, double fraction) {
+// The penalised vertices of this solve: the targets' first, then those held
+// before that the targets release, each at its place at the start. A released
+// vertex's weight falls from 1 to 0 over the load steps (setLoadStep): letting
+// go of a pressed patch at once was not a load that halving could scale, and
+// a snapping element failed at every halving (Wuson, 36 accurate cells).
+void AccurateModel::setContact(const TandemTargets& targets) {
+    heldTargets_ = targets.vertices;
+    contact_ = targets.vertices;
+    for (int j : targets.vertices)
+        inTargets_[std::size_t(j)] = 1;
+    for (int j : heldVertices_)
+        if (!inTargets_[std::size_t(j)])
+            contact_.push_back(j);
+    for (int j : targets.vertices)
+        inTargets_[std::size_t(j)] = 0;
+    target_.resize(contact_.size());
+    weight_.assign(contact_.size(), 1.0);
+    startTarget_.resize(contact_.size());
     for (std::size_t i = 0; i < contact_.size(); ++i)
+        startTarget_[i] = target_[i] = skinPosition(x_, contact_[i]);
+}
+
+void AccurateModel::setLoadStep(const TandemTargets& targets, double fraction) {
+    for (std::size_t i = 0; i < targets.vertices.size(); ++i)
         target_[i] = startTarget_[i] + fraction * (targets.positions[i] - startTarget_[i]);
+    // The penalty is ~tandemStiffness times the elements' stiffness: a weight
+    // falling linearly would hold a released vertex until the last step and
+    // leave the whole relaxation to it. This one lets go evenly: the penalty
+    // over the elastic stiffness is about (1 - fraction) / fraction.
+    const double ratio = std::max(settings_.tandemStiffness, 1.0);
+    for (std::size_t i = targets.vertices.size(); i < contact_.size(); ++i)
+        weight_[i] = (1.0 - fraction) / (1.0 + (ratio - 1.0) * fraction);
     load_ = startLoad_ + fraction * (fullLoad_ - startLoad_);
 }
 
@@ -204,7 +241,7 @@ void AccurateModel::moveFixedDofs(double fraction) {
 }
 
 void AccurateModel::summarise(const TandemTargets& targets, AccurateSolveStats& stats) const {
-    for (std::size_t i = 0; i < contact_.size(); ++i)
+    for (std::size_t i = 0; i < targets.vertices.size(); ++i)
         stats.maxConstraintError = std::max(
             stats.maxConstraintError, (skinPosition(x_, contact_[i]) - targets.positions[i]).norm());
     stats.maxConstraintErrorRelative = stats.maxConstraintError / cellSize_;
@@ -214,7 +251,7 @@ void AccurateModel::summarise(const TandemTargets& targets, AccurateSolveStats& 
 double AccurateModel::penaltyEnergy(const Eigen::VectorXd& x) const {
     double sum = 0.0;
     for (std::size_t i = 0; i < contact_.size(); ++i)
-        sum += (skinPosition(x, contact_[i]) - target_[i]).squaredNorm();
+        sum += weight_[i] * (skinPosition(x, contact_[i]) - target_[i]).squaredNorm();
     return 0.5 * tandemK_ * sum;
 }
 
@@ -227,7 +264,10 @@ double AccurateModel::totalEnergy(const Eigen::VectorXd& x, int* inverted) const
 // Adds -f and the penalty's gradient and Hessian k w_a w_b I3 (a, b nodes of
 // the vertex's element) to the assembled elastic part, eliminates the fixed
 // DOFs, and sets the residual's scale: the largest of the forces in play, or
-// forceFloor_ when there are none (a model at rest or moved rigidly).
+// forceFloor_ when there are none (a model at rest or moved rigidly), or
+// those of the solve's start when larger. A body let go of relaxes against
+// no load: its only forces are the residual itself, whose ratio to them
+// stayed near 1 until the floor.
 // Returns the penalty energy.
 double AccurateModel::addPenaltyAndLoads(const Eigen::VectorXd& x) {
     // The elastic forces at all DOFs: at equilibrium those on the free ones
@@ -239,18 +279,19 @@ double AccurateModel::addPenaltyAndLoads(const Eigen::VectorXd& x) {
     for (std::size_t i = 0; i < contact_.size(); ++i) {
         const int j = contact_[i];
         const Eigen::Vector3d r = skinPosition(x, j) - target_[i];
-        energy += 0.5 * tandemK_ * r.squaredNorm();
-        penalty += tandemK_ * tandemK_ * r.squaredNorm();
+        const double k = weight_[i] * tandemK_;
+        energy += 0.5 * k * r.squaredNorm();
+        penalty += k * k * r.squaredNorm();
         const int e = skin_.elementOf[std::size_t(j)];
         const auto& element = elements_[std::size_t(e)];
         using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
         for (Row a(skin_.weights, j); a; ++a) {
-            gradient_.segment<3>(3 * a.col()) += tandemK_ * a.value() * r;
+            gradient_.segment<3>(3 * a.col()) += k * a.value() * r;
             const int la = int(std::find(element.begin(), element.end(), a.col()) - element.begin());
             for (Row b(skin_.weights, j); b; ++b) {
                 const int lb =
                     int(std::find(element.begin(), element.end(), b.col()) - element.begin());
-                sparsity_->addNodePairScalar(e, la, lb, tandemK_ * a.value() * b.value());
+                sparsity_->addNodePairScalar(e, la, lb, k * a.value() * b.value());
             }
         }
     }
@@ -258,7 +299,8 @@ double AccurateModel::addPenaltyAndLoads(const Eigen::VectorXd& x) {
         if (fixedDof_[std::size_t(dof)])
             gradient_[dof] = 0.0;
     sparsity_->setFixedDiagonal();
-    residualScale_ = std::max(std::sqrt(std::max({elastic, loads, penalty})), forceFloor_);
+    stateScale_ = std::max(std::sqrt(std::max({elastic, loads, penalty})), forceFloor_);
+    residualScale_ = std::max(stateScale_, startScale_);
     return energy;
 }
 
@@ -286,6 +328,18 @@ void AccurateModel::predict(AccurateSolveStats& stats) {
         x_ = start_;
 }
 
+// The forcing term for a Newton direction at relative residual r: at most a
+// tenth of r, which keeps Newton's convergence quadratic, and at most 1e-2 far
+// from the solution, where the quadratic model is rough anyway; but no
+// tighter than what brings the next residual to a tenth of the tolerance (a
+// last direction solved to 1e-4 overshot it ten thousandfold). At 28,800
+// elements with growing contact: 9-14 CG iterations a frame instead of
+// 13-18, the Newton iterations unchanged (bench_accurate).
+double AccurateModel::cgTolerance(double relativeResidual) const {
+    const double quadratic = std::min(kCgLoosest, 0.1 * relativeResidual);
+    return std::max(quadratic, 0.1 * settings_.newtonTolerance / relativeResidual);
+}
+
 // Newton iterations on the current load step; true when converged.
 bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stats,
                            double loadFraction, int maxIterations) {
@@ -305,7 +359,7 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
             return false;
         }
         const int projectedBefore = stats.projectedIterations;
-        if (!direction(std::min(kCgTolerance, stats.relativeResidual), stats, penalty))
+        if (!direction(cgTolerance(stats.relativeResidual), stats, penalty))
             return false;
         const bool projected = stats.projectedIterations != projectedBefore;
         double elastic = 0.0;
@@ -334,11 +388,11 @@ bool AccurateModel::direction(double tolerance, AccurateSolveStats& stats, doubl
     // iterations (bench_accurate, growing contact), more than a new factor.
     // Then an exact factor of a small region around those vertices corrects
     // the old one (LocalCorrection.h).
-    bool sameContact = contact_ == factorContact_;
+    bool sameContact = heldTargets_ == factorContact_;
     bool local = false;
     if (factor_->valid() && !refactor_ && !sameContact) {
         local = prepareLocalCorrection();
-        sameContact = contact_ == factorContact_; // the same vertices in another order
+        sameContact = heldTargets_ == factorContact_; // the same vertices in another order
     }
     if (factor_->valid() && !refactor_ && (sameContact || local)) {
         HexSparsity::Matrix& H = sparsity_->matrix();
@@ -392,7 +446,7 @@ bool AccurateModel::factorize(bool shiftIfSingular, AccurateSolveStats& stats) {
     stats.factorMilliseconds += millisecondsSince(start);
     refactor_ = !ok;
     if (ok) {
-        factorContact_ = contact_;
+        factorContact_ = heldTargets_;
         local_->clear();
     }
     return ok;
@@ -403,9 +457,9 @@ bool AccurateModel::factorize(bool shiftIfSingular, AccurateSolveStats& stats) {
 // False when the region is too large or its matrix not definite.
 bool AccurateModel::prepareLocalCorrection() {
     HexSparsity::Matrix& H = sparsity_->matrix();
-    if (!local_->active() || contact_ != localContact_) {
+    if (!local_->active() || heldTargets_ != localContact_) {
         local_->clear();
-        localContact_ = contact_;
+        localContact_ = heldTargets_;
         if (nodeElementStart_.empty()) {
             nodeElementStart_.assign(std::size_t(nodeCount_ + 1), 0);
             for (const auto& element : elements_)
@@ -419,13 +473,13 @@ bool AccurateModel::prepareLocalCorrection() {
                 for (int n : elements_[std::size_t(e)])
                     nodeElements_[std::size_t(fill[std::size_t(n)]++)] = e;
         }
-        std::vector<int> now = contact_, before = factorContact_, changed;
+        std::vector<int> now = heldTargets_, before = factorContact_, changed;
         std::sort(now.begin(), now.end());
         std::sort(before.begin(), before.end());
         std::set_symmetric_difference(now.begin(), now.end(), before.begin(), before.end(),
                                       std::back_inserter(changed));
         if (changed.empty()) { // the factor's contact set in another order
-            factorContact_ = contact_;
+            factorContact_ = heldTargets_;
             return false;
         }
         std::vector<char> in(std::size_t(nodeCount_), 0);

@@ -135,8 +135,10 @@ int main(int argc, char** argv) {
         warmFrames(30, 8, 4, 2, Contact::Sliding);
     }
     if (maxElements >= 28000) {
-        warmFrames(60, 8, 3, 2); // 28,800: a pillow-like slab
-        warmFrames(60, 8, 3, 2, Contact::Growing);
+        // 28,800: a pillow-like slab. Growing contact over 8 frames: the
+        // local correction's region grows with every frame since the factor.
+        warmFrames(60, 8, 3, 2);
+        warmFrames(60, 8, 8, 2, Contact::Growing);
         warmFrames(60, 8, 4, 2, Contact::Sliding);
     }
     std::printf("\n| case | elements | DOFs | converged | Newton iterations | factorisations | CG iterations | ms | relative residual |\n");

@@ -123,6 +123,7 @@ private slots:
     void cantileverConvergesUnderRefinement();
     void tandemTargetsHold();
     void failedStepsAreHalved();
+    void releasedContactIsLetGoOfInSteps();
     void failedSolveKeepsTheLastConvergedStep();
     void threadCountGivesIdenticalResults();
     void newtonIterationsAllocateNothing();
@@ -492,20 +493,46 @@ void TestAccurateSolver::failedStepsAreHalved() {
     TandemTargets targets;
     for (int n : nodesAt(grid, 2, 0.3)) {
         targets.vertices.push_back(n);
-        targets.positions.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0, 0, 0.09));
+        targets.positions.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0, 0, 0.12));
     }
     std::vector<Eigen::VectorXd> results;
-    for (int cap : {30, 3}) {
+    for (int cap : {30, 4}) {
         s.newtonMaxIterations = cap;
         AccurateModel model(grid, s, embedPoints(grid.nodes, grid));
         const AccurateSolveStats stats = model.solve(targets);
         qInfo("cap %d: converged %d, %d load steps, %d halvings, %d iterations", cap, stats.converged,
               stats.loadSteps, stats.loadHalvings, stats.newtonIterations);
         QVERIFY(stats.converged);
-        QCOMPARE(stats.loadHalvings > 0, cap == 3);
+        QCOMPARE(stats.loadHalvings > 0, cap == 4);
         results.push_back(model.positions());
     }
     QVERIFY((results[0] - results[1]).cwiseAbs().maxCoeff() < 1e-5 * grid.cellSize);
+}
+
+// Vertices the targets no longer hold are let go of over the load steps (a
+// release at once could not be halved): a release too large for one step's
+// iterations is halved like a press, and ends where a whole step does, at rest.
+void TestAccurateSolver::releasedContactIsLetGoOfInSteps() {
+    const HexGrid grid = boxGrid(3, 3, 3, 0.1);
+    AccurateSettings s = settingsFor(1e4, 0.45);
+    s.fixedNodes = nodesAt(grid, 2, 0.0);
+    TandemTargets press;
+    for (int n : nodesAt(grid, 2, 0.3)) {
+        press.vertices.push_back(n);
+        press.positions.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0, 0, 0.12));
+    }
+    for (int cap : {30, 4}) {
+        s.newtonMaxIterations = cap;
+        AccurateModel model(grid, s, embedPoints(grid.nodes, grid));
+        QVERIFY(model.solve(press).converged);
+        const AccurateSolveStats release = model.solve({});
+        qInfo("cap %d: release converged %d, %d load steps, %d halvings, %d iterations", cap,
+              release.converged, release.loadSteps, release.loadHalvings, release.newtonIterations);
+        QVERIFY(release.converged);
+        QCOMPARE(release.loadHalvings > 0, cap == 4);
+        const double offRest = (model.positions() - model.restPositions()).cwiseAbs().maxCoeff();
+        QVERIFY2(offRest < 1e-6 * grid.cellSize, qPrintable(QString::number(offRest)));
+    }
 }
 
 // A solve that fails part of the way keeps the last converged load step:
