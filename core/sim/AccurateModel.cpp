@@ -130,7 +130,8 @@ void AccurateModel::setPositions(const Eigen::VectorXd& x) {
                                                 " finite values");
     x_ = x;
     fixedTarget_ = x;
-    heldScale_ = 0.0; // not a state a solve left
+    heldVertices_.clear(); // not a state a solve left
+    heldScale_ = 0.0;
 }
 
 void AccurateModel::setExternalForces(const Eigen::VectorXd& f) {

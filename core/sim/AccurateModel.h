@@ -158,7 +158,7 @@ private:
     double penaltyEnergy(const Eigen::VectorXd& x) const;
     Eigen::Vector3d skinPosition(const Eigen::VectorXd& x, int vertex) const;
     double addPenaltyAndLoads(const Eigen::VectorXd& x);
-    void checkTargets(const TandemTargets& targets) const;
+    void checkTargets(const TandemTargets& targets);
     bool newton(const SolveControl& control, AccurateSolveStats& stats, double loadFraction,
                 int maxIterations);
     bool changeScales(const TandemTargets& targets) const;
@@ -191,7 +191,8 @@ private:
     std::unique_ptr<PreconditionedCg> cg_;
     bool refactor_ = true;           // the factor is stale as a preconditioner
     // The vertices held at full weight (the targets'), and those the factor
-    // was made with: released ones count as changed for the local correction.
+    // was made with: released ones count as changed against a factor made
+    // while they were targets (one made during the release lags their weight).
     std::vector<int> heldTargets_, factorContact_;
     // The exact local correction around the vertices whose contact changed
     // since the factor (LocalCorrection.h), and the contact set it was made for.
@@ -220,8 +221,9 @@ private:
     Eigen::VectorXd gradient_, step_, trial_, start_, rhs_, permutedStep_;
     mutable std::vector<double> elementEnergy_;
     mutable std::vector<char> elementInverted_;
-    // The residual's scale (addPenaltyAndLoads): of this state's forces in
-    // play, of those the last solve left (a relaxing body's), and their maximum.
+    // The residual's scale (addPenaltyAndLoads) is the larger of this state's
+    // forces in play and, during a solve, those the last solve left (a
+    // relaxing or unloading body's; 0 after reset or setPositions).
     double stateScale_ = 0.0, heldScale_ = 0.0, startScale_ = 0.0;
     double residualScale_ = 0.0;
     double forceFloor_ = 0.0;

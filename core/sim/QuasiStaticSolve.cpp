@@ -46,7 +46,7 @@ constexpr double kLocalMaxShare = 0.25;
 
 } // namespace
 
-void AccurateModel::checkTargets(const TandemTargets& targets) const {
+void AccurateModel::checkTargets(const TandemTargets& targets) {
     if (targets.vertices.size() != targets.positions.size())
         throw InvalidParameter("tandem_targets", "needs one position per vertex");
     for (std::size_t i = 0; i < targets.vertices.size(); ++i) {
@@ -56,7 +56,16 @@ void AccurateModel::checkTargets(const TandemTargets& targets) const {
                                                          " is not a skin vertex");
         if (!targets.positions[i].allFinite())
             throw InvalidParameter("tandem_targets", "must be finite");
+        if (inTargets_[std::size_t(j)]) {
+            for (std::size_t k = 0; k < i; ++k)
+                inTargets_[std::size_t(targets.vertices[k])] = 0;
+            throw InvalidParameter("tandem_targets", "vertex " + std::to_string(j) +
+                                                         " is listed twice");
+        }
+        inTargets_[std::size_t(j)] = 1;
     }
+    for (int j : targets.vertices)
+        inTargets_[std::size_t(j)] = 0;
 }
 
 Eigen::Vector3d AccurateModel::skinPosition(const Eigen::VectorXd& x, int vertex) const {
@@ -77,9 +86,9 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
     if (settings_.gravityEnabled)
         fullLoad_ += nodalGravity_;
     startLoad_ = convergedLoad_;
-    const int iterations = changeScales(targets)
-                               ? settings_.newtonMaxIterations
-                               : settings_.newtonMaxIterations * (settings_.loadHalvings + 1);
+    const bool scales = changeScales(targets);
+    const int iterations = scales ? settings_.newtonMaxIterations
+                                  : settings_.newtonMaxIterations * (settings_.loadHalvings + 1);
     double done = 0.0, increment = 1.0;
     while (done < 1.0 && !stats.cancelled) {
         const double fraction = std::min(1.0, done + increment);
@@ -100,16 +109,16 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
             increment *= 2.0; // the halving was local: grow back
         } else {
             x_ = start_;
-            if (stats.cancelled || ++stats.loadHalvings > settings_.loadHalvings)
-                break;
+            if (stats.cancelled || !scales || ++stats.loadHalvings > settings_.loadHalvings)
+                break; // a step with nothing to scale would only repeat itself
             increment *= 0.5;
         }
     }
     // x_'s free DOFs are the last converged load step's; its fixed ones go
     // where that step put them (a failed step had moved them further).
     moveFixedDofs(done);
-    // The vertices in contact from here: a failed solve leaves the released
-    // ones partly held (their weight 1 - done), to be released again.
+    // The vertices held from here: after a failed solve the released ones too
+    // (partly let go of), which the next solve lets go of from where they are.
     const auto heldEnd = done == 1.0
                              ? contact_.begin() + std::ptrdiff_t(targets.vertices.size())
                              : contact_.end();
@@ -139,7 +148,7 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
 // Whether a load step scales any of the frame's change: its targets, loads,
 // supports or released vertices. A frame with none (a body left to relax, as
 // from an inverted start) would repeat the same Newton iterations in a halved
-// step: it gets those of all its halvings at once instead.
+// step: it gets those of all its halvings at once instead, and is not halved.
 bool AccurateModel::changeScales(const TandemTargets& targets) const {
     if (fullLoad_ != startLoad_ || contact_.size() != targets.vertices.size())
         return true;

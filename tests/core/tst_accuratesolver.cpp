@@ -680,6 +680,9 @@ void TestAccurateSolver::invalidParametersAreNamed() {
     AccurateModel model(grid, AccurateSettings{}, embedPoints(grid.nodes, grid));
     expectInvalid([&] { model.solve({{27}, {Eigen::Vector3d::Zero()}}); }, "tandem_targets");
     expectInvalid([&] { model.solve({{0, 1}, {Eigen::Vector3d::Zero()}}); }, "tandem_targets");
+    const Eigen::Vector3d p = grid.nodes[2];
+    expectInvalid([&] { model.solve({{2, 5, 2}, {p, p, p}}); }, "tandem_targets"); // twice
+    QVERIFY(model.solve({{2, 5}, {p, grid.nodes[5]}}).converged); // the check left no marks
     expectInvalid([&] { model.setExternalForces(Eigen::VectorXd::Zero(3)); }, "external_forces");
     AccurateSettings a, b;
     QVERIFY(a == b);
