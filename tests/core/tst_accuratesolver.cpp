@@ -34,6 +34,16 @@ using sf::test::relativeError;
 
 namespace {
 
+// The top face (z = 0.3) of a 3x3x3 box of 0.1 cells pulled down by `depth`.
+TandemTargets topFacePulledDown(const HexGrid& grid, double depth) {
+    TandemTargets targets;
+    for (int n : nodesAt(grid, 2, 0.3)) {
+        targets.vertices.push_back(n);
+        targets.positions.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0, 0, depth));
+    }
+    return targets;
+}
+
 AccurateSettings settingsFor(double E, double nu) {
     AccurateSettings s;
     s.material.youngsModulus = E;
@@ -483,18 +493,14 @@ void TestAccurateSolver::tandemTargetsHold() {
     QVERIFY(std::abs(skin[0].z() - 0.1) > 1e-5); // a corner point, not constrained, moved too
 }
 
-// Newton capped at 3 iterations cannot pull the top face down by 30% at
+// Newton capped at 4 iterations cannot pull the top face down by 40% at
 // once: the targets' change is halved until it can, and the solve ends where
 // the uncapped one does.
 void TestAccurateSolver::failedStepsAreHalved() {
     const HexGrid grid = boxGrid(3, 3, 3, 0.1);
     AccurateSettings s = settingsFor(1e4, 0.45);
     s.fixedNodes = nodesAt(grid, 2, 0.0);
-    TandemTargets targets;
-    for (int n : nodesAt(grid, 2, 0.3)) {
-        targets.vertices.push_back(n);
-        targets.positions.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0, 0, 0.12));
-    }
+    const TandemTargets targets = topFacePulledDown(grid, 0.12);
     std::vector<Eigen::VectorXd> results;
     for (int cap : {30, 4}) {
         s.newtonMaxIterations = cap;
@@ -516,11 +522,7 @@ void TestAccurateSolver::releasedContactIsLetGoOfInSteps() {
     const HexGrid grid = boxGrid(3, 3, 3, 0.1);
     AccurateSettings s = settingsFor(1e4, 0.45);
     s.fixedNodes = nodesAt(grid, 2, 0.0);
-    TandemTargets press;
-    for (int n : nodesAt(grid, 2, 0.3)) {
-        press.vertices.push_back(n);
-        press.positions.push_back(grid.nodes[std::size_t(n)] - Eigen::Vector3d(0, 0, 0.12));
-    }
+    const TandemTargets press = topFacePulledDown(grid, 0.12);
     for (int cap : {30, 4}) {
         s.newtonMaxIterations = cap;
         AccurateModel model(grid, s, embedPoints(grid.nodes, grid));
