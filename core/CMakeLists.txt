@@ -15,20 +15,24 @@ add_library(stampforge_core STATIC
   mesh/NearestElement.cpp
   mesh/ShellLayers.cpp
   project/AccurateStage.cpp
-  sim/ProbeContact.cpp
-  sim/ProbeSimulation.cpp
-  sim/Supports.cpp
+  # sim/fem: what both models share (material, the hexahedron, supports)
+  sim/fem/Material.cpp
+  sim/fem/HexElement.cpp
+  sim/fem/Supports.cpp
+  # sim/solve: linear algebra and the worker pool
+  sim/solve/ProfileLdlt.cpp
+  sim/solve/SimdKernels.cpp
+  # sim/coarse: the co-rotational model
+  sim/coarse/PolarDecomposition.cpp
+  sim/coarse/CorotationalHexes.cpp
+  sim/coarse/RestPreconditioner.cpp
+  sim/coarse/CoarseModel.cpp
+  sim/coarse/CoarseStep.cpp
+  # sim/contact: the probe against the coarse skin
+  sim/contact/ProbeContact.cpp
+  sim/contact/ProbeSimulation.cpp
   train/PressPoint.cpp
   train/Trajectory.cpp
-  sim/Material.cpp
-  sim/HexElement.cpp
-  sim/PolarDecomposition.cpp
-  sim/CorotationalHexes.cpp
-  sim/ProfileLdlt.cpp
-  sim/RestPreconditioner.cpp
-  sim/CoarseModel.cpp
-  sim/CoarseStep.cpp
-  sim/SimdKernels.cpp
 )
 target_include_directories(stampforge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_core
@@ -63,15 +67,15 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(stampforge_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(stampforge_core PUBLIC Threads::Threads PRIVATE ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
 target_sources(stampforge_core PRIVATE
-  sim/StableNeoHookean.cpp
-  sim/NeoHookeanHex.cpp
-  sim/WorkerPool.cpp
-  sim/HexSparsity.cpp
-  sim/CholeskyFactor.cpp
-  sim/PreconditionedCg.cpp
-  sim/LocalCorrection.cpp
-  sim/AccurateSettings.cpp
-  sim/AccurateModel.cpp
-  sim/QuasiStaticSolve.cpp
-  sim/TandemSimulation.cpp
+  sim/solve/WorkerPool.cpp
+  sim/solve/HexSparsity.cpp
+  sim/solve/CholeskyFactor.cpp
+  sim/solve/PreconditionedCg.cpp
+  sim/solve/LocalCorrection.cpp
+  sim/accurate/StableNeoHookean.cpp
+  sim/accurate/NeoHookeanHex.cpp
+  sim/accurate/AccurateSettings.cpp
+  sim/accurate/AccurateModel.cpp
+  sim/accurate/QuasiStaticSolve.cpp
+  train/TandemSimulation.cpp
 )

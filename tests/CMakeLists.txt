@@ -29,3 +29,10 @@ add_subdirectory(bench)
 add_test(NAME layering
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(layering PROPERTIES LABELS "core")
+# The same check on a tree with one violation (core/sim including core/train)
+# must report it: a check that cannot fail is no check.
+add_test(NAME layering_catches_violation
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/layering
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
+set_tests_properties(layering_catches_violation PROPERTIES LABELS "core"
+  PASS_REGULAR_EXPRESSION "KnowsTraining.h: the solvers know nothing of training")

@@ -1,5 +1,6 @@
 # Fails if a file in core/ includes what its layer may not: any Qt header outside
-# core/io and core/script, and GUI or VTK headers anywhere in core/.
+# core/io and core/script, GUI or VTK headers anywhere in core/, and a training
+# header (core/train) in core/sim, whose solvers know nothing of training.
 file(GLOB_RECURSE sources "${ROOT}/core/*.h" "${ROOT}/core/*.cpp")
 set(violations "")
 foreach(f IN LISTS sources)
@@ -8,6 +9,8 @@ foreach(f IN LISTS sources)
   foreach(line IN LISTS includes)
     if(line MATCHES "[<\"](vtk|QtWidgets|QtGui|QtOpenGL|QWidget|QOpenGL|QApplication|QGuiApplication|QImage|QPainter)")
       list(APPEND violations "${rel}: GUI/VTK include: ${line}")
+    elseif(rel MATCHES "^core/sim/" AND line MATCHES "[<\"]train/")
+      list(APPEND violations "${rel}: the solvers know nothing of training: ${line}")
     elseif(line MATCHES "[<\"](Q[A-Z][A-Za-z]*|Qt[A-Z][A-Za-z]*/)" AND NOT rel MATCHES "^core/(io|script)/")
       list(APPEND violations "${rel}: Qt include outside core/io and core/script: ${line}")
     endif()

@@ -11,7 +11,7 @@
 
 #include "common/Error.h"
 #include "io/ProjectFile.h"
-#include "sim/TandemSimulation.h"
+#include "train/TandemSimulation.h"
 
 #include <cstdio>
 #include <string>

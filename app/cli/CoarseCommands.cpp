@@ -12,7 +12,7 @@
 #include "common/Error.h"
 #include "io/ProjectFile.h"
 #include "mesh/Embedding.h"
-#include "sim/ProbeSimulation.h"
+#include "sim/contact/ProbeSimulation.h"
 
 #include <algorithm>
 #include <chrono>

@@ -6,7 +6,7 @@
 // (the warm start of the tandem run).
 
 #include "project/Project.h"
-#include "sim/AccurateModel.h"
+#include "sim/accurate/AccurateModel.h"
 
 #include <QFutureWatcher>
 #include <QObject>

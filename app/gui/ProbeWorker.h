@@ -6,7 +6,7 @@
 
 #include "common/TripleBuffer.h"
 #include "project/Project.h"
-#include "sim/ProbeSimulation.h"
+#include "sim/contact/ProbeSimulation.h"
 
 #include <QObject>
 #include <QString>

@@ -22,6 +22,26 @@ struct Embedding {
     int clampedCount = 0;
 };
 
+// Point `row` of the embedding for node positions `x` (3 per node, flattened):
+// sum_a A_ja x_a, the one place the skin is carried by a grid (sc = Ac xc,
+// sa = Aa xa).
+inline Eigen::Vector3d embeddedPoint(const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights,
+                                     const Eigen::VectorXd& x, int row) {
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(weights, row); it; ++it)
+        s += it.value() * x.segment<3>(3 * it.col());
+    return s;
+}
+
+// Every point of the embedding, written into `out` (resized, so no allocation
+// once it has the right size).
+inline void embeddedPoints(const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights,
+                           const Eigen::VectorXd& x, std::vector<Eigen::Vector3d>& out) {
+    out.resize(std::size_t(weights.rows()));
+    for (int j = 0; j < weights.rows(); ++j)
+        out[std::size_t(j)] = embeddedPoint(weights, x, j);
+}
+
 // Throws Error if the grid has no element.
 Embedding embedPoints(const std::vector<Eigen::Vector3d>& points, const HexGrid& grid);
 

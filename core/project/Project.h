@@ -7,10 +7,10 @@
 #include "mesh/IndexedMesh.h"
 #include "mesh/MeshRepair.h"
 #include "mesh/Voxeliser.h"
-#include "sim/AccurateSettings.h"
-#include "sim/CoarseModel.h"
-#include "sim/ProbeContact.h"
-#include "sim/Supports.h"
+#include "sim/accurate/AccurateSettings.h"
+#include "sim/coarse/CoarseModel.h"
+#include "sim/contact/ProbeContact.h"
+#include "sim/fem/Supports.h"
 #include "train/Trajectory.h"
 
 #include <optional>

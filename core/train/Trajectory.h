@@ -3,7 +3,7 @@
 // here for the standard moves (a line, a press, a press then a slide). Scripted,
 // keyframed and recorded trajectories come with the training stage.
 
-#include "sim/ToolPose.h"
+#include "sim/contact/ToolPose.h"
 
 #include <string>
 #include <vector>

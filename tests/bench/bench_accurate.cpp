@@ -9,7 +9,7 @@
 //    a relative residual of 1e-8, at several Poisson ratios.
 #include "../core/BoxGrid.h"
 #include "mesh/Embedding.h"
-#include "sim/AccurateModel.h"
+#include "sim/accurate/AccurateModel.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,8 @@
 // Usage: bench_coarse [steps [elements [sag]]] (one case only if given).
 #include "../core/BoxGrid.h"
 #include "mesh/MeshRepair.h"
-#include "sim/CoarseModel.h"
-#include "sim/ProbeSimulation.h"
+#include "sim/coarse/CoarseModel.h"
+#include "sim/contact/ProbeSimulation.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,8 +3,8 @@
 // zero both are linear elasticity on the same hexahedra, so their displacement
 // fields meet, up to how each integrates the hexahedra.
 #include "BoxGrid.h"
-#include "sim/AccurateModel.h"
-#include "sim/CoarseModel.h"
+#include "sim/accurate/AccurateModel.h"
+#include "sim/coarse/CoarseModel.h"
 
 #include <QtTest>
 #include <cmath>

@@ -4,7 +4,7 @@
 // reaches the reference tip displacement and, at nu = 0.4999, does not
 // collapse the way fully integrated hexahedra do.
 #include "BoxGrid.h"
-#include "sim/AccurateModel.h"
+#include "sim/accurate/AccurateModel.h"
 
 #include <QtTest>
 #include <cmath>

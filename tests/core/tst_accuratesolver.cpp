@@ -10,11 +10,11 @@
 #include "FiniteDifference.h"
 #include "common/Error.h"
 #include "mesh/Embedding.h"
-#include "sim/AccurateModel.h"
-#include "sim/HexElement.h"
-#include "sim/HexSparsity.h"
-#include "sim/PreconditionedCg.h"
-#include "sim/StableNeoHookean.h"
+#include "sim/accurate/AccurateModel.h"
+#include "sim/fem/HexElement.h"
+#include "sim/solve/HexSparsity.h"
+#include "sim/solve/PreconditionedCg.h"
+#include "sim/accurate/StableNeoHookean.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>

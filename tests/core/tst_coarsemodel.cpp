@@ -5,10 +5,10 @@
 #include "AllocationCounter.h"
 #include "BoxGrid.h"
 #include "common/Error.h"
-#include "sim/CoarseModel.h"
-#include "sim/HexElement.h"
-#include "sim/PolarDecomposition.h"
-#include "sim/RestPreconditioner.h"
+#include "sim/coarse/CoarseModel.h"
+#include "sim/fem/HexElement.h"
+#include "sim/coarse/PolarDecomposition.h"
+#include "sim/coarse/RestPreconditioner.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>

@@ -15,7 +15,7 @@
 //    bounding-box diagonal) at the end of the stated settling time, and the
 //    energy is below 1e-6 of its peak.
 #include "BoxGrid.h"
-#include "sim/CoarseModel.h"
+#include "sim/coarse/CoarseModel.h"
 
 #include <QtTest>
 #include <cmath>

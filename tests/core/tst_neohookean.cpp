@@ -4,9 +4,9 @@
 // random and inverted deformations; rigid motions; the small-strain limit).
 #include "FiniteDifference.h"
 #include "mesh/HexGrid.h"
-#include "sim/HexElement.h"
-#include "sim/NeoHookeanHex.h"
-#include "sim/StableNeoHookean.h"
+#include "sim/fem/HexElement.h"
+#include "sim/accurate/NeoHookeanHex.h"
+#include "sim/accurate/StableNeoHookean.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

@@ -3,8 +3,8 @@
 // sticks below mu times the normal correction and slides above it; and the
 // probe simulation's quiet frames (asleep, tool away) change no result.
 #include "BoxGrid.h"
-#include "sim/ProbeContact.h"
-#include "sim/ProbeSimulation.h"
+#include "sim/contact/ProbeContact.h"
+#include "sim/contact/ProbeSimulation.h"
 
 #include <QtTest>
 

@@ -4,8 +4,8 @@
 // object returns to rest after the tool has left.
 #include "mesh/MeshRepair.h"
 #include "mesh/Voxeliser.h"
-#include "sim/ProbeSimulation.h"
-#include "sim/Supports.h"
+#include "sim/contact/ProbeSimulation.h"
+#include "sim/fem/Supports.h"
 #include "train/Trajectory.h"
 
 #include <QtTest>

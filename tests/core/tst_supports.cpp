@@ -1,7 +1,7 @@
 // Support regions select the fixed nodes; a support that holds nothing, or one
 // that holds everything, is refused with a message that says so.
 #include "common/Error.h"
-#include "sim/Supports.h"
+#include "sim/fem/Supports.h"
 
 #include <QtTest>
 

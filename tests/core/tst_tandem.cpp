@@ -5,8 +5,8 @@
 #include "ShapeFixtures.h"
 #include "mesh/Voxeliser.h"
 #include "mesh/ShellLayers.h"
-#include "sim/Supports.h"
-#include "sim/TandemSimulation.h"
+#include "sim/fem/Supports.h"
+#include "train/TandemSimulation.h"
 
 #include <QtTest>
 #include <algorithm>

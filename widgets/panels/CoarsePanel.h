@@ -6,7 +6,7 @@
 // off the GUI thread and applies every change as an undoable edit.
 
 #include "mesh/Voxeliser.h"
-#include "sim/CoarseModel.h"
+#include "sim/coarse/CoarseModel.h"
 
 #include <QWidget>
 

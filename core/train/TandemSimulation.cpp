@@ -1,0 +1,53 @@
+#include "train/TandemSimulation.h"
+
+#include <chrono>
+
+namespace sf {
+
+TandemSimulation::TandemSimulation(const HexGrid& coarseGrid, const CoarseSettings& coarseSettings,
+                                   const HexGrid& accurateGrid,
+                                   const AccurateSettings& accurateSettings,
+                                   const IndexedMesh& skin, double toolRadius,
+                                   const ContactSettings& contact)
+    : coarse_(coarseGrid, coarseSettings, skin, toolRadius, contact),
+      accurate_(accurateGrid, accurateSettings, embedPoints(skin.positions, accurateGrid)) {}
+
+const TandemFrame& TandemSimulation::advance(const ToolPose& pose, const SolveControl& control) {
+    const auto start = std::chrono::steady_clock::now();
+    frame_.coarse = coarse_.advance(pose);
+    coarse_.skinPositions(frame_.sc);
+    // The targets: the coarse skin at the vertices in contact this frame.
+    frame_.contactVertices = coarse_.contact().vertices;
+    targets_.vertices = frame_.contactVertices;
+    targets_.positions.resize(targets_.vertices.size());
+    for (std::size_t i = 0; i < targets_.vertices.size(); ++i)
+        targets_.positions[i] = frame_.sc[std::size_t(targets_.vertices[i])];
+    frame_.accurate = accurate_.solve(targets_, control);
+    accurate_.skinPositions(frame_.sa);
+    frame_.detail.resize(frame_.sa.size());
+    for (std::size_t j = 0; j < frame_.sa.size(); ++j)
+        frame_.detail[j] = frame_.sa[j] - frame_.sc[j];
+    frame_.milliseconds = std::chrono::duration<double, std::milli>(
+                              std::chrono::steady_clock::now() - start).count();
+    return frame_;
+}
+
+void TandemSimulation::run(const Trajectory& trajectory,
+                           const std::function<void(int, const TandemFrame&)>& perFrame,
+                           const SolveControl& control) {
+    for (int f = 0; f < trajectory.frameCount(); ++f) {
+        if (control.cancel && control.cancel->load())
+            return;
+        advance(trajectory.poses[std::size_t(f)], control);
+        if (perFrame)
+            perFrame(f, frame_);
+    }
+}
+
+void TandemSimulation::reset() {
+    coarse_.reset();
+    accurate_.reset();
+    frame_ = {};
+}
+
+} // namespace sf

@@ -1,0 +1,56 @@
+#pragma once
+// Tandem stepping (method.md, pre-computation steps 1-3): per frame the coarse
+// probe simulation advances one tool pose, and the accurate model solves
+// quasi-statically with its skin held on the coarse skin at the contact
+// vertices, (Aa xa)_j = (Ac xc)_j. The frame then holds sc = Ac xc,
+// sa = Aa xa and the detail d = sa - sc, near zero in the contact region and
+// free to differ (bulge, wrinkle) elsewhere. The training stage stores these.
+
+#include "mesh/IndexedMesh.h"
+#include "sim/accurate/AccurateModel.h"
+#include "sim/contact/ProbeSimulation.h"
+#include "train/Trajectory.h"
+
+#include <functional>
+#include <vector>
+
+namespace sf {
+
+struct TandemFrame {
+    ProbeFrame coarse;
+    AccurateSolveStats accurate;
+    std::vector<int> contactVertices;
+    std::vector<Eigen::Vector3d> sc, sa, detail; // per skin vertex
+    double milliseconds = 0.0;                   // the whole frame
+};
+
+class TandemSimulation {
+public:
+    // The accurate settings' fixed nodes should hold the same supports as the
+    // coarse ones (e.g. fixedNodes() of the same regions on each grid).
+    // Throws InvalidParameter for bad settings.
+    TandemSimulation(const HexGrid& coarseGrid, const CoarseSettings& coarseSettings,
+                     const HexGrid& accurateGrid, const AccurateSettings& accurateSettings,
+                     const IndexedMesh& skin, double toolRadius,
+                     const ContactSettings& contact = {});
+
+    // One frame; the returned frame stays valid until the next call.
+    const TandemFrame& advance(const ToolPose& pose, const SolveControl& control = {});
+    // Every pose of the trajectory from the current state, `perFrame` after
+    // each; stops early when the control's cancel flag is set.
+    void run(const Trajectory& trajectory, const std::function<void(int, const TandemFrame&)>& perFrame,
+             const SolveControl& control = {});
+    void reset();
+
+    const ProbeSimulation& coarse() const { return coarse_; }
+    const AccurateModel& accurate() const { return accurate_; }
+    const TandemFrame& frame() const { return frame_; }
+
+private:
+    ProbeSimulation coarse_;
+    AccurateModel accurate_;
+    TandemFrame frame_;
+    TandemTargets targets_;
+};
+
+} // namespace sf
