@@ -29,6 +29,8 @@ add_library(stampforge_core STATIC
   sim/coarse/CoarseModel.cpp
   sim/coarse/CoarseStep.cpp
   # sim/contact: the probe against the coarse skin
+  sim/contact/TriangleGeometry.cpp
+  sim/contact/SkinTriangleIndex.cpp
   sim/contact/ProbeContact.cpp
   sim/contact/ProbeSimulation.cpp
   train/PressPoint.cpp

@@ -33,7 +33,8 @@ struct Totals {
     std::vector<double> solveMs, iterations;
     std::vector<FailedFrame> failed;
     double maxDetail = 0.0, maxConstraintError = 0.0, maxResidual = 0.0;
-    int contactFrames = 0;
+    ContactSpan contact;
+    int maxConstraintVertices = 0;
     bool finite = true;
 };
 
@@ -45,7 +46,8 @@ void add(Totals& t, int index, const TandemFrame& f) {
         t.failed.push_back({index, s.relativeResidual, s.newtonIterations, s.loadFraction});
     t.maxResidual = std::max(t.maxResidual, s.relativeResidual);
     t.maxConstraintError = std::max(t.maxConstraintError, s.maxConstraintErrorRelative);
-    t.contactFrames += !f.contactVertices.empty();
+    t.contact.add(index, !f.contactVertices.empty(), f.coarse.touchedArea);
+    t.maxConstraintVertices = std::max(t.maxConstraintVertices, int(f.constraintVertices.size()));
     for (std::size_t i = 0; i < f.sa.size(); ++i) {
         t.finite = t.finite && f.sa[i].allFinite() && f.sc[i].allFinite();
         t.maxDetail = std::max(t.maxDetail, f.detail[i].norm());
@@ -110,8 +112,9 @@ int runAccurate(const Args& argv) {
     contact.friction = args.parameter(kFriction, contact.friction);
     const Trajectory trajectory =
         chooseTrajectory(project, args, radius, coarse.settings.timeStep);
+    const TandemConstraint constraint = constraintFrom(args, project.accurate->constraint);
     TandemSimulation tandem(coarse.grid, coarse.settings, project.accurate->grid, settings,
-                            project.skin, radius, contact);
+                            project.skin, radius, contact, constraint);
 
     Progress progress("accurate", trajectory.frameCount(), args.flag("quiet") || args.flag("json"));
     Totals totals;
@@ -142,8 +145,10 @@ int runAccurate(const Args& argv) {
     report.set("failed_frames", failed);
     report.set("failed_frame_details", failedFrameDetails(totals.failed));
     report.set("max_relative_residual", totals.maxResidual);
-    report.set("contact_frames", totals.contactFrames);
+    reportContact(report, totals.contact);
     report.set("max_constraint_error_cells", totals.maxConstraintError);
+    report.set("constraint", regionName(constraint.region));
+    report.set("max_constraint_vertices", totals.maxConstraintVertices);
     report.set("max_detail", totals.maxDetail);
     report.set("max_detail_relative", totals.maxDetail / project.skin.bounds().diagonal());
     report.set("all_finite", totals.finite);

@@ -31,7 +31,7 @@ std::set<std::string> accurateGridOptions() {
 }
 
 std::set<std::string> accurateSolverOptions() {
-    std::set<std::string> names;
+    std::set<std::string> names = {"constraint", optionName(kFootprintMargin)};
     for (const ParameterInfo* p : kSolverParameters)
         names.insert(optionName(*p));
     return names;
@@ -45,6 +45,7 @@ AccurateRequest accurateRequestFrom(const CliArgs& args, const Project& project,
         r.shellThickness = project.accurate->shellThickness;
         r.shellStiffness = project.accurate->shellStiffness;
         r.settings = project.accurate->settings;
+        r.constraint = project.accurate->constraint;
     } else {
         r.settings.material = coarse.settings.material;
         r.settings.gravityEnabled = coarse.settings.gravityEnabled;
@@ -67,7 +68,20 @@ AccurateRequest accurateRequestFrom(const CliArgs& args, const Project& project,
             *v == "full" ? VolumeIntegration::Full : VolumeIntegration::SelectiveReduced;
     }
     r.settings = solverSettingsFrom(args, r.settings);
+    r.constraint = constraintFrom(args, r.constraint);
     return r;
+}
+
+TandemConstraint constraintFrom(const CliArgs& args, const TandemConstraint& base) {
+    TandemConstraint c = base;
+    if (const auto v = args.value("constraint")) {
+        const auto region = regionNamed(*v);
+        if (!region)
+            throw InvalidParameter("--constraint", "'" + *v + "' is neither touched nor footprint");
+        c.region = *region;
+    }
+    c.footprintMargin = args.parameter(kFootprintMargin, c.footprintMargin);
+    return c;
 }
 
 AccurateSettings solverSettingsFrom(const CliArgs& args, const AccurateSettings& base) {

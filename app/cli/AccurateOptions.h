@@ -20,6 +20,8 @@ std::set<std::string> accurateSolverOptions();
 // (or, for a first build, the coarse material over the defaults).
 AccurateRequest accurateRequestFrom(const CliArgs& args, const Project& project,
                                     const CoarseSetup& coarse);
+// The tandem constraint given (--constraint touched|footprint, --footprint-margin) over `base`.
+TandemConstraint constraintFrom(const CliArgs& args, const TandemConstraint& base);
 // The solver settings given over `base`.
 AccurateSettings solverSettingsFrom(const CliArgs& args, const AccurateSettings& base);
 

@@ -131,14 +131,15 @@ int runSimulate(const Args& argv) {
     Progress progress("simulate", trajectory.frameCount(), args.flag("quiet") || args.flag("json"));
     std::vector<double> stepMs, iterations;
     double maxDisplacement = 0.0, maxForce = 0.0;
-    int contactFrames = 0, firstBad = -1;
+    ContactSpan contactSpan;
+    int firstBad = -1;
     for (int i = 0; i < trajectory.frameCount(); ++i) {
         const ProbeFrame f = sim.advance(trajectory.poses[i]);
         stepMs.push_back(f.milliseconds);
         iterations.push_back(f.step.solverIterations);
         maxDisplacement = std::max(maxDisplacement, f.maxDisplacement);
         maxForce = std::max(maxForce, f.toolForce.norm());
-        contactFrames += f.contactVertices > 0;
+        contactSpan.add(i, f.contactVertices > 0, f.touchedArea);
         if (!f.finite && firstBad < 0)
             firstBad = i;
         progress.advance(i + 1);
@@ -170,7 +171,7 @@ int runSimulate(const Args& argv) {
     report.set("solver_tolerance", settings.solverTolerance);
     report.set("max_displacement", maxDisplacement);
     report.set("max_displacement_relative", maxDisplacement / diagonal);
-    report.set("contact_frames", contactFrames);
+    reportContact(report, contactSpan);
     report.set("max_tool_force", maxForce);
     report.set("tool_radius", radius);
     report.set("settle_s", settleSeconds);

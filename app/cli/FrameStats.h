@@ -1,6 +1,8 @@
 #pragma once
 // Summaries of per-frame measurements that the trajectory commands report.
 
+#include "Report.h"
+
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -22,6 +24,35 @@ inline double median(std::vector<double> v) {
 
 inline double maximum(const std::vector<double>& v) {
     return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+
+// When the tool was in contact along a trajectory: the first and the last
+// frame with contact, and the frames between them without (a contact set that
+// empties while the tool is still in: what training cannot build on).
+struct ContactSpan {
+    int frames = 0, first = -1, last = -1, gaps = 0;
+    double maxTouchedArea = 0.0;
+
+    void add(int frame, bool inContact, double touchedArea) {
+        maxTouchedArea = std::max(maxTouchedArea, touchedArea);
+        if (!inContact)
+            return;
+        ++frames;
+        if (first < 0)
+            first = frame;
+        else
+            gaps += frame - last - 1;
+        last = frame;
+    }
+};
+
+// The contact fields of simulate and accurate; -1 for a frame that never came.
+inline void reportContact(Report& report, const ContactSpan& span) {
+    report.set("contact_frames", span.frames);
+    report.set("first_contact_frame", span.first);
+    report.set("last_contact_frame", span.last);
+    report.set("contact_gap_frames", span.gaps);
+    report.set("max_touched_area", span.maxTouchedArea);
 }
 
 } // namespace sf::cli

@@ -71,7 +71,9 @@ void encodeAccurate(QCborStreamWriter& out, const Project& project) {
                         {"grid", gridMap(a.grid)},
                         {"shell_thickness", a.shellThickness},
                         {"shell_stiffness", a.shellStiffness},
-                        {"settings", settingsMap(a.settings)}});
+                        {"settings", settingsMap(a.settings)},
+                        {"constraint_region", regionName(a.constraint.region)},
+                        {"footprint_margin", a.constraint.footprintMargin}});
 }
 
 void decodeAccurate(const FieldReader& section, Project& project) {
@@ -84,6 +86,17 @@ void decodeAccurate(const FieldReader& section, Project& project) {
     if (!(a.shellThickness >= 0.0) || !(a.shellStiffness > 0.0))
         section.fail("the shell needs a thickness >= 0 and a stiffness factor > 0");
     a.settings = readSettings(section.map("settings", "section 'accurate', map 'settings'"), a.grid);
+    // Files before the footprint was offered held the touched set.
+    if (section.has("constraint_region")) {
+        const std::string region = section.text("constraint_region");
+        const auto known = regionNamed(region);
+        if (!known)
+            section.fail("the constraint region '" + region + "' is neither 'touched' nor 'footprint'");
+        a.constraint.region = *known;
+        a.constraint.footprintMargin = section.number("footprint_margin");
+        if (!(a.constraint.footprintMargin >= 0.0))
+            section.fail("the footprint margin must be a length >= 0");
+    }
     project.accurate = std::move(a);
 }
 

@@ -57,6 +57,7 @@ Embedding embedPoints(const std::vector<Eigen::Vector3d>& points, const HexGrid&
 
     Embedding result;
     result.elementOf.resize(points.size());
+    result.local.resize(points.size());
     result.clamped.assign(points.size(), 0);
     result.weights.resize(Eigen::Index(points.size()), grid.nodeCount());
     result.weights.reserve(Eigen::Index(8 * points.size()));
@@ -74,6 +75,7 @@ Embedding embedPoints(const std::vector<Eigen::Vector3d>& points, const HexGrid&
         result.elementOf[j] = e;
         const Eigen::Vector3d local =
             (u - grid.cells[std::size_t(e)].cast<double>()).cwiseMax(0.0).cwiseMin(1.0);
+        result.local[j] = local;
         appendTrilinearRow(int(j), local, grid.elements[std::size_t(e)], result.weights);
     }
     result.weights.finalize();

@@ -15,6 +15,7 @@ namespace sf {
 struct Embedding {
     Eigen::SparseMatrix<double, Eigen::RowMajor> weights; // points x nodes, <= 8 per row
     std::vector<int> elementOf;                           // element each point is attached to
+    std::vector<Eigen::Vector3d> local; // its local coordinates in that element, in [0,1]^3
     // 1 for a point outside every element: it is attached to the nearest element
     // with its local coordinates clamped to [0,1]^3, so the weights reproduce the
     // nearest point of that element rather than the point itself.

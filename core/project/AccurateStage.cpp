@@ -26,6 +26,7 @@ AccurateSetup buildAccurateSetup(const IndexedMesh& skin, const CoarseSetup& coa
     setup.shellThickness = request.shellThickness;
     setup.shellStiffness = request.shellStiffness;
     setup.settings = request.settings;
+    setup.constraint = request.constraint;
     setup.settings.youngsModuli =
         layeredYoungsModuli(setup.grid, request.settings.material.youngsModulus,
                             request.shellThickness, request.shellStiffness);

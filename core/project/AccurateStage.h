@@ -50,6 +50,7 @@ struct AccurateRequest {
     double shellThickness = kShellThickness.defaultValue;
     double shellStiffness = kShellStiffness.defaultValue;
     AccurateSettings settings; // material and solver; the moduli and fixed nodes are derived
+    TandemConstraint constraint;
     AccurateRequest() { gridOptions.cellsAlongLongestAxis = int(kAccurateCells.defaultValue); }
 };
 

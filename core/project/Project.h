@@ -11,6 +11,7 @@
 #include "sim/coarse/CoarseModel.h"
 #include "sim/contact/ProbeContact.h"
 #include "sim/fem/Supports.h"
+#include "train/TandemConstraint.h"
 #include "train/Trajectory.h"
 
 #include <optional>
@@ -51,6 +52,7 @@ struct AccurateSetup {
     double shellThickness = 0.0; // m; 0: homogeneous
     double shellStiffness = 1.0; // shell modulus over the core's
     AccurateSettings settings;
+    TandemConstraint constraint; // where its skin follows the coarse one
 
     bool operator==(const AccurateSetup&) const = default;
 };

@@ -8,17 +8,23 @@ TandemSimulation::TandemSimulation(const HexGrid& coarseGrid, const CoarseSettin
                                    const HexGrid& accurateGrid,
                                    const AccurateSettings& accurateSettings,
                                    const IndexedMesh& skin, double toolRadius,
-                                   const ContactSettings& contact)
+                                   const ContactSettings& contact,
+                                   const TandemConstraint& constraint)
     : coarse_(coarseGrid, coarseSettings, skin, toolRadius, contact),
-      accurate_(accurateGrid, accurateSettings, embedPoints(skin.positions, accurateGrid)) {}
+      accurate_(accurateGrid, accurateSettings, embedPoints(skin.positions, accurateGrid)),
+      constraint_(constraint) {}
 
 const TandemFrame& TandemSimulation::advance(const ToolPose& pose, const SolveControl& control) {
     const auto start = std::chrono::steady_clock::now();
     frame_.coarse = coarse_.advance(pose);
     coarse_.skinPositions(frame_.sc);
-    // The targets: the coarse skin at the vertices in contact this frame.
+    // The targets: the coarse skin at the constrained vertices this frame.
     frame_.contactVertices = coarse_.contact().vertices;
-    targets_.vertices = frame_.contactVertices;
+    if (constraint_.region == ConstraintRegion::Footprint)
+        coarse_.footprint(constraint_.marginFor(coarse_.toolRadius()), frame_.constraintVertices);
+    else
+        frame_.constraintVertices = frame_.contactVertices;
+    targets_.vertices = frame_.constraintVertices;
     targets_.positions.resize(targets_.vertices.size());
     for (std::size_t i = 0; i < targets_.vertices.size(); ++i)
         targets_.positions[i] = frame_.sc[std::size_t(targets_.vertices[i])];

@@ -2,13 +2,15 @@
 // Tandem stepping (method.md, pre-computation steps 1-3): per frame the coarse
 // probe simulation advances one tool pose, and the accurate model solves
 // quasi-statically with its skin held on the coarse skin at the contact
-// vertices, (Aa xa)_j = (Ac xc)_j. The frame then holds sc = Ac xc,
+// vertices (or over the tool's footprint: TandemConstraint.h),
+// (Aa xa)_j = (Ac xc)_j. The frame then holds sc = Ac xc,
 // sa = Aa xa and the detail d = sa - sc, near zero in the contact region and
 // free to differ (bulge, wrinkle) elsewhere. The training stage stores these.
 
 #include "mesh/IndexedMesh.h"
 #include "sim/accurate/AccurateModel.h"
 #include "sim/contact/ProbeSimulation.h"
+#include "train/TandemConstraint.h"
 #include "train/Trajectory.h"
 
 #include <functional>
@@ -19,7 +21,8 @@ namespace sf {
 struct TandemFrame {
     ProbeFrame coarse;
     AccurateSolveStats accurate;
-    std::vector<int> contactVertices;
+    std::vector<int> contactVertices;    // the touched set
+    std::vector<int> constraintVertices; // where the accurate skin is held: touched set or footprint
     std::vector<Eigen::Vector3d> sc, sa, detail; // per skin vertex
     double milliseconds = 0.0;                   // the whole frame
 };
@@ -32,7 +35,7 @@ public:
     TandemSimulation(const HexGrid& coarseGrid, const CoarseSettings& coarseSettings,
                      const HexGrid& accurateGrid, const AccurateSettings& accurateSettings,
                      const IndexedMesh& skin, double toolRadius,
-                     const ContactSettings& contact = {});
+                     const ContactSettings& contact = {}, const TandemConstraint& constraint = {});
 
     // One frame; the returned frame stays valid until the next call.
     const TandemFrame& advance(const ToolPose& pose, const SolveControl& control = {});
@@ -49,8 +52,10 @@ public:
 private:
     ProbeSimulation coarse_;
     AccurateModel accurate_;
+    TandemConstraint constraint_;
     TandemFrame frame_;
     TandemTargets targets_;
+    double accurateCellSize_;
 };
 
 } // namespace sf

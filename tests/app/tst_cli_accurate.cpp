@@ -124,11 +124,20 @@ void TestCliAccurate::realWorldMeshPress() {
     const QString path = project(QString("wuson-%1").arg(cells), mesh,
                                  {"--accurate-cells", QString::number(cells)});
     QVERIFY(!path.isEmpty());
-    const Result r = run({"accurate", path, "--trajectory", "press", "--frames", "30", "--json"});
+    // 60 frames: at 30 the press is so fast that the coarse skin, pushed at the
+    // tool's speed, flies off it as the tool slows into the hold (the coarse
+    // model's own dynamics: last contact at frame 10 of a hold ending at 14).
+    const int frames = 60;
+    const Result r = run({"accurate", path, "--trajectory", "press", "--frames",
+                          QString::number(frames), "--json"});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     QCOMPARE(r.json["converged_frames"].toInt(), r.json["frames"].toInt());
     QCOMPARE(r.json["all_finite"].toBool(), true);
-    QVERIFY(r.json["contact_frames"].toInt() > 0);
+    // In contact from the first touch to the end of the hold (in 40% of the
+    // frames, hold 10%) without a gap.
+    QVERIFY(r.json["first_contact_frame"].toInt() >= 0);
+    QCOMPARE(r.json["contact_gap_frames"].toInt(), 0);
+    QVERIFY(r.json["last_contact_frame"].toInt() >= frames * 4 / 10 + frames / 10 - 1);
 }
 
 void TestCliAccurate::frameThatCannotConvergeExitsOne() {

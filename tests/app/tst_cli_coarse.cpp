@@ -5,6 +5,7 @@
 #include "CliRunner.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -34,6 +35,8 @@ private slots:
     void simulatePressAndSlide_data();
     void simulatePressAndSlide();
     void simulateStoresTheTrajectory();
+    void realWorldPressKeepsContact_data();
+    void realWorldPressKeepsContact();
     void badSetupsExitTwoAndKeepTheProject_data();
     void badSetupsExitTwoAndKeepTheProject();
     void openSheetEnclosesNoVolume();
@@ -112,6 +115,38 @@ void TestCliCoarse::simulatePressAndSlide() {
     // Back near rest two seconds after the tool has left.
     QVERIFY2(r.json["rest_displacement_relative"].toDouble() < 0.05,
              qPrintable(QString::number(r.json["rest_displacement_relative"].toDouble())));
+}
+
+void TestCliCoarse::realWorldPressKeepsContact_data() {
+    QTest::addColumn<QString>("mesh");
+    const QString root = "/usr/share/assimp/models/"; // Debian's assimp-testmodels
+    QTest::newRow("Wuson OBJ") << root + "OBJ/WusonOBJ.obj";
+    QTest::newRow("Wuson PLY") << root + "PLY/Wuson.ply";
+}
+
+// A generated press on a coarsely tessellated real-world mesh: the contact set
+// never empties while the tool is in (before the tool collided with the
+// skin's triangles, it emptied about 10 frames into the press), and it lasts
+// to the end of the hold.
+void TestCliCoarse::realWorldPressKeepsContact() {
+    QFETCH(QString, mesh);
+    if (!QFile::exists(mesh))
+        QSKIP("assimp-testmodels is not installed (scripts/deps.sh installs it)");
+    const QString project = dir_.filePath(QFileInfo(mesh).baseName() + ".sfproj");
+    QCOMPARE(run({"new", project, "--mesh", mesh, "--force"}).exitCode, 0);
+    QCOMPARE(run({"grid", project, "--support", "bottom"}).exitCode, 0);
+    const int frames = 60;
+    const Result r = run({"simulate", project, "--trajectory", "press", "--frames", QString::number(frames), "--json"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(r.json["all_finite"].toBool(), true);
+    // The generated press: in for 40% of the frames, then a hold of 10%.
+    const int holdEnd = frames * 4 / 10 + frames / 10 - 1;
+    QVERIFY(r.json["first_contact_frame"].toInt() >= 0);
+    QCOMPARE(r.json["contact_gap_frames"].toInt(), 0);
+    QVERIFY2(r.json["last_contact_frame"].toInt() >= holdEnd,
+             qPrintable(QString::number(r.json["last_contact_frame"].toInt())));
+    QVERIFY(r.json["max_tool_force"].toDouble() > 0.0);
+    QVERIFY(r.json["max_touched_area"].toDouble() > 0.0);
 }
 
 void TestCliCoarse::simulateStoresTheTrajectory() {

@@ -6,11 +6,15 @@
 // factorisation of the rest system). "med ms" is wall time (StepStats), "cpu ms"
 // the thread's CPU time. Then the cost of a frame at rest: a sleeping model's
 // step, and a ProbeSimulation frame with the tool away from the sleeping
-// object (its quiet-frame reuse on and off).
+// object (its quiet-frame reuse on and off). Last, the cost of the probe's
+// contact alone (ProbeContact::resolve) on a meniscus-sized grid (80 coarse
+// elements) as the skin grows from 3.2K to 29K vertices: the tool pressed into
+// the top over the same area, and away from the object.
 // Usage: bench_coarse [steps [elements [sag]]] (one case only if given).
 #include "../core/BoxGrid.h"
 #include "mesh/MeshRepair.h"
 #include "sim/coarse/CoarseModel.h"
+#include "sim/contact/ProbeContact.h"
 #include "sim/contact/ProbeSimulation.h"
 
 #include <algorithm>
@@ -161,6 +165,44 @@ void runAtRest(const Case& c, int frames) {
                 asleep && reused ? "" : "(not asleep!)");
 }
 
+// The contact alone: one resolve from the rest state, pressed and away.
+void runContact(int quads) {
+    const double cell = 0.01;
+    const HexGrid grid = test::boxGrid(8, 5, 2, cell); // 80 elements, like the meniscus
+    const Eigen::Vector3d size(8 * cell, 5 * cell, 2 * cell);
+    const IndexedMesh skin = boxSkin(size, quads);
+    CoarseSettings settings;
+    settings.fixedNodes = test::nodesAt(grid, 2, 0.0);
+    const CoarseModel model(grid, settings);
+    std::vector<double> mass(std::size_t(grid.nodeCount()));
+    std::vector<char> fixed(std::size_t(grid.nodeCount()), 0);
+    for (int i = 0; i < grid.nodeCount(); ++i)
+        mass[std::size_t(i)] = model.lumpedMass()[3 * i];
+    for (int i : settings.fixedNodes)
+        fixed[std::size_t(i)] = 1;
+    const Embedding embedding = embedPoints(skin.positions, grid);
+    ProbeContact contact(skin, embedding, grid.elements, mass, fixed);
+    // Radius 2 cm, 7.5 mm deep at the top's centre: a disc of about 1.6 cm.
+    SphereTool pressed;
+    pressed.radius = 0.02;
+    pressed.pose.position = Eigen::Vector3d(0.5 * size.x(), 0.5 * size.y(), size.z() + 0.02 - 0.0075);
+    SphereTool away = pressed;
+    away.pose.position.z() += 0.1;
+    const Eigen::VectorXd rest = model.positions();
+    Eigen::VectorXd x = rest;
+    int touched = 0;
+    const double pressUs = medianMicroseconds(20000, [&] {
+        x = rest;
+        touched = int(contact.resolve(x, pressed, pressed.pose, settings.timeStep).vertices.size());
+    });
+    const double awayUs = medianMicroseconds(20000, [&] {
+        x = rest;
+        contact.resolve(x, away, away.pose, settings.timeStep);
+    });
+    std::printf("%6d %7zu %9zu %8d %8d %10.2f %10.2f\n", grid.elementCount(), skin.positions.size(),
+                skin.triangles.size(), contact.index().clusterCount(), touched, pressUs, awayUs);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -186,5 +228,11 @@ int main(int argc, char** argv) {
     for (const Case& c : cases)
         if (only == 0 || only == c.length * c.width * c.height)
             runAtRest(c, 20 * steps);
+    std::printf("\nContact alone (ProbeContact::resolve, 4 sweeps), median us: the tool pressed "
+                "into the top (touching the vertices shown) and away\n");
+    std::printf("%6s %7s %9s %8s %8s %10s %10s\n", "elems", "skin v", "triangles", "clusters",
+                "touched", "press us", "away us");
+    for (int quads : {23, 40, 70})
+        runContact(quads);
     return 0;
 }

@@ -1,67 +1,63 @@
-// The sphere probe against an embedded skin: no penetration after a resolve,
-// supports never move, the reaction points out of the object, and friction
-// sticks below mu times the normal correction and slides above it; and the
-// probe simulation's quiet frames (asleep, tool away) change no result.
+// The sphere probe against the skin's triangles: no penetration after a
+// resolve, a tool smaller than the triangles still touches, supports never
+// move, the reaction points out of the object, friction sticks below mu times
+// the normal correction and slides above it, the contact point, normal and
+// touched area against hand computations, the footprint, the spatial index
+// against brute force; and the probe simulation's quiet frames (asleep, tool
+// away) change no result.
 #include "BoxGrid.h"
+#include "ContactFixtures.h"
+#include "ShapeFixtures.h"
 #include "sim/contact/ProbeContact.h"
 #include "sim/contact/ProbeSimulation.h"
+#include "sim/contact/SkinTriangleIndex.h"
+#include "sim/contact/TriangleGeometry.h"
+#include "mesh/Voxeliser.h"
+#include "sim/fem/Supports.h"
+#include "train/PressPoint.h"
 
 #include <QtTest>
 
+#include <random>
+#include <set>
+
 using namespace sf;
+
+Q_DECLARE_METATYPE(Eigen::Vector3d)
 
 namespace {
 
-// A slab of n x n x 1 unit cells, lower face fixed; the skin is the top face,
-// sampled at the cell centres (each vertex embedded in its cell's top 4 nodes).
+// A slab of 6 x 6 x 1 unit cells, its bottom nodes fixed, unit masses; the
+// skin is the slab's surface, 12 x 12 quads a face.
 struct Slab {
-    int n = 6;
-    std::vector<Eigen::Vector3d> nodes;
+    HexGrid grid = test::boxGrid(6, 6, 1, 1.0);
+    IndexedMesh skin = test::boxSkin({6, 6, 1}, 12);
+    Embedding embedding = embedPoints(skin.positions, grid);
     std::vector<char> fixed;
     std::vector<double> mass;
-    std::vector<Eigen::Vector3d> skin, normals;
-    ProbeContact::Embedding embedding;
-
-    int node(int x, int y, int z) const { return (z * (n + 1) + y) * (n + 1) + x; }
 
     Slab() {
-        for (int z = 0; z <= 1; ++z)
-            for (int y = 0; y <= n; ++y)
-                for (int x = 0; x <= n; ++x) {
-                    nodes.emplace_back(x, y, z);
-                    fixed.push_back(z == 0);
-                    mass.push_back(1.0);
-                }
-        std::vector<Eigen::Triplet<double>> weights;
-        for (int y = 0; y < n; ++y)
-            for (int x = 0; x < n; ++x) {
-                const int row = static_cast<int>(skin.size());
-                skin.emplace_back(x + 0.5, y + 0.5, 1.0);
-                normals.emplace_back(0, 0, 1);
-                for (int dy = 0; dy <= 1; ++dy)
-                    for (int dx = 0; dx <= 1; ++dx)
-                        weights.emplace_back(row, node(x + dx, y + dy, 1), 0.25);
-            }
-        embedding.resize(static_cast<int>(skin.size()), static_cast<int>(nodes.size()));
-        embedding.setFromTriplets(weights.begin(), weights.end());
+        for (const auto& n : grid.nodes) {
+            fixed.push_back(n.z() == 0.0);
+            mass.push_back(1.0);
+        }
     }
-    Eigen::VectorXd positions() const {
-        Eigen::VectorXd x(3 * nodes.size());
-        for (std::size_t i = 0; i < nodes.size(); ++i)
-            x.segment<3>(3 * i) = nodes[i];
-        return x;
-    }
+    Eigen::VectorXd positions() const { return test::flatten(grid.nodes); }
     ProbeContact contact(double friction) const {
         ContactSettings s;
         s.friction = friction;
         s.iterations = 8;
-        return ProbeContact(embedding, skin, normals, mass, fixed, s);
+        return ProbeContact(skin, embedding, grid.elements, mass, fixed, s);
     }
-    Eigen::Vector3d skinAt(const Eigen::VectorXd& x, int j) const {
-        Eigen::Vector3d s = Eigen::Vector3d::Zero();
-        for (ProbeContact::Embedding::InnerIterator it(embedding, j); it; ++it)
-            s += it.value() * x.segment<3>(3 * it.col());
-        return s;
+    std::vector<Eigen::Vector3d> skinAt(const Eigen::VectorXd& x) const {
+        return test::deformedSkin(embedding, x);
+    }
+    int vertexNear(const Eigen::Vector3d& p) const {
+        int best = 0;
+        for (int j = 0; j < int(skin.positions.size()); ++j)
+            if ((skin.positions[j] - p).norm() < (skin.positions[best] - p).norm())
+                best = j;
+        return best;
     }
 };
 
@@ -70,6 +66,27 @@ SphereTool sphereAt(const Eigen::Vector3d& centre, double radius) {
     t.radius = radius;
     t.pose.position = centre;
     return t;
+}
+
+// A 0.2 x 0.1 x 0.1 m block, its bottom fixed, 8 coarse cells along x.
+struct Block {
+    IndexedMesh skin;
+    HexGrid grid;
+    CoarseSettings settings;
+    explicit Block(int quads = 8) : skin(test::boxSkin({0.2, 0.1, 0.1}, quads)) {
+        HexGridOptions options;
+        options.cellsAlongLongestAxis = 8;
+        grid = buildHexGrid(skin, options).grid;
+        settings.fixedNodes = fixedNodes(grid.nodes, {halfSpaceSupport({0, 0, 0.001}, {0, 0, 1})}, 1e-9);
+        settings.timeStep = 0.005;
+        settings.material.youngsModulus = 3e4;
+    }
+};
+
+ToolPose at(const Eigen::Vector3d& p) {
+    ToolPose pose;
+    pose.position = p;
+    return pose;
 }
 
 // A closed cube skin (8 vertices, 12 outward triangles) just inside `size`.
@@ -94,7 +111,17 @@ private slots:
     void noContactFarAway();
     void pressLeavesNoPenetration();
     void fixedNodesNeverMove();
-    void contactPointAndNormal();
+    void contactPointNormalAndAreaOnAFace();
+    void toolSmallerThanTheTriangles();
+    void generatedPressOnACoarseMesh();
+    void slowPressForceRises();
+    void fastToolDoesNotEndInside();
+    void contactPointOnTheReferenceSkin_data();
+    void contactPointOnTheReferenceSkin();
+    void footprintFollowsTheSkin();
+    void indexFindsEveryTriangleNearTheTool();
+    void discAreaByHand_data();
+    void discAreaByHand();
     void frictionSticksBelowTheCone();
     void frictionSlidesAboveTheCone();
     void quietFramesChangeNothing();
@@ -116,14 +143,17 @@ void TestProbeContact::pressLeavesNoPenetration() {
     Slab slab;
     ProbeContact contact = slab.contact(0.0);
     Eigen::VectorXd x = slab.positions();
-    const SphereTool tool = sphereAt({3.5, 2.5, 1.0 + 1.0 - 0.3}, 1.0); // 0.3 deep at (3.5, 2.5)
+    // 0.3 deep over a cell centre: grid and skin are symmetric through it, so the
+    // frictionless push has no net sideways part.
+    const SphereTool tool = sphereAt({3.5, 2.5, 1.0 + 1.0 - 0.3}, 1.0);
     const ContactState& s = contact.resolve(x, tool, tool.pose, 0.01);
     QVERIFY(s.inContact());
-    QVERIFY(std::abs(s.maxPenetration - 0.3) < 1e-12);
-    for (int j = 0; j < static_cast<int>(slab.skin.size()); ++j)
-        QVERIFY((slab.skinAt(x, j) - tool.pose.position).norm() > tool.radius - 1e-3);
+    QVERIFY2(std::abs(s.maxPenetration - 0.3) < 1e-12, qPrintable(QString::number(s.maxPenetration)));
+    const double gap = test::distanceToSkin(slab.skinAt(x), slab.skin.triangles, tool.pose.position);
+    QVERIFY2(gap > tool.radius - 1e-3, qPrintable(QString::number(gap)));
     QVERIFY(s.toolForce.z() > 0); // the object pushes the tool back out
-    QVERIFY(std::abs(s.toolForce.z()) > 10 * s.toolForce.head<2>().norm());
+    QVERIFY2(std::abs(s.toolForce.z()) > 10 * s.toolForce.head<2>().norm(),
+             qPrintable(QString("%1 %2 %3").arg(s.toolForce.x()).arg(s.toolForce.y()).arg(s.toolForce.z())));
 }
 
 void TestProbeContact::fixedNodesNeverMove() {
@@ -133,22 +163,293 @@ void TestProbeContact::fixedNodesNeverMove() {
     const Eigen::VectorXd before = x;
     const SphereTool tool = sphereAt({3, 3, 1.2}, 0.8); // reaches through the slab
     contact.resolve(x, tool, tool.pose, 0.01);
-    for (std::size_t i = 0; i < slab.nodes.size(); ++i)
+    for (std::size_t i = 0; i < slab.grid.nodes.size(); ++i)
         if (slab.fixed[i])
-            QCOMPARE(Eigen::Vector3d(x.segment<3>(3 * i)),
-                     Eigen::Vector3d(before.segment<3>(3 * i)));
+            QCOMPARE(Eigen::Vector3d(x.segment<3>(3 * i)), Eigen::Vector3d(before.segment<3>(3 * i)));
     QVERIFY(x != before);
 }
 
-void TestProbeContact::contactPointAndNormal() {
+// A sphere of radius 1 with its centre 0.6 above the top face cuts it in a
+// disc of radius 0.8: the touched area is pi 0.64, its centre the point under
+// the tool, the normal +z, whatever the tessellation under it.
+void TestProbeContact::contactPointNormalAndAreaOnAFace() {
     Slab slab;
     ProbeContact contact = slab.contact(0.0);
     Eigen::VectorXd x = slab.positions();
-    const SphereTool tool = sphereAt({2.5, 3.5, 1.8}, 1.0);
+    const SphereTool tool = sphereAt({2.37, 3.61, 1.6}, 1.0);
+    const ContactState& s = contact.resolve(x, tool, tool.pose, 0.01);
+    QVERIFY(s.triangles.size() > 10); // the disc covers many triangles: the weighting matters
+    QVERIFY2(std::abs(s.touchedArea - M_PI * 0.64) < 1e-9, qPrintable(QString::number(s.touchedArea)));
+    QVERIFY2((s.contactPoint - Eigen::Vector3d(2.37, 3.61, 1.0)).norm() < 1e-9,
+             qPrintable(QString("%1 %2 %3").arg(s.contactPoint.x()).arg(s.contactPoint.y()).arg(s.contactPoint.z())));
+    QVERIFY((s.normal - Eigen::Vector3d(0, 0, 1)).norm() < 1e-12);
+    QVERIFY(s.contactTriangle >= 0);
+    // The contact set: the vertices of the touched triangles, on the top face.
+    for (int v : s.vertices)
+        QCOMPARE(slab.skin.positions[std::size_t(v)].z(), 1.0);
+}
+
+// The case: a box face of two triangles and a sphere of 0.3 times the
+// mean edge length pressed onto its middle, no vertex under the tool. It
+// touches, the face goes in by the press depth, the object pushes back.
+void TestProbeContact::toolSmallerThanTheTriangles() {
+    const HexGrid grid = test::boxGrid(2, 2, 2, 0.5);
+    const IndexedMesh skin = test::boxSkin({1, 1, 1}, 1);
+    QCOMPARE(int(skin.triangles.size()), 12);
+    const Embedding embedding = embedPoints(skin.positions, grid);
+    std::vector<char> fixed;
+    for (const auto& n : grid.nodes)
+        fixed.push_back(n.z() == 0.0);
+    ContactSettings settings;
+    settings.friction = 0.0;
+    settings.iterations = 8;
+    ProbeContact contact(skin, embedding, grid.elements, std::vector<double>(grid.nodes.size(), 1.0),
+                         fixed, settings);
+    const double radius = 0.3 * test::meanEdgeLength(skin), depth = 0.05;
+    const SphereTool tool = sphereAt({0.47, 0.55, 1.0 + radius - depth}, radius);
+    Eigen::VectorXd x = test::flatten(grid.nodes);
     const ContactState& s = contact.resolve(x, tool, tool.pose, 0.01);
     QVERIFY(s.inContact());
-    QCOMPARE(s.contactPoint, Eigen::Vector3d(2.5, 3.5, 1.0)); // the skin vertex under the tool
-    QVERIFY((s.normal - Eigen::Vector3d(0, 0, 1)).norm() < 1e-12);
+    QVERIFY(s.toolForce.z() > 0);
+    // Where the top face now is under the tool's axis.
+    const auto deformed = test::deformedSkin(embedding, x);
+    double top = -1;
+    const Eigen::Vector2d axis = tool.pose.position.head<2>();
+    for (const auto& t : skin.triangles) {
+        if (skin.positions[t[0]].z() != 1.0 || skin.positions[t[1]].z() != 1.0 || skin.positions[t[2]].z() != 1.0)
+            continue;
+        // The axis through the deformed triangle: barycentric weights in the xy plane.
+        Eigen::Matrix2d m;
+        m << (deformed[t[1]] - deformed[t[0]]).head<2>(), (deformed[t[2]] - deformed[t[0]]).head<2>();
+        const Eigen::Vector2d vw = m.inverse() * (axis - deformed[t[0]].head<2>());
+        if (vw.minCoeff() >= 0 && vw.sum() <= 1)
+            top = ((1 - vw.sum()) * deformed[t[0]] + vw[0] * deformed[t[1]] + vw[1] * deformed[t[2]]).z();
+    }
+    QVERIFY2(std::abs((1.0 - top) - depth) < 0.05 * depth, qPrintable(QString::number(1.0 - top)));
+}
+
+// A generated press with a tool smaller than the skin's triangles on a coarsely
+// tessellated sphere (320 triangles): in every frame of the hold the tool
+// touches, its centre stays outside the deformed skin, and it feels a force.
+void TestProbeContact::generatedPressOnACoarseMesh() {
+    const IndexedMesh skin = test::icosphere(2, 0.05);
+    QCOMPARE(int(skin.triangles.size()), 320);
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 6;
+    const HexGrid grid = buildHexGrid(skin, options).grid;
+    CoarseSettings settings;
+    settings.fixedNodes = fixedNodes(grid.nodes, {halfSpaceSupport({0, 0, -0.03}, {0, 0, 1})}, 1e-9);
+    settings.timeStep = 0.01;
+    settings.material.youngsModulus = 3e4;
+    const double radius = 0.5 * test::meanEdgeLength(skin);
+    ProbeSimulation sim(grid, settings, skin, radius);
+    const int frames = 120;
+    const Trajectory press = generatedTrajectory(skin, GeneratedMove::Press, 0.2, radius, frames);
+    const int holdBegin = frames * 4 / 10, holdEnd = holdBegin + frames / 10;
+    std::vector<Eigen::Vector3d> deformed;
+    for (int f = 0; f < press.frameCount(); ++f) {
+        const ProbeFrame frame = sim.advance(press.poses[std::size_t(f)]);
+        if (f < holdBegin || f >= holdEnd)
+            continue;
+        sim.skinPositions(deformed);
+        QVERIFY2(frame.contactVertices > 0, qPrintable(QString("frame %1").arg(f)));
+        QVERIFY2(!test::insideSkin(deformed, skin.triangles, press.poses[std::size_t(f)].position),
+                 qPrintable(QString("frame %1").arg(f)));
+        QVERIFY2(frame.toolForce.norm() > 0.0, qPrintable(QString("frame %1").arg(f)));
+    }
+}
+
+// Pressed slowly (1 cm/s) into the supported block, the tool's force rises
+// with depth: no drop between two frames larger than 2% of the peak.
+void TestProbeContact::slowPressForceRises() {
+    const Block block;
+    ProbeSimulation sim(block.grid, block.settings, block.skin, 0.02);
+    const double speed = 0.01, h = block.settings.timeStep;
+    double peak = 0.0, previous = 0.0, worstDrop = 0.0;
+    int contactFrames = 0;
+    for (int f = 0; f * h * speed < 0.02; ++f) { // 2 cm deep
+        const double z = 0.1 + 0.02 - f * h * speed;
+        const ProbeFrame frame = sim.advance(at({0.1, 0.05, z}));
+        const double force = frame.toolForce.z();
+        if (frame.contactVertices > 0)
+            ++contactFrames;
+        peak = std::max(peak, force);
+        worstDrop = std::max(worstDrop, previous - force);
+        previous = force;
+    }
+    QVERIFY(contactFrames > 300);
+    QVERIFY(peak > 0.0);
+    QVERIFY2(worstDrop <= 0.02 * peak, qPrintable(QString("drop %1 of peak %2").arg(worstDrop).arg(peak)));
+}
+
+// 10 m/s straight down into the block, 5 cm a frame, to 3 cm inside its top:
+// the skin goes ahead of the tool, whose centre is never inside the skin.
+void TestProbeContact::fastToolDoesNotEndInside() {
+    const Block block;
+    ProbeSimulation sim(block.grid, block.settings, block.skin, 0.01);
+    std::vector<ToolPose> poses;
+    for (double z = 0.17; z > 0.07 + 1e-9; z -= 0.05)
+        poses.push_back(at({0.1, 0.05, z}));
+    for (int hold = 0; hold < 20; ++hold)
+        poses.push_back(at({0.1, 0.05, 0.07}));
+    QVERIFY((poses[1].position - poses[0].position).norm() / block.settings.timeStep >= 10.0);
+    std::vector<Eigen::Vector3d> deformed;
+    for (std::size_t f = 0; f < poses.size(); ++f) {
+        const ProbeFrame frame = sim.advance(poses[f]);
+        QVERIFY(frame.finite);
+        sim.skinPositions(deformed);
+        QVERIFY2(!test::insideSkin(deformed, block.skin.triangles, poses[f].position),
+                 qPrintable(QString("frame %1").arg(f)));
+        if (poses[f].position.z() < 0.1)
+            QVERIFY2(frame.contactVertices > 0, qPrintable(QString("frame %1").arg(f)));
+    }
+}
+
+void TestProbeContact::contactPointOnTheReferenceSkin_data() {
+    QTest::addColumn<QString>("shape");
+    QTest::addColumn<Eigen::Vector3d>("point"); // on the skin
+    QTest::addColumn<Eigen::Vector3d>("inward");
+    QTest::newRow("convex: sphere") << "sphere" << Eigen::Vector3d(0, 0, 1) << Eigen::Vector3d(0, 0, -1);
+    QTest::newRow("concave: inside corner of an L")
+        << "L" << Eigen::Vector3d(1.0, 1.0, 1.0) << Eigen::Vector3d(-1, -1, -1).normalized();
+    QTest::newRow("edge of a slab") << "slab" << Eigen::Vector3d(2.0, 2.0, 1.0)
+                                    << Eigen::Vector3d(0, -1, -1).normalized();
+}
+
+// Along a straight press on convex, concave and edge regions: c lies on the
+// reference skin and stays within one triangle of the tool's axis.
+void TestProbeContact::contactPointOnTheReferenceSkin() {
+    QFETCH(QString, shape);
+    QFETCH(Eigen::Vector3d, point);
+    QFETCH(Eigen::Vector3d, inward);
+    const IndexedMesh skin = test::namedShape(shape.toStdString());
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 6;
+    const HexGrid grid = buildHexGrid(skin, options).grid;
+    CoarseSettings settings;
+    const BoundingBox box = skin.bounds();
+    settings.fixedNodes = fixedNodes(grid.nodes, {halfSpaceSupport(box.min + 0.01 * (box.max - box.min), {0, 0, 1})}, 1e-9);
+    settings.timeStep = 0.01;
+    const double diagonal = box.diagonal();
+    const double radius = 0.08 * diagonal;
+    ProbeSimulation sim(grid, settings, skin, radius);
+    double longestEdge = 0.0;
+    for (const auto& t : skin.triangles)
+        for (int k = 0; k < 3; ++k)
+            longestEdge = std::max(longestEdge, (skin.positions[t[k]] - skin.positions[t[(k + 1) % 3]]).norm());
+    PressMove move;
+    move.surfacePoint = point;
+    move.inwardNormal = inward;
+    move.toolRadius = radius;
+    move.depth = 0.05 * diagonal;
+    move.framesIn = 40;
+    move.framesHold = 10;
+    move.framesOut = 10;
+    const Trajectory press = pressTrajectory(move);
+    int contactFrames = 0;
+    for (const ToolPose& pose : press.poses) {
+        const ProbeFrame frame = sim.advance(pose);
+        if (frame.contactVertices == 0)
+            continue;
+        ++contactFrames;
+        const double offSkin = test::distanceToSkin(skin.positions, skin.triangles, frame.contactPoint);
+        QVERIFY2(offSkin < 1e-9 * diagonal, qPrintable(QString::number(offSkin)));
+        const Eigen::Vector3d fromAxis = frame.contactPoint - point;
+        const double offAxis = (fromAxis - fromAxis.dot(inward) * inward).norm();
+        QVERIFY2(offAxis <= longestEdge, qPrintable(QString("%1 > %2").arg(offAxis).arg(longestEdge)));
+    }
+    QVERIFY(contactFrames >= 20);
+}
+
+// The footprint holds the contact set, grows with the margin, and follows the
+// skin: the slab's bottom face, within the reach in a straight line but not
+// over the skin, is never in it.
+void TestProbeContact::footprintFollowsTheSkin() {
+    Slab slab;
+    ProbeContact contact = slab.contact(0.0);
+    Eigen::VectorXd x = slab.positions();
+    const SphereTool tool = sphereAt({3.0, 3.0, 1.6}, 1.0); // touched disc of radius 0.8
+    const ContactState& s = contact.resolve(x, tool, tool.pose, 0.01);
+    std::vector<int> narrow, wide;
+    contact.footprint(0.0, narrow);
+    contact.footprint(1.5, wide); // reach 2.3 > the slab's thickness
+    QVERIFY(std::includes(narrow.begin(), narrow.end(), s.vertices.begin(), s.vertices.end()));
+    QVERIFY(std::includes(wide.begin(), wide.end(), narrow.begin(), narrow.end()));
+    QVERIFY(wide.size() > narrow.size());
+    for (int v : wide) {
+        const Eigen::Vector3d& p = slab.skin.positions[std::size_t(v)];
+        QVERIFY(p.z() == 1.0);
+        QVERIFY((p - s.contactPoint).norm() <= 2.3 + 1e-12 || std::binary_search(s.vertices.begin(), s.vertices.end(), v));
+    }
+    // Every top-face vertex within the reach is in it.
+    for (int v = 0; v < int(slab.skin.positions.size()); ++v)
+        if (slab.skin.positions[std::size_t(v)].z() == 1.0 && (slab.skin.positions[std::size_t(v)] - s.contactPoint).norm() < 2.3)
+            QVERIFY(std::binary_search(wide.begin(), wide.end(), v));
+}
+
+// Against brute force on a bent, twisted and shaken grid: every triangle that
+// comes within the radius is found; a small sphere finds few of the rest.
+void TestProbeContact::indexFindsEveryTriangleNearTheTool() {
+    const IndexedMesh skin = test::icosphere(3, 1.0);
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 5;
+    const HexGrid grid = buildHexGrid(skin, options).grid;
+    const Embedding embedding = embedPoints(skin.positions, grid);
+    SkinTriangleIndex index(skin, embedding, grid.elements);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    Eigen::VectorXd x(3 * grid.nodeCount());
+    for (int i = 0; i < grid.nodeCount(); ++i) {
+        const Eigen::Vector3d p = grid.nodes[std::size_t(i)];
+        const Eigen::Vector3d bent(p.x(), p.y() + 0.3 * p.x() * p.x(), p.z() * (1.0 + 0.2 * p.y()));
+        x.segment<3>(3 * i) = turn * bent + 0.05 * Eigen::Vector3d(unit(random), unit(random), unit(random));
+    }
+    const auto deformed = test::deformedSkin(embedding, x);
+    std::vector<int> found;
+    std::size_t smallTotal = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const Eigen::Vector3d centre = 1.3 * Eigen::Vector3d(unit(random), unit(random), unit(random));
+        const double radius = trial % 2 ? 0.05 : 0.3 * (1.0 + unit(random));
+        found.clear();
+        index.query(x, centre, radius, found);
+        const std::set<int> got(found.begin(), found.end());
+        QCOMPARE(got.size(), found.size()); // each triangle once
+        for (int t = 0; t < int(skin.triangles.size()); ++t) {
+            const auto& tri = skin.triangles[std::size_t(t)];
+            const double d = (closestPointOnTriangle(centre, deformed[tri[0]], deformed[tri[1]], deformed[tri[2]]).point - centre).norm();
+            if (d < radius)
+                QVERIFY2(got.count(t), qPrintable(QString("trial %1 triangle %2").arg(trial).arg(t)));
+        }
+        if (radius == 0.05)
+            smallTotal += found.size();
+    }
+    QVERIFY2(smallTotal < 100 * skin.triangles.size() / 10, qPrintable(QString::number(smallTotal))); // < 10% on average
+}
+
+void TestProbeContact::discAreaByHand_data() {
+    QTest::addColumn<Eigen::Vector3d>("centre");
+    QTest::addColumn<double>("radius");
+    QTest::addColumn<double>("area");
+    // The right triangle (0,0,0), (10,0,0), (0,10,0).
+    QTest::newRow("disc inside") << Eigen::Vector3d(2, 2, 0) << 1.0 << M_PI;
+    QTest::newRow("centre on an edge") << Eigen::Vector3d(5, 0, 0) << 1.0 << M_PI / 2;
+    QTest::newRow("centre on the right angle") << Eigen::Vector3d(0, 0, 0) << 1.0 << M_PI / 4;
+    QTest::newRow("triangle inside the disc") << Eigen::Vector3d(3, 3, 0) << 20.0 << 50.0;
+    QTest::newRow("disc outside") << Eigen::Vector3d(-3, -3, 0) << 1.0 << 0.0;
+    // Centre 0.5 inside the edge y = 0: the circular segment cut off by y = 0,
+    // r^2 acos(d/r) - d sqrt(r^2 - d^2) removed from pi r^2.
+    QTest::newRow("segment cut off") << Eigen::Vector3d(5, 0.5, 0) << 1.0
+                                     << M_PI - (std::acos(0.5) - 0.5 * std::sqrt(0.75));
+    QTest::newRow("centre above the plane") << Eigen::Vector3d(2, 2, 7) << 1.0 << M_PI;
+}
+
+void TestProbeContact::discAreaByHand() {
+    QFETCH(Eigen::Vector3d, centre);
+    QFETCH(double, radius);
+    QFETCH(double, area);
+    const double got = triangleDiscCut({0, 0, 0}, {10, 0, 0}, {0, 10, 0}, centre, radius).area;
+    QVERIFY2(std::abs(got - area) < 1e-12 * (1 + area), qPrintable(QString("%1 vs %2").arg(got).arg(area)));
 }
 
 void TestProbeContact::frictionSticksBelowTheCone() {
@@ -161,13 +462,25 @@ void TestProbeContact::frictionSticksBelowTheCone() {
         SphereTool tool = sphereAt({3.0, 3.0, 1.7}, 1.0);
         contact.resolve(x, tool, tool.pose, 0.01);
         const ToolPose previous = tool.pose;
-        const Eigen::Vector3d start = slab.skinAt(x, 3 * slab.n + 3);
+        const auto start = slab.skinAt(x);
         tool.pose.position.x() += 0.02;
-        contact.resolve(x, tool, previous, 0.01);
-        return slab.skinAt(x, 3 * slab.n + 3).x() - start.x();
+        const std::vector<int> touched = contact.resolve(x, tool, previous, 0.01).vertices;
+        // The skin in contact, on average (a single vertex may move more or
+        // less than the point the tool holds: corrections spread over nodes).
+        const auto end = slab.skinAt(x);
+        double moved = 0.0;
+        for (int j : touched)
+            moved += (end[std::size_t(j)] - start[std::size_t(j)]).x() / double(touched.size());
+        return moved;
     };
+    // Carried at least half the tool's 0.02 and never past it; more with more
+    // friction (the cone mu times this frame's small normal push grows with mu).
     const double sticking = carried(2.0), frictionless = carried(0.0);
-    QVERIFY2(sticking > 0.015, qPrintable(QString::number(sticking)));
+    const double some = carried(0.5), most = carried(10.0);
+    QVERIFY2(sticking > 0.5 * 0.02 && most <= 0.02 * (1 + 1e-9),
+             qPrintable(QString("%1 %2").arg(sticking).arg(most)));
+    QVERIFY2(most >= sticking && sticking >= some && some > frictionless,
+             qPrintable(QString("%1 %2 %3 %4").arg(most).arg(sticking).arg(some).arg(frictionless)));
     QVERIFY2(std::abs(frictionless) < 0.5 * sticking, qPrintable(QString::number(frictionless)));
 }
 
@@ -180,18 +493,15 @@ void TestProbeContact::frictionSlidesAboveTheCone() {
     Eigen::VectorXd x = slab.positions();
     SphereTool tool = sphereAt({3.0, 3.0, 1.9}, 1.0);
     contact.resolve(x, tool, tool.pose, 0.01);
-    const int j = 3 * slab.n + 3;
-    const Eigen::Vector3d start = slab.skinAt(x, j);
+    const int j = slab.vertexNear({3, 3, 1});
+    const Eigen::Vector3d start = slab.skinAt(x)[std::size_t(j)];
     const ToolPose previous = tool.pose;
     tool.pose.position.x() += 0.3;
     tool.pose.position.z() -= 0.05; // deeper, so there is a normal correction this frame
     contact.resolve(x, tool, previous, 0.01);
-    const double moved = slab.skinAt(x, j).x() - start.x();
+    const double moved = slab.skinAt(x)[std::size_t(j)].x() - start.x();
     QVERIFY2(moved < 0.3 * 0.5, qPrintable(QString::number(moved)));
 }
-
-QTEST_GUILESS_MAIN(TestProbeContact)
-#include "tst_probecontact.moc"
 
 // Asleep with the tool away, a frame reuses the last one's results: the same
 // frames, positions and velocities, bit for bit, as computing every frame, over
@@ -227,3 +537,6 @@ void TestProbeContact::quietFramesChangeNothing() {
     QVERIFY(contactFrames >= 20);
     QVERIFY(reused > 500); // asleep before the first press and after settling
 }
+
+QTEST_GUILESS_MAIN(TestProbeContact)
+#include "tst_probecontact.moc"

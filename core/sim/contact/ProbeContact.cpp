@@ -1,134 +1,333 @@
 #include "sim/contact/ProbeContact.h"
 
-#include "mesh/Embedding.h"
+#include "sim/contact/TriangleGeometry.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <optional>
 
 namespace sf {
+namespace {
 
-ProbeContact::ProbeContact(const Embedding& embedding, std::vector<Eigen::Vector3d> restSkin,
-                           std::vector<Eigen::Vector3d> restNormals, std::vector<double> nodeMass,
-                           std::vector<char> fixed, ContactSettings settings)
-    : embedding_(embedding), restSkin_(std::move(restSkin)), restNormals_(std::move(restNormals)),
-      nodeMass_(std::move(nodeMass)), fixed_(std::move(fixed)), settings_(settings),
-      before_(3 * nodeMass_.size()), previousX_(3 * nodeMass_.size()) {}
+// A fast tool moves at most this fraction of its radius per substep: a
+// triangle it crosses is then at most half a radius behind its centre, on the
+// side the push restores.
+constexpr double kSubstepFraction = 0.5;
 
-Eigen::Vector3d ProbeContact::skinPosition(const Eigen::VectorXd& x, int vertex) const {
-    return embeddedPoint(embedding_, x, vertex);
+// Skin within this fraction of the tool's radius outside its surface is in
+// contact too, though not pushed (a contact offset): a soft skin that the tool
+// stops pushing runs ahead of it by a hair for a frame (0.17% of the radius on
+// the Wuson model at the end of a press), and a frame whose contact set
+// empties while the tool is in trains nothing.
+constexpr double kContactMargin = 0.01;
+
+// +1 for a triangle whose winding's normal points out of its component, by
+// the sign of the component's signed volume (repair made the winding
+// consistent within each component, not outward).
+std::vector<double> outwardSigns(const IndexedMesh& skin) {
+    std::vector<int> parent(skin.positions.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto root = [&](int v) {
+        while (parent[std::size_t(v)] != v)
+            v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
+        return v;
+    };
+    for (const auto& t : skin.triangles) {
+        parent[std::size_t(root(t[1]))] = root(t[0]);
+        parent[std::size_t(root(t[2]))] = root(t[0]);
+    }
+    const Eigen::Vector3d origin = 0.5 * (skin.bounds().min + skin.bounds().max);
+    std::vector<double> volume(skin.positions.size(), 0.0);
+    for (const auto& t : skin.triangles) {
+        const Eigen::Vector3d a = skin.positions[t[0]] - origin, b = skin.positions[t[1]] - origin,
+                              c = skin.positions[t[2]] - origin;
+        volume[std::size_t(root(t[0]))] += a.dot(b.cross(c));
+    }
+    std::vector<double> sign(skin.triangles.size());
+    for (std::size_t t = 0; t < sign.size(); ++t)
+        sign[t] = volume[std::size_t(root(skin.triangles[t][0]))] < 0.0 ? -1.0 : 1.0;
+    return sign;
 }
 
-void ProbeContact::gatherCandidates(const Eigen::VectorXd& x, const SphereTool& tool) {
-    state_.vertices.clear();
-    penetration_.clear();
-    const double r2 = tool.radius * tool.radius;
-    for (int j = 0; j < static_cast<int>(restSkin_.size()); ++j) {
-        const Eigen::Vector3d s = skinPosition(x, j);
-        const double d2 = (s - tool.pose.position).squaredNorm();
-        if (d2 >= r2)
-            continue;
-        state_.vertices.push_back(j);
-        penetration_.push_back(tool.radius - std::sqrt(d2));
+// Skin vertex -> the vertices it shares an edge with (CSR, sorted, unique).
+void vertexNeighbours(const IndexedMesh& skin, std::vector<int>& start, std::vector<int>& list) {
+    std::vector<std::vector<int>> adjacent(skin.positions.size());
+    for (const auto& t : skin.triangles)
+        for (int k = 0; k < 3; ++k) {
+            adjacent[std::size_t(t[k])].push_back(t[(k + 1) % 3]);
+            adjacent[std::size_t(t[(k + 1) % 3])].push_back(t[k]);
+        }
+    start.assign(1, 0);
+    for (auto& a : adjacent) {
+        std::sort(a.begin(), a.end());
+        a.erase(std::unique(a.begin(), a.end()), a.end());
+        list.insert(list.end(), a.begin(), a.end());
+        start.push_back(int(list.size()));
     }
 }
 
-// Moves the free nodes of `vertex` so that the vertex moves by `delta`: the
-// smallest mass-weighted node correction, dx_i = w_i / m_i * delta / sum_k w_k^2 / m_k.
-void ProbeContact::correctVertex(Eigen::VectorXd& x, int vertex, const Eigen::Vector3d& delta) {
+// Barycentric weights of a point in the plane of triangle abc.
+Eigen::Vector3d barycentricOf(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                              const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double twice = n.squaredNorm();
+    if (!(twice > 0.0))
+        return {1.0 / 3, 1.0 / 3, 1.0 / 3};
+    const double u = (c - b).cross(p - b).dot(n) / twice, v = (a - c).cross(p - c).dot(n) / twice;
+    return {u, v, 1.0 - u - v};
+}
+
+} // namespace
+
+ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embedding,
+                           const std::vector<std::array<int, 8>>& elements,
+                           std::vector<double> nodeMass, std::vector<char> fixed,
+                           ContactSettings settings)
+    : skin_(restSkin), embedding_(embedding), index_(restSkin, embedding, elements),
+      outward_(outwardSigns(restSkin)), nodeMass_(std::move(nodeMass)), fixed_(std::move(fixed)),
+      settings_(settings),
+      vertexMark_(restSkin.positions.size(), 0), before_(3 * nodeMass_.size()),
+      previousX_(3 * nodeMass_.size()) {
+    vertexNeighbours(restSkin, neighbourStart_, neighbours_);
+}
+
+// Moves the free nodes under the point sum_i b_i s_i of a triangle so that the
+// point moves by `delta`: with the point's node coefficients c_a = sum_i b_i A_ia,
+// the smallest mass-weighted correction, dx_a = c_a / m_a * delta / sum_k c_k^2 / m_k.
+void ProbeContact::movePoint(Eigen::VectorXd& x, const std::array<int, 3>& triangle,
+                             const Eigen::Vector3d& barycentric, const Eigen::Vector3d& delta) {
+    std::array<std::pair<int, double>, 24> coefficient;
+    int n = 0;
+    for (int i = 0; i < 3; ++i) {
+        if (barycentric[i] == 0.0)
+            continue;
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(embedding_.weights,
+                                                                             triangle[std::size_t(i)]);
+             it; ++it) {
+            const int node = int(it.col());
+            if (fixed_[std::size_t(node)])
+                continue;
+            auto slot = std::find_if(coefficient.begin(), coefficient.begin() + n,
+                                     [node](const auto& c) { return c.first == node; });
+            if (slot == coefficient.begin() + n)
+                coefficient[std::size_t(n++)] = {node, 0.0};
+            slot->second += barycentric[i] * it.value();
+        }
+    }
     double denominator = 0.0;
-    for (Embedding::InnerIterator it(embedding_, vertex); it; ++it)
-        if (!fixed_[it.col()])
-            denominator += it.value() * it.value() / nodeMass_[it.col()];
+    for (int k = 0; k < n; ++k)
+        denominator += coefficient[std::size_t(k)].second * coefficient[std::size_t(k)].second /
+                       nodeMass_[std::size_t(coefficient[std::size_t(k)].first)];
     if (!(denominator > 0.0))
         return; // held by fixed nodes only: the support wins
-    for (Embedding::InnerIterator it(embedding_, vertex); it; ++it)
-        if (!fixed_[it.col()])
-            x.segment<3>(3 * it.col()) += (it.value() / nodeMass_[it.col()] / denominator) * delta;
+    for (int k = 0; k < n; ++k) {
+        const auto [node, c] = coefficient[std::size_t(k)];
+        x.segment<3>(3 * node) += (c / nodeMass_[std::size_t(node)] / denominator) * delta;
+    }
 }
 
-// Push out to the sphere's surface along the radius; Coulomb friction on the
-// motion relative to the tool since the last frame (Macklin et al. 2014, Sec. 6.1).
-Eigen::Vector3d ProbeContact::vertexCorrection(const Eigen::VectorXd& x, int k,
-                                               const SphereTool& tool,
-                                               const Eigen::Vector3d& toolMotion) {
-    const int j = state_.vertices[k];
-    const Eigen::Vector3d s = skinPosition(x, j);
-    Eigen::Vector3d radial = s - tool.pose.position;
-    double distance = radial.norm();
-    if (distance >= tool.radius)
-        return Eigen::Vector3d::Zero();
-    // A vertex at the very centre goes out along its own outward normal.
-    const Eigen::Vector3d n = distance > 1e-12 * tool.radius ? Eigen::Vector3d(radial / distance)
-                                                             : restNormals_[j];
-    const double depth = tool.radius - distance;
-    Eigen::Vector3d delta = depth * n;
-    if (havePrevious_ && settings_.friction > 0.0) {
-        const Eigen::Vector3d relative = (s + delta - skinPosition(previousX_, j)) - toolMotion;
-        const Eigen::Vector3d tangential = relative - relative.dot(n) * n;
+// Triangle t against the sphere at `centre`, the tool moving by `stepMotion`
+// this substep: whether its closest point is inside, and the push that
+// resolves it.
+std::optional<ProbeContact::Push> ProbeContact::pushOf(const Eigen::VectorXd& x, int t,
+                                                       const Eigen::Vector3d& centre, double radius,
+                                                       const Eigen::Vector3d& stepMotion) const {
+    const auto& tri = skin_.triangles[std::size_t(t)];
+    Push push;
+    for (int i = 0; i < 3; ++i)
+        push.corner[std::size_t(i)] = embeddedPoint(embedding_.weights, x, tri[std::size_t(i)]);
+    const auto& [a, b, c] = push.corner;
+    push.closest = closestPointOnTriangle(centre, a, b, c);
+    const Eigen::Vector3d offset = centre - push.closest.point;
+    const double distance = offset.norm();
+    const Eigen::Vector3d area = outward_[std::size_t(t)] * (b - a).cross(c - a);
+    if (distance >= (1.0 + kContactMargin) * radius || !(area.norm() > 0.0))
+        return std::nullopt;
+    const Eigen::Vector3d n = area.normalized();
+    push.height = n.dot(offset); // of the tool's centre above the triangle's plane
+    push.normal = n;
+    if (distance < radius && push.height < 0.0 && (push.closest.barycentric.array() > 0.0).all()) {
+        // The centre is behind the triangle, over its interior: the tool has come
+        // through it (or appeared inside), so the triangle goes back under the
+        // sphere, never out through to its far side. Unless the tool is leaving
+        // through it outwards: then the triangle is the object's far side.
+        if (n.dot(stepMotion) > 0.0)
+            return std::nullopt;
+        push.direction = -n;
+        push.depth = radius - push.height;
+    } else {
+        // In front, or touching an edge or a corner: straight away from the centre.
+        push.direction = distance > 1e-12 * radius ? Eigen::Vector3d(-offset / distance)
+                                                   : Eigen::Vector3d(-n);
+        push.depth = radius - distance; // <= 0 within the margin: touching, not pushed
+    }
+    return push;
+}
+
+// Orders the candidates deepest first, so that a press is resolved from its
+// centre outwards: the first push is then the straightest, and the order of
+// the triangles does not tilt the whole push. On the frame's last substep,
+// records the touched triangles before any push: the contact as found.
+void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
+                                double radius, const Eigen::Vector3d& stepMotion, bool record) {
+    byDepth_.clear();
+    for (int t : candidates_) {
+        const auto push = pushOf(x, t, centre, radius, stepMotion);
+        byDepth_.emplace_back(push ? -std::max(push->depth, 0.0) : 0.0, t);
+        if (!push || !record)
+            continue;
+        const double planeRadius = std::sqrt(std::max(0.0, radius * radius - push->height * push->height));
+        const auto& [a, b, c] = push->corner;
+        const DiscCut cut = triangleDiscCut(a, b, c, centre, planeRadius);
+        touches_.push_back({t, push->closest.barycentric, barycentricOf(cut.centroid, a, b, c),
+                            push->depth, cut.area, 0.5 * (b - a).cross(c - a).norm()});
+    }
+    std::sort(byDepth_.begin(), byDepth_.end());
+    for (std::size_t k = 0; k < byDepth_.size(); ++k)
+        candidates_[k] = byDepth_[k].second;
+}
+
+// Pushes triangle t out of the sphere. `frameMotion` is given on the frame's
+// last substep, where friction acts on the motion relative to the tool since
+// the last frame (Macklin et al. 2014, Sec. 6.1).
+void ProbeContact::pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
+                                double radius, const Eigen::Vector3d& stepMotion,
+                                const Eigen::Vector3d* frameMotion) {
+    const auto push = pushOf(x, t, centre, radius, stepMotion);
+    if (!push || !(push->depth > 0.0))
+        return;
+    const auto& tri = skin_.triangles[std::size_t(t)];
+    const Eigen::Vector3d& b = push->closest.barycentric;
+    Eigen::Vector3d delta = push->depth * push->direction;
+    if (frameMotion && havePrevious_ && settings_.friction > 0.0) {
+        Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+        for (int i = 0; i < 3; ++i)
+            previous += b[i] * embeddedPoint(embedding_.weights, previousX_, tri[std::size_t(i)]);
+        const Eigen::Vector3d relative = (push->closest.point + delta - previous) - *frameMotion;
+        const Eigen::Vector3d tangential = relative - relative.dot(push->direction) * push->direction;
         const double slip = tangential.norm();
-        const double limit = settings_.friction * depth;
+        const double limit = settings_.friction * push->depth;
         delta -= slip <= limit ? tangential : Eigen::Vector3d(tangential * (limit / slip));
     }
-    return delta;
+    movePoint(x, tri, b, delta);
 }
 
-void ProbeContact::summarise(const Eigen::VectorXd& before, const Eigen::VectorXd& x, double h) {
+void ProbeContact::summarise(const Eigen::VectorXd& x, double h) {
+    state_.vertices.clear();
+    state_.triangles.clear();
     state_.maxPenetration = 0.0;
+    state_.touchedArea = 0.0;
     state_.toolForce.setZero();
     state_.contactPoint.setZero();
     state_.normal.setZero();
-    if (state_.vertices.empty())
+    state_.contactTriangle = -1;
+    if (touches_.empty())
         return;
     // The object's reaction on the tool: minus the impulse of the corrections.
     for (int i = 0; i < static_cast<int>(nodeMass_.size()); ++i)
-        state_.toolForce -= nodeMass_[i] * (x.segment<3>(3 * i) - before.segment<3>(3 * i)) / (h * h);
-    double weight = 0.0;
-    for (std::size_t k = 0; k < state_.vertices.size(); ++k) {
-        const int j = state_.vertices[k];
-        const double w = penetration_[k] + 1e-12;
-        state_.contactPoint += w * restSkin_[j];
-        state_.normal += w * restNormals_[j];
-        weight += w;
-        state_.maxPenetration = std::max(state_.maxPenetration, penetration_[k]);
+        state_.toolForce -= nodeMass_[std::size_t(i)] * (x.segment<3>(3 * i) - before_.segment<3>(3 * i)) / (h * h);
+    ++mark_;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(), byDepth = Eigen::Vector3d::Zero();
+    double depthSum = 0.0;
+    for (const Touch& touch : touches_) {
+        const auto& tri = skin_.triangles[std::size_t(touch.triangle)];
+        state_.triangles.push_back(touch.triangle);
+        for (int v : tri)
+            if (vertexMark_[std::size_t(v)] != mark_) {
+                vertexMark_[std::size_t(v)] = mark_;
+                state_.vertices.push_back(v);
+            }
+        const Eigen::Vector3d& a = skin_.positions[tri[0]];
+        const Eigen::Vector3d& b = skin_.positions[tri[1]];
+        const Eigen::Vector3d& c = skin_.positions[tri[2]];
+        const Eigen::Vector3d restArea = 0.5 * outward_[std::size_t(touch.triangle)] * (b - a).cross(c - a);
+        // The touched part of the triangle, carried back to reference space.
+        const double area = touch.deformedArea > 0.0 ? touch.area * restArea.norm() / touch.deformedArea : 0.0;
+        auto atWeights = [&](const Eigen::Vector3d& w) { return Eigen::Vector3d(w[0] * a + w[1] * b + w[2] * c); };
+        centre += area * atWeights(touch.centroid);
+        // Touches within the margin only weigh a hair (they have no depth).
+        const double depth = std::max(touch.depth, 0.0) + 1e-12;
+        byDepth += depth * atWeights(touch.barycentric);
+        depthSum += depth;
+        state_.normal += (area > 0.0 ? area : depth) * restArea.normalized();
+        state_.touchedArea += area;
+        state_.maxPenetration = std::max(state_.maxPenetration, touch.depth);
     }
-    // c lies on the skin: the contact vertex nearest the weighted centre.
-    const Eigen::Vector3d centre = state_.contactPoint / weight;
-    int nearest = state_.vertices.front();
-    for (int j : state_.vertices)
-        if ((restSkin_[j] - centre).squaredNorm() < (restSkin_[nearest] - centre).squaredNorm())
-            nearest = j;
-    state_.contactPoint = restSkin_[nearest];
+    std::sort(state_.vertices.begin(), state_.vertices.end());
+    // A touch grazing edges only has no area: its points weigh by depth.
+    centre = state_.touchedArea > 0.0 ? Eigen::Vector3d(centre / state_.touchedArea)
+                                      : Eigen::Vector3d(byDepth / depthSum);
+    const SkinTriangleIndex::ReferencePoint onSkin = index_.closestReferencePoint(centre);
+    state_.contactPoint = onSkin.point;
+    state_.contactTriangle = onSkin.triangle;
     if (state_.normal.norm() > 0.0)
         state_.normal.normalize();
 }
 
-// The tool's sphere against the box around the grid: nothing to do when apart.
-bool ProbeContact::mayTouch(const Eigen::VectorXd& x, const SphereTool& tool) const {
+// The tool's reach against the box around the grid: nothing to do when apart.
+bool ProbeContact::mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
+                            double reach) const {
     const auto nodes = x.reshaped(3, x.size() / 3);
     const Eigen::Vector3d lo = nodes.rowwise().minCoeff(), hi = nodes.rowwise().maxCoeff();
-    const Eigen::Vector3d p = tool.pose.position;
-    return (p.cwiseMax(lo).cwiseMin(hi) - p).squaredNorm() < tool.radius * tool.radius;
+    return (centre.cwiseMax(lo).cwiseMin(hi) - centre).squaredNorm() < reach * reach;
 }
 
 const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& tool,
                                           const ToolPose& previous, double h) {
-    if (!mayTouch(x, tool)) {
-        state_.vertices.clear(); // keeps its capacity: no allocation next time
-        summarise(x, x, h);
-        previousX_ = x;
-        havePrevious_ = true;
-        return state_;
+    const Eigen::Vector3d end = tool.pose.position, move = end - previous.position;
+    const double moved = move.norm();
+    // The sphere swept from the last pose to this one lies in this ball.
+    const Eigen::Vector3d middle = end - 0.5 * move;
+    const double reach = tool.radius + 0.5 * moved;
+    touches_.clear();
+    ++mark_;
+    if (mayTouch(x, middle, reach)) {
+        before_ = x;
+        candidates_.clear();
+        index_.query(x, middle, reach, candidates_);
+        const int substeps =
+            std::max(1, int(std::ceil(moved / (kSubstepFraction * tool.radius))));
+        const Eigen::Vector3d stepMotion = move / substeps;
+        for (int s = 1; s <= substeps && !candidates_.empty(); ++s) {
+            const Eigen::Vector3d centre = s == substeps ? end : Eigen::Vector3d(previous.position + s * stepMotion);
+            const Eigen::Vector3d* frameMotion = s == substeps ? &move : nullptr;
+            orderByDepth(x, centre, tool.radius, stepMotion, frameMotion != nullptr);
+            for (int sweep = 0; sweep < settings_.iterations; ++sweep)
+                for (int t : candidates_)
+                    pushTriangle(x, t, centre, tool.radius, stepMotion, frameMotion);
+        }
     }
-    before_ = x;
-    gatherCandidates(x, tool);
-    const Eigen::Vector3d toolMotion = tool.pose.position - previous.position;
-    for (int sweep = 0; sweep < settings_.iterations && !state_.vertices.empty(); ++sweep)
-        for (int k = 0; k < static_cast<int>(state_.vertices.size()); ++k)
-            correctVertex(x, state_.vertices[k], vertexCorrection(x, k, tool, toolMotion));
-    summarise(before_, x, h);
+    summarise(x, h);
     previousX_ = x;
     havePrevious_ = true;
     return state_;
+}
+
+void ProbeContact::footprint(double margin, std::vector<int>& out) {
+    out.clear();
+    if (state_.vertices.empty())
+        return;
+    const double reach = std::sqrt(state_.touchedArea / M_PI) + margin;
+    ++mark_;
+    queue_.assign(state_.vertices.begin(), state_.vertices.end());
+    for (int v : queue_)
+        vertexMark_[std::size_t(v)] = mark_;
+    for (std::size_t k = 0; k < queue_.size(); ++k) {
+        const int v = queue_[k];
+        out.push_back(v);
+        for (int n = neighbourStart_[std::size_t(v)]; n < neighbourStart_[std::size_t(v) + 1]; ++n) {
+            const int w = neighbours_[std::size_t(n)];
+            if (vertexMark_[std::size_t(w)] == mark_ ||
+                (skin_.positions[std::size_t(w)] - state_.contactPoint).norm() > reach)
+                continue;
+            vertexMark_[std::size_t(w)] = mark_;
+            queue_.push_back(w);
+        }
+    }
+    std::sort(out.begin(), out.end());
 }
 
 } // namespace sf

@@ -1,18 +1,35 @@
 #pragma once
-// The probe: a sphere tool that collides with the coarse object, position
-// based, with Coulomb friction (method.md, Pre-computation step 2). After the
-// dynamic step, skin vertices inside the sphere are pushed to its surface and
-// the corrections are carried to the grid nodes through the embedding; the
-// tangential motion relative to the tool sticks while it is below mu times the
-// normal correction and slides otherwise. Corrections change positions only;
-// the caller turns them into velocities (dx / h) so momentum follows.
+// The probe: a sphere tool that collides with the coarse object's skin
+// triangles, position based, with Coulomb friction (method.md, Pre-computation
+// step 2). After the dynamic step, each skin triangle near the tool whose
+// closest point lies inside the sphere is pushed out to the sphere's surface:
+// radially while the tool's centre is on the triangle's outward side or by an
+// edge, and along the triangle's inward normal once the centre has crossed
+// its plane over its interior (never through to the far side). A correction at a point of a triangle goes
+// to its vertices by barycentric weights and on to the grid nodes through the
+// embedding, as the smallest mass-weighted node correction. The tangential
+// motion relative to the tool sticks while it is below mu times the normal
+// correction and slides otherwise. Corrections change positions only; the
+// caller turns them into velocities (dx / h) so momentum follows.
+//
+// Skin within 1% of the radius outside the sphere counts as touching (a
+// contact offset) without being pushed.
+//
+// Fast tools: the tool's move over the frame is split into substeps of at
+// most half its radius, each resolved in turn, so a tool cannot pass through
+// a triangle between two frames (tested at 10 m/s).
 
 #include "common/Parameter.h"
+#include "mesh/Embedding.h"
+#include "mesh/IndexedMesh.h"
+#include "sim/contact/SkinTriangleIndex.h"
 #include "sim/contact/ToolPose.h"
+#include "sim/contact/TriangleGeometry.h"
 
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
 
+#include <array>
+#include <optional>
 #include <vector>
 
 namespace sf {
@@ -46,29 +63,34 @@ inline constexpr ParameterInfo kToolRadius{
 
 struct ContactSettings {
     double friction = kFriction.defaultValue; // Coulomb coefficient mu (static = kinetic here)
-    int iterations = 4;                       // Gauss-Seidel sweeps over the contact vertices
+    int iterations = 4;                       // Gauss-Seidel sweeps over the touched triangles
     bool operator==(const ContactSettings&) const = default;
 };
 
-// What a frame's contact yields.
+// What a frame's contact yields. All of it describes the tool's final pose.
 struct ContactState {
-    std::vector<int> vertices;                            // skin vertices in contact
-    Eigen::Vector3d contactPoint = Eigen::Vector3d::Zero(); // c: reference space, on the skin
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();       // outward, reference space
-    Eigen::Vector3d toolForce = Eigen::Vector3d::Zero();    // force of the object on the tool
-    double maxPenetration = 0.0;                            // before the correction
+    std::vector<int> vertices;  // the contact set: vertices of the touched triangles, sorted
+    std::vector<int> triangles; // the touched triangles, in the order first touched
+    // c: the area-weighted centre of the touched region in reference space,
+    // projected to the closest point of the reference skin (on `contactTriangle`).
+    Eigen::Vector3d contactPoint = Eigen::Vector3d::Zero();
+    int contactTriangle = -1;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero(); // outward, reference space, area-weighted
+    double touchedArea = 0.0;   // reference space: the skin inside the sphere, before the push
+    Eigen::Vector3d toolForce = Eigen::Vector3d::Zero(); // force of the object on the tool
+    double maxPenetration = 0.0;                          // before the correction
     bool inContact() const { return !vertices.empty(); }
 };
 
 class ProbeContact {
 public:
-    using Embedding = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-
-    // `embedding`: skin (rows) from grid nodes (columns); `restSkin` and
-    // `restNormals`: the skin's reference positions and vertex normals;
-    // `nodeMass`: lumped mass per node; `fixed`: 1 for a Dirichlet node.
-    ProbeContact(const Embedding& embedding, std::vector<Eigen::Vector3d> restSkin,
-                 std::vector<Eigen::Vector3d> restNormals, std::vector<double> nodeMass,
+    // `restSkin`: the skin's reference positions and triangles (outward
+    // orientation is found per component); `embedding` of the skin in the grid
+    // with element nodes `elements`; `nodeMass`: lumped mass per node;
+    // `fixed`: 1 for a Dirichlet node. The skin, embedding and elements must
+    // outlive the contact.
+    ProbeContact(const IndexedMesh& restSkin, const Embedding& embedding,
+                 const std::vector<std::array<int, 8>>& elements, std::vector<double> nodeMass,
                  std::vector<char> fixed, ContactSettings settings = {});
 
     // Resolves contact for node positions `x` (3N, changed in place) after a step
@@ -77,28 +99,60 @@ public:
     const ContactState& resolve(Eigen::VectorXd& x, const SphereTool& tool,
                                 const ToolPose& previous, double h);
 
+    // The skin vertices of the tool's footprint in the last resolve: the
+    // contact set and the vertices connected to it over skin edges within
+    // `margin` of the touched region (reference distance from c, less the
+    // radius of a disc of the touched area). Written into `out`, sorted.
+    void footprint(double margin, std::vector<int>& out);
+
     // Forget the skin's previous positions (after a reset or a teleport).
     void reset() { havePrevious_ = false; }
     const ContactSettings& settings() const { return settings_; }
+    const SkinTriangleIndex& index() const { return index_; }
 
 private:
-    Eigen::Vector3d skinPosition(const Eigen::VectorXd& x, int vertex) const;
-    void gatherCandidates(const Eigen::VectorXd& x, const SphereTool& tool);
-    void correctVertex(Eigen::VectorXd& x, int vertex, const Eigen::Vector3d& delta);
-    Eigen::Vector3d vertexCorrection(const Eigen::VectorXd& x, int k, const SphereTool& tool,
-                                     const Eigen::Vector3d& toolMotion);
-    void summarise(const Eigen::VectorXd& before, const Eigen::VectorXd& x, double h);
-    bool mayTouch(const Eigen::VectorXd& x, const SphereTool& tool) const;
+    struct Touch {
+        int triangle;
+        Eigen::Vector3d barycentric; // of the closest point
+        Eigen::Vector3d centroid;    // barycentric weights of the touched part's centroid
+        double depth;
+        double area;         // deformed, inside the sphere
+        double deformedArea; // of the whole triangle, deformed
+    };
+    struct Push {
+        std::array<Eigen::Vector3d, 3> corner; // the triangle, deformed
+        ClosestPoint closest;
+        Eigen::Vector3d normal, direction;     // outward; where its closest point goes
+        double height = 0.0, depth = 0.0;      // of the tool's centre; of the push
+    };
+    bool mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
+    std::optional<Push> pushOf(const Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
+                               double radius, const Eigen::Vector3d& stepMotion) const;
+    void orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double radius,
+                      const Eigen::Vector3d& stepMotion, bool record);
+    void pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre, double radius,
+                      const Eigen::Vector3d& stepMotion, const Eigen::Vector3d* frameMotion);
+    void movePoint(Eigen::VectorXd& x, const std::array<int, 3>& triangle,
+                   const Eigen::Vector3d& barycentric, const Eigen::Vector3d& delta);
+    void summarise(const Eigen::VectorXd& x, double h);
 
+    const IndexedMesh& skin_;
     const Embedding& embedding_;
-    std::vector<Eigen::Vector3d> restSkin_, restNormals_;
+    SkinTriangleIndex index_;
+    std::vector<double> outward_;   // +1 or -1 per triangle: its winding's normal points out
+    std::vector<int> neighbourStart_, neighbours_; // CSR: skin vertex -> vertices over an edge
     std::vector<double> nodeMass_;
     std::vector<char> fixed_;
     ContactSettings settings_;
     ContactState state_;
-    std::vector<double> penetration_;            // per contact vertex, before correction
-    Eigen::VectorXd before_;                     // node positions before the correction
-    Eigen::VectorXd previousX_;                  // node positions after the last frame
+    std::vector<int> candidates_;   // triangles near the tool's swept sphere, deepest first
+    std::vector<std::pair<double, int>> byDepth_; // (-depth, triangle): the sort
+    std::vector<Touch> touches_;    // per touched triangle, as found
+    std::vector<int> vertexMark_;   // == mark_: seen in this search
+    int mark_ = 0;
+    std::vector<int> queue_;        // footprint's breadth-first search
+    Eigen::VectorXd before_;        // node positions before the correction
+    Eigen::VectorXd previousX_;     // node positions after the last frame
     bool havePrevious_ = false;
 };
 

@@ -1,22 +1,11 @@
 #include "sim/contact/ProbeSimulation.h"
 
 #include "common/Error.h"
-#include "mesh/SurfaceMesh.h"
 
 #include <chrono>
 
 namespace sf {
 namespace {
-
-std::vector<Eigen::Vector3d> vertexNormals(const IndexedMesh& skin) {
-    const SurfaceMesh mesh = buildSurfaceMesh(skin);
-    std::vector<Eigen::Vector3d> normals(skin.positions.size());
-    for (auto v : mesh.vertices()) {
-        const auto& n = mesh.normal(v);
-        normals[v.idx()] = Eigen::Vector3d(n[0], n[1], n[2]);
-    }
-    return normals;
-}
 
 std::vector<double> nodeMasses(const CoarseModel& model) {
     std::vector<double> mass(model.nodeCount());
@@ -43,9 +32,9 @@ double radiusChecked(double radius) {
 ProbeSimulation::ProbeSimulation(const HexGrid& grid, const CoarseSettings& settings,
                                  const IndexedMesh& skin, double toolRadius,
                                  const ContactSettings& contact)
-    : model_(grid, settings), embedding_(embedPoints(skin.positions, grid)),
-      contact_(embedding_.weights, skin.positions, vertexNormals(skin), nodeMasses(model_),
-               fixedFlags(model_), contact) {
+    : model_(grid, settings), skin_(skin), elements_(grid.elements),
+      embedding_(embedPoints(skin.positions, grid)),
+      contact_(skin_, embedding_, elements_, nodeMasses(model_), fixedFlags(model_), contact) {
     tool_.radius = radiusChecked(toolRadius);
 }
 
@@ -88,6 +77,7 @@ ProbeFrame ProbeSimulation::advance(const ToolPose& pose) {
 
 void ProbeSimulation::finishFrame(ProbeFrame& frame) {
     frame.contactVertices = static_cast<int>(contactState_.vertices.size());
+    frame.touchedArea = contactState_.touchedArea;
     frame.contactPoint = contactState_.contactPoint;
     frame.contactNormal = contactState_.normal;
     frame.toolForce = contactState_.toolForce;

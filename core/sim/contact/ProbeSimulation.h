@@ -17,6 +17,7 @@ namespace sf {
 struct ProbeFrame {
     StepStats step;
     int contactVertices = 0;
+    double touchedArea = 0.0;
     Eigen::Vector3d contactPoint = Eigen::Vector3d::Zero();
     Eigen::Vector3d contactNormal = Eigen::Vector3d::Zero();
     Eigen::Vector3d toolForce = Eigen::Vector3d::Zero();
@@ -31,6 +32,9 @@ public:
     // Throws InvalidParameter for bad settings or a radius that is not positive.
     ProbeSimulation(const HexGrid& grid, const CoarseSettings& settings, const IndexedMesh& skin,
                     double toolRadius, const ContactSettings& contact = {});
+    // The contact refers to the skin, embedding and elements held here.
+    ProbeSimulation(const ProbeSimulation&) = delete;
+    ProbeSimulation& operator=(const ProbeSimulation&) = delete;
 
     // One frame: a model step, then the probe at `pose` pushes the skin out.
     ProbeFrame advance(const ToolPose& pose);
@@ -39,6 +43,8 @@ public:
     const CoarseModel& model() const { return model_; }
     const Embedding& embedding() const { return embedding_; }
     const ContactState& contact() const { return contactState_; }
+    // The last frame's footprint (ProbeContact::footprint), into `out`.
+    void footprint(double margin, std::vector<int>& out) { contact_.footprint(margin, out); }
     double toolRadius() const { return tool_.radius; }
     // sc = Ac xc, written into `out` (resized once).
     void skinPositions(std::vector<Eigen::Vector3d>& out) const;
@@ -50,6 +56,8 @@ private:
     void finishFrame(ProbeFrame& frame);
 
     CoarseModel model_;
+    IndexedMesh skin_;
+    std::vector<std::array<int, 8>> elements_;
     Embedding embedding_;
     ProbeContact contact_;
     ContactState contactState_;

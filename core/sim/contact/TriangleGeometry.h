@@ -1,0 +1,31 @@
+#pragma once
+// Point-triangle geometry for the probe's contact with the skin: the closest
+// point of a triangle (with its barycentric weights, which carry a correction
+// to the triangle's vertices) and the area of a triangle inside a disc in its
+// plane (the touched area of a sphere cutting the triangle's plane).
+
+#include <Eigen/Core>
+
+namespace sf {
+
+struct ClosestPoint {
+    Eigen::Vector3d point;       // on the triangle
+    Eigen::Vector3d barycentric; // weights of a, b, c: non-negative, sum 1
+};
+
+// Ericson, Real-Time Collision Detection, 5.1.5: the Voronoi region of p.
+ClosestPoint closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
+// The part of triangle abc inside the disc of `radius` about `centre`, all in
+// the triangle's plane (centre is projected onto it): its area and centroid.
+// Exact: the signed areas and first moments of the disc's intersections with
+// the triangles (centre, edge), summed.
+struct DiscCut {
+    double area = 0.0;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero(); // in the plane; the centre if area is 0
+};
+DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                        const Eigen::Vector3d& centre, double radius);
+
+} // namespace sf
