@@ -1,21 +1,11 @@
 #include "sim/accurate/NeoHookeanHex.h"
 
-#include "mesh/HexGrid.h"
-
 #include <Eigen/Geometry>
-
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace sf {
 namespace {
-
-Eigen::Vector3d gaussPoint(int a) {
-    const double g = 1.0 / std::sqrt(3.0);
-    const auto& c = kHexCorners[std::size_t(a)];
-    return {g * (2 * c[0] - 1), g * (2 * c[1] - 1), g * (2 * c[2] - 1)};
-}
 
 // out.gradient += w B^T vec(P), B the map vec(x) -> vec(F) = vec(x G^T):
 // dE/dx_ia = sum_j P_ij G_ja.
@@ -98,9 +88,10 @@ void addPointHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool pr
 
 HexQuadrature hexQuadrature(const HexNodes& rest) {
     HexQuadrature q;
+    const std::array<Eigen::Vector3d, 8> points = hexGaussPoints();
     for (int p = 0; p < 8; ++p) {
         double detJ = 0.0;
-        q.gradients[std::size_t(p)] = hexShapeGradients(rest, gaussPoint(p), &detJ);
+        q.gradients[std::size_t(p)] = hexShapeGradients(rest, points[std::size_t(p)], &detJ);
         q.weights[std::size_t(p)] = detJ; // Gauss weight 1
     }
     // The mean dilatation rule: the volume and the volume-averaged gradient,

@@ -15,21 +15,20 @@ Eigen::Vector3d cornerSign(int a) {
     return {2.0 * c[0] - 1.0, 2.0 * c[1] - 1.0, 2.0 * c[2] - 1.0};
 }
 
-// The 2x2x2 Gauss points +-1/sqrt(3), each of weight 1.
-std::array<Eigen::Vector3d, 8> gaussPoints() {
-    const double g = 1.0 / std::sqrt(3.0);
-    std::array<Eigen::Vector3d, 8> points;
-    for (int a = 0; a < 8; ++a)
-        points[static_cast<std::size_t>(a)] = g * cornerSign(a);
-    return points;
-}
-
 double shapeValue(int a, const Eigen::Vector3d& xi) {
     const Eigen::Vector3d s = cornerSign(a);
     return 0.125 * (1.0 + s.x() * xi.x()) * (1.0 + s.y() * xi.y()) * (1.0 + s.z() * xi.z());
 }
 
 } // namespace
+
+std::array<Eigen::Vector3d, 8> hexGaussPoints() {
+    const double g = 1.0 / std::sqrt(3.0);
+    std::array<Eigen::Vector3d, 8> points;
+    for (int a = 0; a < 8; ++a)
+        points[static_cast<std::size_t>(a)] = g * cornerSign(a);
+    return points;
+}
 
 HexGradients hexShapeGradients(const HexNodes& rest, const Eigen::Vector3d& xi, double* detJ) {
     Eigen::Matrix<double, 3, 8> dNdxi; // derivatives with respect to xi
@@ -50,7 +49,7 @@ HexStiffness hexStiffness(const HexNodes& rest, const ElasticMaterial& material)
     const double lambda = lame[0];
     const double mu = lame[1];
     HexStiffness K = HexStiffness::Zero();
-    for (const Eigen::Vector3d& xi : gaussPoints()) {
+    for (const Eigen::Vector3d& xi : hexGaussPoints()) {
         double detJ = 0.0;
         const HexGradients g = hexShapeGradients(rest, xi, &detJ);
         for (int a = 0; a < 8; ++a) {
@@ -68,7 +67,7 @@ HexStiffness hexStiffness(const HexNodes& rest, const ElasticMaterial& material)
 
 double hexVolume(const HexNodes& rest) {
     double volume = 0.0;
-    for (const Eigen::Vector3d& xi : gaussPoints()) {
+    for (const Eigen::Vector3d& xi : hexGaussPoints()) {
         double detJ = 0.0;
         hexShapeGradients(rest, xi, &detJ);
         volume += detJ;
@@ -78,7 +77,7 @@ double hexVolume(const HexNodes& rest) {
 
 Eigen::Matrix<double, 8, 1> hexLumpedMass(const HexNodes& rest, double density) {
     Eigen::Matrix<double, 8, 1> mass = Eigen::Matrix<double, 8, 1>::Zero();
-    for (const Eigen::Vector3d& xi : gaussPoints()) {
+    for (const Eigen::Vector3d& xi : hexGaussPoints()) {
         double detJ = 0.0;
         hexShapeGradients(rest, xi, &detJ);
         for (int a = 0; a < 8; ++a)

@@ -7,6 +7,7 @@
 #include "sim/fem/Material.h"
 
 #include <Eigen/Core>
+#include <array>
 
 namespace sf {
 
@@ -14,6 +15,10 @@ using HexNodes = Eigen::Matrix<double, 3, 8>;       // corner positions, kHexCor
 using HexGradients = Eigen::Matrix<double, 3, 8>;   // dN_a/dX, one column per corner
 using HexStiffness = Eigen::Matrix<double, 24, 24>; // DOF 3 a + i (corner a, axis i)
 using HexVector = Eigen::Matrix<double, 24, 1>;
+
+// The 2x2x2 Gauss points +-1/sqrt(3) in [-1, 1]^3, each of weight 1, in
+// kHexCorners order (point a lies towards corner a).
+std::array<Eigen::Vector3d, 8> hexGaussPoints();
 
 // Gradients dN_a/dX of the shape functions at the reference point xi in [-1, 1]^3,
 // and the Jacobian determinant det(dX/dxi) there.
