@@ -15,10 +15,12 @@ add_library(stampforge_core STATIC
   mesh/NearestElement.cpp
   mesh/ShellLayers.cpp
   project/AccurateStage.cpp
-  # sim/fem: what both models share (material, the hexahedron, supports)
+  # sim/fem: what both models share (material, the hexahedron, supports, the
+  # elements around each node)
   sim/fem/Material.cpp
   sim/fem/HexElement.cpp
   sim/fem/Supports.cpp
+  sim/fem/NodeElements.cpp
   # sim/solve: linear algebra and the worker pool
   sim/solve/ProfileLdlt.cpp
   sim/solve/SimdKernels.cpp

@@ -31,6 +31,7 @@
 #include "mesh/HexGrid.h"
 #include "sim/accurate/AccurateSettings.h"
 #include "sim/accurate/NeoHookeanHex.h"
+#include "sim/fem/NodeElements.h"
 
 #include <Eigen/Core>
 #include <atomic>
@@ -198,7 +199,7 @@ private:
     // since the factor (LocalCorrection.h), and the contact set it was made for.
     std::unique_ptr<LocalCorrection> local_;
     std::vector<int> localContact_;
-    std::vector<int> nodeElementStart_, nodeElements_; // node -> elements, CSR
+    NodeElements nodeElements_; // built on the first local correction, the one user
     // The load step's move of the fixed DOFs (zero at the free ones), while
     // assemble() adds K lift_ to the gradient (predict()).
     Eigen::VectorXd lift_;

@@ -465,19 +465,8 @@ bool AccurateModel::prepareLocalCorrection() {
     if (!local_->active() || heldTargets_ != localContact_) {
         local_->clear();
         localContact_ = heldTargets_;
-        if (nodeElementStart_.empty()) {
-            nodeElementStart_.assign(std::size_t(nodeCount_ + 1), 0);
-            for (const auto& element : elements_)
-                for (int n : element)
-                    ++nodeElementStart_[std::size_t(n + 1)];
-            for (int n = 0; n < nodeCount_; ++n)
-                nodeElementStart_[std::size_t(n + 1)] += nodeElementStart_[std::size_t(n)];
-            nodeElements_.resize(std::size_t(nodeElementStart_.back()));
-            std::vector<int> fill(nodeElementStart_.begin(), nodeElementStart_.end() - 1);
-            for (int e = 0; e < elementCount(); ++e)
-                for (int n : elements_[std::size_t(e)])
-                    nodeElements_[std::size_t(fill[std::size_t(n)]++)] = e;
-        }
+        if (nodeElements_.empty())
+            nodeElements_ = NodeElements(elements_, nodeCount_);
         std::vector<int> now = heldTargets_, before = factorContact_, changed;
         std::sort(now.begin(), now.end());
         std::sort(before.begin(), before.end());
@@ -500,9 +489,8 @@ bool AccurateModel::prepareLocalCorrection() {
         for (int layer = 0; layer < kLocalLayers; ++layer) {
             next.clear();
             for (int n : frontier)
-                for (int k = nodeElementStart_[std::size_t(n)];
-                     k < nodeElementStart_[std::size_t(n + 1)]; ++k)
-                    for (int m : elements_[std::size_t(nodeElements_[std::size_t(k)])])
+                for (int e : nodeElements_.of(n))
+                    for (int m : elements_[std::size_t(e)])
                         if (!in[std::size_t(m)]) {
                             in[std::size_t(m)] = 1;
                             next.push_back(m);

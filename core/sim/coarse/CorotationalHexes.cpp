@@ -37,7 +37,7 @@ CorotationalHexes::CorotationalHexes(const HexGrid& grid, const ElasticMaterial&
             offsets.col(a) = restNodes_[element(e)[a]] - restNodes_[element(e)[0]];
         shapeOf_.push_back(shapeIndex(offsets, unit));
     }
-    linkNodesToElements();
+    nodeElements_ = NodeElements(elements_, int(restNodes_.size()));
     setYoungsModuli(youngsModuli.empty()
                         ? std::vector<double>(elements_.size(), material.youngsModulus)
                         : youngsModuli);
@@ -89,20 +89,6 @@ Eigen::SparseMatrix<double> CorotationalHexes::restStiffness(int nodeCount) cons
     return K0;
 }
 
-void CorotationalHexes::linkNodesToElements() {
-    nodeElementStart_.assign(restNodes_.size() + 1, 0);
-    for (const std::array<int, 8>& nodes : elements_)
-        for (int node : nodes)
-            ++nodeElementStart_[std::size_t(node) + 1];
-    for (std::size_t n = 0; n < restNodes_.size(); ++n)
-        nodeElementStart_[n + 1] += nodeElementStart_[n];
-    nodeElements_.resize(std::size_t(nodeElementStart_.back()));
-    std::vector<int> next(nodeElementStart_.begin(), nodeElementStart_.end() - 1);
-    for (int e = 0; e < elementCount(); ++e)
-        for (int node : elements_[e])
-            nodeElements_[std::size_t(next[std::size_t(node)]++)] = e;
-}
-
 void CorotationalHexes::resetRotations() {
     rotations_.assign(elements_.size(), Eigen::Matrix3d::Identity());
     quaternions_.assign(elements_.size(), Eigen::Quaterniond::Identity());
@@ -116,8 +102,8 @@ int CorotationalHexes::updateNodeRotations(bool fromScratch, const std::vector<b
         if (skip[n])
             continue;
         Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-        for (int k = nodeElementStart_[n]; k < nodeElementStart_[n + 1]; ++k)
-            sum += rotations_[std::size_t(nodeElements_[std::size_t(k)])];
+        for (int e : nodeElements_.of(int(n)))
+            sum += rotations_[std::size_t(e)];
         Eigen::Quaterniond& q = nodeQuaternions_[n];
         if (!fromScratch && sum.determinant() > 0.0) {
             iterations += extractRotation(sum, q, 1, 1e-6);

@@ -10,6 +10,7 @@
 #include "mesh/HexGrid.h"
 #include "sim/fem/HexElement.h"
 #include "sim/fem/Material.h"
+#include "sim/fem/NodeElements.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
@@ -65,7 +66,6 @@ private:
     };
     int shapeIndex(const HexNodes& offsets, const ElasticMaterial& unitMaterial);
     HexNodes gather(const Eigen::VectorXd& x, int e) const;
-    void linkNodesToElements();
 
     std::vector<Shape> shapes_;
     std::vector<int> shapeOf_;
@@ -74,7 +74,7 @@ private:
     std::vector<Eigen::Matrix3d> rotations_;
     std::vector<Eigen::Quaterniond> quaternions_;
     std::vector<Eigen::Vector3d> restNodes_;
-    std::vector<int> nodeElementStart_, nodeElements_; // node -> elements, CSR
+    NodeElements nodeElements_;
     std::vector<Eigen::Matrix3d> nodeRotations_;
     std::vector<Eigen::Quaterniond> nodeQuaternions_;
 };

@@ -1,5 +1,7 @@
 #include "sim/solve/HexSparsity.h"
 
+#include "sim/fem/NodeElements.h"
+
 #include <Eigen/OrderingMethods>
 #include <algorithm>
 
@@ -61,16 +63,13 @@ void HexSparsity::buildPattern(int nodeCount) {
 // Greedy, in element order: the smallest colour none of the element's node
 // neighbours has. A voxel grid gets the 8 parities of its cells.
 void HexSparsity::colour(int nodeCount) {
-    std::vector<std::vector<int>> elementsOfNode(static_cast<std::size_t>(nodeCount));
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        for (int n : elements_[e])
-            elementsOfNode[std::size_t(n)].push_back(int(e));
+    const NodeElements elementsOfNode(elements_, nodeCount);
     std::vector<int> colourOf(elements_.size(), -1);
     std::vector<char> taken;
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         taken.assign(colours_.size() + 1, 0);
         for (int n : elements_[e])
-            for (int other : elementsOfNode[std::size_t(n)])
+            for (int other : elementsOfNode.of(n))
                 if (colourOf[std::size_t(other)] >= 0)
                     taken[std::size_t(colourOf[std::size_t(other)])] = 1;
         const int c = int(std::find(taken.begin(), taken.end(), 0) - taken.begin());
