@@ -30,7 +30,9 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     double meanEdge = 0.0;
     for (int e = 0; e < elementCount(); ++e) {
         const HexNodes X = gather(x0_, e);
-        addShape(X.colwise() - X.col(0));
+        shapes_.add(X.colwise() - X.col(0), [](const HexNodes& rest) {
+            return Shape{rest, hexQuadrature(rest)};
+        });
         const double E = settings_.youngsModuli.empty() ? settings_.material.youngsModulus
                                                          : settings_.youngsModuli[std::size_t(e)];
         const Eigen::Vector2d lame = snhLame(E, nu);
@@ -79,20 +81,6 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
 }
 
 AccurateModel::~AccurateModel() = default;
-
-// Elements are matched against the first and the latest shape only: a voxel
-// grid has one (the shared-quadrature fast path), and a general mesh then
-// gets its own quadrature per element without a search.
-void AccurateModel::addShape(const HexNodes& offsets) {
-    const double tolerance = 1e-12 * (1.0 + offsets.cwiseAbs().maxCoeff());
-    for (std::size_t s : {std::size_t(0), shapes_.size() - 1})
-        if (s < shapes_.size() && (shapes_[s].offsets - offsets).cwiseAbs().maxCoeff() <= tolerance) {
-            shapeOf_.push_back(int(s));
-            return;
-        }
-    shapes_.push_back({offsets, hexQuadrature(offsets)});
-    shapeOf_.push_back(int(shapes_.size()) - 1);
-}
 
 int AccurateModel::threadCount() const {
     return pool_->threadCount();

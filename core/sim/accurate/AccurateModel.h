@@ -31,6 +31,7 @@
 #include "mesh/HexGrid.h"
 #include "sim/accurate/AccurateSettings.h"
 #include "sim/accurate/NeoHookeanHex.h"
+#include "sim/fem/HexShapes.h"
 #include "sim/fem/NodeElements.h"
 
 #include <Eigen/Core>
@@ -103,7 +104,7 @@ public:
     int elementCount() const { return int(elements_.size()); }
     int threadCount() const;
     const Embedding& skin() const { return skin_; }
-    bool usesOneElementShape() const { return shapes_.size() == 1; } // the voxel fast path
+    bool usesOneElementShape() const { return shapes_.count() == 1; } // the voxel fast path
 
     // From the current positions (the warm start): targets and loads are
     // applied, fixed DOFs go where setPositions put them (in load steps from
@@ -152,7 +153,7 @@ private:
     };
     HexNodes gather(const Eigen::VectorXd& x, int e) const;
     HexNodes displacement(const Eigen::VectorXd& x, int e) const; // x - x0 at e's corners
-    const HexQuadrature& quadrature(int e) const { return shapes_[std::size_t(shapeOf_[std::size_t(e)])].quadrature; }
+    const HexQuadrature& quadrature(int e) const { return shapes_.ofElement(e).quadrature; }
     double energy(const Eigen::VectorXd& x, int* inverted) const;
     void assemble(const Eigen::VectorXd& x, bool project);
     double totalEnergy(const Eigen::VectorXd& x, int* inverted) const;
@@ -175,7 +176,6 @@ private:
     void moveFixedDofs(double fraction);
     void summarise(const TandemTargets& targets, AccurateSolveStats& stats) const;
     double relativeResidual(const Eigen::VectorXd& x);
-    void addShape(const HexNodes& offsets);
 
     AccurateSettings settings_;
     int nodeCount_ = 0;
@@ -183,8 +183,7 @@ private:
     double tandemK_ = 0.0; // penalty per contact vertex, N/m
     Embedding skin_;
     std::vector<std::array<int, 8>> elements_;
-    std::vector<Shape> shapes_;
-    std::vector<int> shapeOf_;
+    HexShapes<Shape> shapes_;
     std::vector<HexMaterialPoint> materials_;
     std::vector<char> fixedDof_;
     std::unique_ptr<HexSparsity> sparsity_;

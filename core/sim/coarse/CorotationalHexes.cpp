@@ -30,31 +30,20 @@ CorotationalHexes::CorotationalHexes(const HexGrid& grid, const ElasticMaterial&
     : elements_(grid.elements), restNodes_(grid.nodes) {
     ElasticMaterial unit = material;
     unit.youngsModulus = 1.0;
-    shapeOf_.reserve(elements_.size());
     for (int e = 0; e < elementCount(); ++e) {
         HexNodes offsets;
         for (int a = 0; a < 8; ++a)
             offsets.col(a) = restNodes_[element(e)[a]] - restNodes_[element(e)[0]];
-        shapeOf_.push_back(shapeIndex(offsets, unit));
+        shapes_.add(offsets, [&](const HexNodes& rest) {
+            return Shape{rest, hexStiffness(rest, unit),
+                         hexShapeGradients(rest, Eigen::Vector3d::Zero())};
+        });
     }
     nodeElements_ = NodeElements(elements_, int(restNodes_.size()));
     setYoungsModuli(youngsModuli.empty()
                         ? std::vector<double>(elements_.size(), material.youngsModulus)
                         : youngsModuli);
     resetRotations();
-}
-
-// Elements are matched against the first and the latest shape only: a HexGrid has
-// one shape, and a general mesh then costs one K per element, never a search.
-int CorotationalHexes::shapeIndex(const HexNodes& offsets, const ElasticMaterial& unitMaterial) {
-    const double tolerance = 1e-12 * (1.0 + offsets.cwiseAbs().maxCoeff());
-    for (std::size_t s : {std::size_t(0), shapes_.size() - 1}) {
-        if (s < shapes_.size() && (shapes_[s].offsets - offsets).cwiseAbs().maxCoeff() <= tolerance)
-            return int(s);
-    }
-    shapes_.push_back({offsets, hexStiffness(offsets, unitMaterial),
-                       hexShapeGradients(offsets, Eigen::Vector3d::Zero())});
-    return int(shapes_.size()) - 1;
 }
 
 void CorotationalHexes::setYoungsModuli(const std::vector<double>& youngsModuli) {
@@ -65,7 +54,7 @@ void CorotationalHexes::setYoungsModuli(const std::vector<double>& youngsModuli)
 Eigen::VectorXd CorotationalHexes::lumpedMass(int nodeCount, double density) const {
     Eigen::VectorXd mass = Eigen::VectorXd::Zero(3 * nodeCount);
     for (int e = 0; e < elementCount(); ++e) {
-        const Eigen::Matrix<double, 8, 1> m = hexLumpedMass(shapes_[shapeOf_[e]].offsets, density);
+        const Eigen::Matrix<double, 8, 1> m = hexLumpedMass(shapes_.ofElement(e).offsets, density);
         for (int a = 0; a < 8; ++a)
             mass.segment<3>(3 * element(e)[a]).array() += m[a];
     }
@@ -76,7 +65,7 @@ Eigen::SparseMatrix<double> CorotationalHexes::restStiffness(int nodeCount) cons
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(elements_.size() * 576);
     for (int e = 0; e < elementCount(); ++e) {
-        const HexStiffness& K = shapes_[shapeOf_[e]].unitStiffness;
+        const HexStiffness& K = shapes_.ofElement(e).unitStiffness;
         for (int a = 0; a < 8; ++a)
             for (int b = 0; b < 8; ++b)
                 for (int i = 0; i < 3; ++i)
@@ -131,7 +120,7 @@ int CorotationalHexes::updateRotations(const Eigen::VectorXd& x, bool fromScratc
         // F is translation invariant (the gradients sum to zero); subtracting corner
         // 0 keeps digits when the object is far from the origin.
         const Eigen::Matrix3d F =
-            deformationGradient(xe.colwise() - xe.col(0), shapes_[shapeOf_[e]].centreGradients);
+            deformationGradient(xe.colwise() - xe.col(0), shapes_.ofElement(e).centreGradients);
         Eigen::Quaterniond& q = quaternions_[e];
         if (fromScratch || !(F.determinant() > 0.0)) {
             q = Eigen::Quaterniond(polarRotationSvd(F));
@@ -157,7 +146,7 @@ inline void stiffnessTimes(const HexStiffness& K, const HexVector& u, HexVector&
 double CorotationalHexes::addElasticForces(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
     double energy = 0.0;
     for (int e = 0; e < elementCount(); ++e) {
-        const Shape& shape = shapes_[shapeOf_[e]];
+        const Shape& shape = shapes_.ofElement(e);
         const Eigen::Matrix3d& R = rotations_[e];
         const std::array<int, 8>& nodes = elements_[e];
         const Eigen::Vector3d x0 = x.segment<3>(3 * nodes[0]);
@@ -178,7 +167,7 @@ double CorotationalHexes::addElasticForces(const Eigen::VectorXd& x, Eigen::Vect
 void CorotationalHexes::addWarpedStiffnessTimes(const Eigen::VectorXd& x, double scale,
                                                 Eigen::VectorXd& y) const {
     for (int e = 0; e < elementCount(); ++e) {
-        const Shape& shape = shapes_[shapeOf_[e]];
+        const Shape& shape = shapes_.ofElement(e);
         const std::array<int, 8>& nodes = elements_[e];
         const Eigen::Matrix3d Rt = rotations_[e].transpose();
         HexVector u;

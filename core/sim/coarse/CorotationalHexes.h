@@ -9,6 +9,7 @@
 
 #include "mesh/HexGrid.h"
 #include "sim/fem/HexElement.h"
+#include "sim/fem/HexShapes.h"
 #include "sim/fem/Material.h"
 #include "sim/fem/NodeElements.h"
 
@@ -64,11 +65,9 @@ private:
         HexStiffness unitStiffness; // K_e for E = 1
         HexGradients centreGradients;
     };
-    int shapeIndex(const HexNodes& offsets, const ElasticMaterial& unitMaterial);
     HexNodes gather(const Eigen::VectorXd& x, int e) const;
 
-    std::vector<Shape> shapes_;
-    std::vector<int> shapeOf_;
+    HexShapes<Shape> shapes_;
     std::vector<std::array<int, 8>> elements_;
     std::vector<double> youngsModuli_;
     std::vector<Eigen::Matrix3d> rotations_;
