@@ -29,7 +29,7 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     nodalGravity_.setZero(3 * nodeCount_);
     double meanEdge = 0.0;
     for (int e = 0; e < elementCount(); ++e) {
-        const HexNodes X = gather(x0_, e);
+        const HexNodes X = gatherCorners(x0_, elements_[std::size_t(e)]);
         shapes_.add(X.colwise() - X.col(0), [](const HexNodes& rest) {
             return Shape{rest, hexQuadrature(rest)};
         });
@@ -86,20 +86,9 @@ int AccurateModel::threadCount() const {
     return pool_->threadCount();
 }
 
-HexNodes AccurateModel::gather(const Eigen::VectorXd& x, int e) const {
-    HexNodes nodes;
-    for (int a = 0; a < 8; ++a)
-        nodes.col(a) = x.segment<3>(3 * elements_[std::size_t(e)][std::size_t(a)]);
-    return nodes;
-}
-
 HexNodes AccurateModel::displacement(const Eigen::VectorXd& x, int e) const {
-    HexNodes u;
-    for (int a = 0; a < 8; ++a) {
-        const int n = elements_[std::size_t(e)][std::size_t(a)];
-        u.col(a) = x.segment<3>(3 * n) - x0_.segment<3>(3 * n);
-    }
-    return u;
+    const std::array<int, 8>& nodes = elements_[std::size_t(e)];
+    return gatherCorners(x, nodes) - gatherCorners(x0_, nodes);
 }
 
 void AccurateModel::reset() {
@@ -170,7 +159,7 @@ void AccurateModel::assemble(const Eigen::VectorXd& x, bool project) {
                 elementEnergy_[std::size_t(e)] = d.energy;
                 elementInverted_[std::size_t(e)] = d.minDetF <= 0.0;
                 if (lifting_) { // the predictor's K_e times its supports' increment
-                    const HexNodes lift = gather(lift_, e);
+                    const HexNodes lift = gatherCorners(lift_, elements_[std::size_t(e)]);
                     d.gradient.noalias() += d.hessian * Eigen::Map<const HexVector>(lift.data());
                 }
                 for (int a = 0; a < 8; ++a)

@@ -151,7 +151,6 @@ private:
         HexNodes offsets; // rest corners minus corner 0
         HexQuadrature quadrature;
     };
-    HexNodes gather(const Eigen::VectorXd& x, int e) const;
     HexNodes displacement(const Eigen::VectorXd& x, int e) const; // x - x0 at e's corners
     const HexQuadrature& quadrature(int e) const { return shapes_.ofElement(e).quadrature; }
     double energy(const Eigen::VectorXd& x, int* inverted) const;

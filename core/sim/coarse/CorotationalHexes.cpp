@@ -105,18 +105,10 @@ int CorotationalHexes::updateNodeRotations(bool fromScratch, const std::vector<b
     return iterations;
 }
 
-HexNodes CorotationalHexes::gather(const Eigen::VectorXd& x, int e) const {
-    HexNodes xe;
-    const std::array<int, 8>& nodes = elements_[e];
-    for (int a = 0; a < 8; ++a)
-        xe.col(a) = x.segment<3>(3 * nodes[a]);
-    return xe;
-}
-
 int CorotationalHexes::updateRotations(const Eigen::VectorXd& x, bool fromScratch) {
     int iterations = 0;
     for (int e = 0; e < elementCount(); ++e) {
-        const HexNodes xe = gather(x, e);
+        const HexNodes xe = gatherCorners(x, elements_[e]);
         // F is translation invariant (the gradients sum to zero); subtracting corner
         // 0 keeps digits when the object is far from the origin.
         const Eigen::Matrix3d F =

@@ -65,7 +65,6 @@ private:
         HexStiffness unitStiffness; // K_e for E = 1
         HexGradients centreGradients;
     };
-    HexNodes gather(const Eigen::VectorXd& x, int e) const;
 
     HexShapes<Shape> shapes_;
     std::vector<std::array<int, 8>> elements_;

@@ -35,6 +35,15 @@ double hexVolume(const HexNodes& rest);
 // per corner for a parallelepiped.
 Eigen::Matrix<double, 8, 1> hexLumpedMass(const HexNodes& rest, double density);
 
+// The element's corners from a node-major 3 N vector (x0, y0, z0, x1, ...) of a
+// mesh whose element has the corner nodes `nodes`.
+inline HexNodes gatherCorners(const Eigen::VectorXd& x, const std::array<int, 8>& nodes) {
+    HexNodes corners;
+    for (int a = 0; a < 8; ++a)
+        corners.col(a) = x.segment<3>(3 * nodes[std::size_t(a)]);
+    return corners;
+}
+
 // F = sum_a x_a (dN_a/dX)^T with the gradients at the element centre.
 inline Eigen::Matrix3d deformationGradient(const HexNodes& deformed,
                                            const HexGradients& centreGradients) {
