@@ -29,8 +29,10 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
     nodalGravity_.setZero(3 * nodeCount_);
     double meanEdge = 0.0;
     for (int e = 0; e < elementCount(); ++e) {
-        const HexNodes X = gather(x0_, e);
-        addShape(X.colwise() - X.col(0));
+        const HexNodes X = gatherCorners(x0_, elements_[std::size_t(e)]);
+        shapes_.add(X.colwise() - X.col(0), [](const HexNodes& rest) {
+            return Shape{rest, hexQuadrature(rest)};
+        });
         const double E = settings_.youngsModuli.empty() ? settings_.material.youngsModulus
                                                          : settings_.youngsModuli[std::size_t(e)];
         const Eigen::Vector2d lame = snhLame(E, nu);
@@ -80,38 +82,13 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
 
 AccurateModel::~AccurateModel() = default;
 
-// Elements are matched against the first and the latest shape only: a voxel
-// grid has one (the shared-quadrature fast path), and a general mesh then
-// gets its own quadrature per element without a search.
-void AccurateModel::addShape(const HexNodes& offsets) {
-    const double tolerance = 1e-12 * (1.0 + offsets.cwiseAbs().maxCoeff());
-    for (std::size_t s : {std::size_t(0), shapes_.size() - 1})
-        if (s < shapes_.size() && (shapes_[s].offsets - offsets).cwiseAbs().maxCoeff() <= tolerance) {
-            shapeOf_.push_back(int(s));
-            return;
-        }
-    shapes_.push_back({offsets, hexQuadrature(offsets)});
-    shapeOf_.push_back(int(shapes_.size()) - 1);
-}
-
 int AccurateModel::threadCount() const {
     return pool_->threadCount();
 }
 
-HexNodes AccurateModel::gather(const Eigen::VectorXd& x, int e) const {
-    HexNodes nodes;
-    for (int a = 0; a < 8; ++a)
-        nodes.col(a) = x.segment<3>(3 * elements_[std::size_t(e)][std::size_t(a)]);
-    return nodes;
-}
-
 HexNodes AccurateModel::displacement(const Eigen::VectorXd& x, int e) const {
-    HexNodes u;
-    for (int a = 0; a < 8; ++a) {
-        const int n = elements_[std::size_t(e)][std::size_t(a)];
-        u.col(a) = x.segment<3>(3 * n) - x0_.segment<3>(3 * n);
-    }
-    return u;
+    const std::array<int, 8>& nodes = elements_[std::size_t(e)];
+    return gatherCorners(x, nodes) - gatherCorners(x0_, nodes);
 }
 
 void AccurateModel::reset() {
@@ -182,7 +159,7 @@ void AccurateModel::assemble(const Eigen::VectorXd& x, bool project) {
                 elementEnergy_[std::size_t(e)] = d.energy;
                 elementInverted_[std::size_t(e)] = d.minDetF <= 0.0;
                 if (lifting_) { // the predictor's K_e times its supports' increment
-                    const HexNodes lift = gather(lift_, e);
+                    const HexNodes lift = gatherCorners(lift_, elements_[std::size_t(e)]);
                     d.gradient.noalias() += d.hessian * Eigen::Map<const HexVector>(lift.data());
                 }
                 for (int a = 0; a < 8; ++a)

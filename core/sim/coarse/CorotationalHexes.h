@@ -9,7 +9,9 @@
 
 #include "mesh/HexGrid.h"
 #include "sim/fem/HexElement.h"
+#include "sim/fem/HexShapes.h"
 #include "sim/fem/Material.h"
+#include "sim/fem/NodeElements.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
@@ -63,18 +65,14 @@ private:
         HexStiffness unitStiffness; // K_e for E = 1
         HexGradients centreGradients;
     };
-    int shapeIndex(const HexNodes& offsets, const ElasticMaterial& unitMaterial);
-    HexNodes gather(const Eigen::VectorXd& x, int e) const;
-    void linkNodesToElements();
 
-    std::vector<Shape> shapes_;
-    std::vector<int> shapeOf_;
+    HexShapes<Shape> shapes_;
     std::vector<std::array<int, 8>> elements_;
     std::vector<double> youngsModuli_;
     std::vector<Eigen::Matrix3d> rotations_;
     std::vector<Eigen::Quaterniond> quaternions_;
     std::vector<Eigen::Vector3d> restNodes_;
-    std::vector<int> nodeElementStart_, nodeElements_; // node -> elements, CSR
+    NodeElements nodeElements_;
     std::vector<Eigen::Matrix3d> nodeRotations_;
     std::vector<Eigen::Quaterniond> nodeQuaternions_;
 };
