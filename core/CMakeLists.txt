@@ -5,6 +5,8 @@ add_library(stampforge_core STATIC
   mesh/MeshRepair.cpp
   mesh/SurfaceMesh.cpp
   mesh/MeshStats.cpp
+  mesh/UpAxis.cpp
+  mesh/DeclaredUpAxis.cpp
   mesh/MeshImport.cpp
   mesh/IsolatedImport.cpp
   mesh/Voxeliser.cpp

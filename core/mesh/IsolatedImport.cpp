@@ -10,6 +10,7 @@
 #include <cstring>
 #include <iterator>
 #include <new>
+#include <optional>
 #include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -82,6 +83,7 @@ static_assert(sizeof(RepairReport) == std::size(kReportFields) * sizeof(std::siz
 std::vector<char> encode(const ImportedMesh& m) {
     Writer w;
     w.text(m.format);
+    w.text(formatUpAxis(m.up));
     for (auto field : kReportFields)
         w.u64(m.repair.*field);
     w.u64(m.mesh.positions.size());
@@ -94,6 +96,10 @@ std::vector<char> encode(const ImportedMesh& m) {
 ImportedMesh decode(Reader& r) {
     ImportedMesh m;
     m.format = r.text();
+    const std::optional<UpAxis> up = parseUpAxis(r.text());
+    if (!up)
+        throw std::runtime_error("bad up axis");
+    m.up = *up;
     for (auto field : kReportFields)
         m.repair.*field = r.u64();
     m.mesh.positions.resize(r.checkedCount(r.u64(), sizeof(Eigen::Vector3d)));

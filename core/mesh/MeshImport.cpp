@@ -1,8 +1,10 @@
 #include "mesh/MeshImport.h"
 
 #include "common/Error.h"
+#include "mesh/DeclaredUpAxis.h"
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -94,6 +96,11 @@ std::string meshFormatOf(const std::string& path) {
 ImportedMesh importMesh(const std::string& path) {
     checkFileReadable(path);
     Assimp::Importer importer;
+    const std::string format = meshFormatOf(path);
+    // Keep a Collada file's coordinates as they are written (assimp would turn
+    // Z_UP and X_UP to Y_UP); its <up_axis> becomes the project's up axis.
+    if (format == "dae")
+        importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     // Node transforms are baked in so multi-part glTF/FBX/Collada scenes come out
     // assembled; identical vertices are joined per mesh (we weld across meshes).
     const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
@@ -107,7 +114,8 @@ ImportedMesh importMesh(const std::string& path) {
                                     ? "the file has points or lines but no triangles"
                                     : "the file contains no triangles");
     ImportedMesh out;
-    out.format = meshFormatOf(path);
+    out.format = format;
+    out.up = declaredUpAxis(*scene, path, format);
     out.mesh = repairMesh(tris.raw, out.repair);
     if (out.mesh.triangles.empty())
         throw ImportError(path, "every triangle in the file is degenerate");

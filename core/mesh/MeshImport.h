@@ -6,6 +6,7 @@
 
 #include "mesh/IndexedMesh.h"
 #include "mesh/MeshRepair.h"
+#include "mesh/UpAxis.h"
 
 #include <string>
 
@@ -15,6 +16,7 @@ struct ImportedMesh {
     IndexedMesh mesh;
     std::string format;  // lower-case file extension, "gltf2" for .gltf/.glb
     RepairReport repair;
+    UpAxis up = kDefaultUpAxis; // as the file declares it (DeclaredUpAxis.h)
 };
 
 // Throws ImportError("FILE", reason) for a missing or empty file, an unknown

@@ -6,6 +6,7 @@
 #include "mesh/HexGrid.h"
 #include "mesh/IndexedMesh.h"
 #include "mesh/MeshRepair.h"
+#include "mesh/UpAxis.h"
 #include "mesh/Voxeliser.h"
 #include "sim/accurate/AccurateSettings.h"
 #include "sim/coarse/CoarseModel.h"
@@ -71,6 +72,7 @@ struct Project {
     std::string name;
     IndexedMesh skin;
     SkinSource skinSource;
+    UpAxis up = kDefaultUpAxis; // of the skin's coordinates: gravity, bottom, press, views
     std::optional<CoarseSetup> coarse;
     std::optional<AccurateSetup> accurate;
     ProbeSetup probe;

@@ -151,23 +151,42 @@ QByteArray cubeGltf() {
 }
 
 QByteArray cubeCollada() {
-    QByteArray positions, indices;
+    return colladaBox(1, 1, 1, "Y_UP");
+}
+
+QByteArray colladaBox(double sx, double sy, double sz, const QByteArray& upAxis) {
+    QList<double> xyz;
     for (int i = 0; i < 8; ++i)
-        positions += corner(i) + " ";
+        xyz << sx * kCorners[i][0] << sy * kCorners[i][1] << sz * kCorners[i][2];
+    QList<int> triangles;
     for (const auto& t : cubeTriangles())
-        for (int v : t)
-            indices += QByteArray::number(v) + " ";
+        triangles << t[0] << t[1] << t[2];
+    return colladaMesh(xyz, triangles, upAxis);
+}
+
+QByteArray colladaMesh(const QList<double>& xyz, const QList<int>& triangles,
+                       const QByteArray& upAxis) {
+    QByteArray positions, indices;
+    for (double c : xyz)
+        positions += QByteArray::number(c, 'g', 17) + " ";
+    for (int v : triangles)
+        indices += QByteArray::number(v) + " ";
+    const QByteArray counts[3] = {QByteArray::number(xyz.size()),
+                                  QByteArray::number(xyz.size() / 3),
+                                  QByteArray::number(triangles.size() / 3)};
     return R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
- <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+ <asset><unit name="meter" meter="1"/>)" +
+           (upAxis.isEmpty() ? QByteArray() : "<up_axis>" + upAxis + "</up_axis>") +
+           R"(</asset>
  <library_geometries><geometry id="cube" name="cube"><mesh>
-  <source id="cube-pos"><float_array id="cube-pos-array" count="24">)" +
+  <source id="cube-pos"><float_array id="cube-pos-array" count=")" + counts[0] + R"(">)" +
            positions + R"(</float_array>
-   <technique_common><accessor source="#cube-pos-array" count="8" stride="3">
+   <technique_common><accessor source="#cube-pos-array" count=")" + counts[1] + R"(" stride="3">
     <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
    </accessor></technique_common></source>
   <vertices id="cube-vtx"><input semantic="POSITION" source="#cube-pos"/></vertices>
-  <triangles count="12"><input semantic="VERTEX" source="#cube-vtx" offset="0"/><p>)" +
+  <triangles count=")" + counts[2] + R"("><input semantic="VERTEX" source="#cube-vtx" offset="0"/><p>)" +
            indices + R"(</p></triangles>
  </mesh></geometry></library_geometries>
  <library_visual_scenes><visual_scene id="scene"><node id="n"><instance_geometry url="#cube"/></node>
