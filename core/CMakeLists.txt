@@ -17,6 +17,7 @@ add_library(stampforge_core STATIC
   mesh/NearestElement.cpp
   mesh/ShellLayers.cpp
   project/AccurateStage.cpp
+  project/UpAxisChange.cpp
   # sim/fem: what both models share (material, the hexahedron, supports)
   sim/fem/Material.cpp
   sim/fem/HexElement.cpp

@@ -13,6 +13,7 @@
 #include "io/ProjectFile.h"
 #include "mesh/Embedding.h"
 #include "sim/contact/ProbeSimulation.h"
+#include "sim/fem/Gravity.h"
 
 #include <algorithm>
 #include <chrono>
@@ -42,8 +43,9 @@ CoarseSetup buildCoarseSetup(const Project& project, const CliArgs& args, GridRe
     if (built.grid.elementCount() != setup.grid.elementCount())
         setup.settings.youngsModuli.clear(); // per-element values belonged to the old grid
     setup.grid = std::move(built.grid);
-    setup.supports = supportsFrom(args, setup.supports, setup.grid);
+    setup.supports = supportsFrom(args, setup.supports, setup.grid, project.up);
     setup.settings = settingsFrom(args, setup.settings);
+    setup.settings.gravity = gravityFor(project.up);
     setup.settings.fixedNodes = fixedNodes(setup.grid.nodes, setup.supports, 1e-6 * setup.grid.cellSize);
     setup.settings.validate(setup.grid);
     return setup;
@@ -70,7 +72,7 @@ int runGrid(const Args& argv) {
     const AffineErrorReport affine = embeddingAffineError(project.skin.positions, setup.grid, embedding);
     const auto accurateStart = std::chrono::steady_clock::now();
     const AccurateSetup accurate =
-        buildAccurateSetup(project.skin, setup, accurateRequestFrom(args, project, setup));
+        buildAccurateSetup(project.skin, project.up, setup, accurateRequestFrom(args, project, setup));
     const double accurateGridMs = msSince(accurateStart);
     const Embedding accurateEmbedding = embedPoints(project.skin.positions, accurate.grid);
     project.coarse = setup;

@@ -26,10 +26,10 @@ std::vector<double> numberList(const std::string& option, const std::string& tex
     return values;
 }
 
-SupportRegion parseSupport(const std::string& text, const HexGrid& grid) {
+SupportRegion parseSupport(const std::string& text, const HexGrid& grid, UpAxis up) {
     const std::string option = "--support";
     if (text == "bottom")
-        return bottomLayerSupport(grid);
+        return bottomLayerSupport(grid, up);
     const auto colon = text.find(':');
     const std::string kind = text.substr(0, colon);
     if (colon == std::string::npos || (kind != "box" && kind != "plane"))
@@ -80,13 +80,13 @@ HexGridOptions gridOptionsFrom(const CliArgs& args, const HexGridOptions& base) 
 }
 
 std::vector<SupportRegion> supportsFrom(const CliArgs& args, const std::vector<SupportRegion>& base,
-                                        const HexGrid& grid) {
+                                        const HexGrid& grid, UpAxis up) {
     const std::vector<std::string> given = args.values("support");
     if (given.empty())
         return base;
     std::vector<SupportRegion> out;
     for (const std::string& s : given)
-        out.push_back(parseSupport(s, grid));
+        out.push_back(parseSupport(s, grid, up));
     return out;
 }
 

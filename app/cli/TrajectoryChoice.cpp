@@ -47,7 +47,7 @@ Trajectory chooseTrajectory(const Project& project, const CliArgs& args, double 
     const double depth = args.parameter(kPressDepth, kPressDepth.defaultValue);
     if (choice == "press" || choice == "slide") {
         Trajectory t = generatedTrajectory(
-            project.skin, choice == "press" ? GeneratedMove::Press : GeneratedMove::Slide, depth,
+            project.skin, project.up, choice == "press" ? GeneratedMove::Press : GeneratedMove::Slide, depth,
             toolRadius, frames);
         t.frameSeconds = frameSeconds;
         return t;

@@ -15,6 +15,7 @@ class ProjectDocument;
 
 struct AccurateBuildRequest {
     IndexedMesh skin;
+    UpAxis up = kDefaultUpAxis;
     CoarseSetup coarse;
     AccurateRequest request;
 };

@@ -4,6 +4,7 @@
 
 #include "common/Error.h"
 #include "project/AccurateStage.h"
+#include "sim/fem/Gravity.h"
 
 #include <QObject>
 
@@ -20,14 +21,15 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request) {
                              " pieces; the largest was kept (use more cells to keep them joined)";
         setup.grid = std::move(built.grid);
         if (request.previous) {
-            const SupportRegion oldBottom = bottomLayerSupport(request.previous->grid);
+            const SupportRegion oldBottom = bottomLayerSupport(request.previous->grid, request.up);
             for (const SupportRegion& r : request.previous->supports)
                 if (!(r == oldBottom))
                     setup.supports.push_back(r);
         }
         if (request.fixBottom)
-            setup.supports.insert(setup.supports.begin(), bottomLayerSupport(setup.grid));
+            setup.supports.insert(setup.supports.begin(), bottomLayerSupport(setup.grid, request.up));
         setup.settings = request.settings;
+        setup.settings.gravity = gravityFor(request.up);
         if (request.previous && request.previous->grid == setup.grid)
             setup.settings.youngsModuli = request.previous->settings.youngsModuli;
         resolveSupports(setup);
@@ -51,7 +53,8 @@ SetCoarseCommand::SetCoarseCommand(ProjectDocument* document, std::optional<Coar
       accurateBefore_(document->project().accurate), accurateAfter_(accurateBefore_) {
     if (accurateAfter_ && after_) {
         try {
-            accurateAfter_->settings.fixedNodes = supportsOnGrid(*after_, accurateAfter_->grid);
+            accurateAfter_->settings.fixedNodes =
+                supportsOnGrid(*after_, accurateAfter_->grid, document->project().up);
         } catch (const Error&) {
             // A support too small for the finer grid: its fixed nodes stay as they were.
         }

@@ -15,6 +15,7 @@ class ProjectDocument;
 
 struct CoarseRequest {
     IndexedMesh skin;
+    UpAxis up = kDefaultUpAxis; // the bottom and gravity follow it
     HexGridOptions gridOptions;
     CoarseSettings settings;
     bool fixBottom = true;

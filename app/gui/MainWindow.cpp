@@ -362,7 +362,8 @@ void MainWindow::refreshAccurate() {
 void MainWindow::buildCoarse() {
     if (!document_->hasProject() || coarseWatcher_->isRunning())
         return;
-    CoarseRequest request{document_->project().skin, coarsePanel_->gridOptions(),
+    CoarseRequest request{document_->project().skin, document_->project().up,
+                          coarsePanel_->gridOptions(),
                           coarsePanel_->settings(), coarsePanel_->fixBottom(),
                           document_->project().coarse};
     coarsePanel_->setBusy(true);

@@ -2,20 +2,21 @@
 
 #include "common/Error.h"
 #include "mesh/ShellLayers.h"
+#include "sim/fem/Gravity.h"
 
 namespace sf {
 
-std::vector<int> supportsOnGrid(const CoarseSetup& coarse, const HexGrid& grid) {
+std::vector<int> supportsOnGrid(const CoarseSetup& coarse, const HexGrid& grid, UpAxis up) {
     if (coarse.supports.empty())
         return {};
-    const SupportRegion coarseBottom = bottomLayerSupport(coarse.grid);
+    const SupportRegion coarseBottom = bottomLayerSupport(coarse.grid, up);
     std::vector<SupportRegion> regions;
     for (const SupportRegion& r : coarse.supports)
-        regions.push_back(r == coarseBottom ? bottomLayerSupport(grid) : r);
+        regions.push_back(r == coarseBottom ? bottomLayerSupport(grid, up) : r);
     return fixedNodes(grid.nodes, regions, 1e-6 * grid.cellSize);
 }
 
-AccurateSetup buildAccurateSetup(const IndexedMesh& skin, const CoarseSetup& coarse,
+AccurateSetup buildAccurateSetup(const IndexedMesh& skin, UpAxis up, const CoarseSetup& coarse,
                                  const AccurateRequest& request) {
     kShellThickness.check(request.shellThickness);
     kShellStiffness.check(request.shellStiffness);
@@ -26,10 +27,11 @@ AccurateSetup buildAccurateSetup(const IndexedMesh& skin, const CoarseSetup& coa
     setup.shellThickness = request.shellThickness;
     setup.shellStiffness = request.shellStiffness;
     setup.settings = request.settings;
+    setup.settings.gravity = gravityFor(up);
     setup.settings.youngsModuli =
         layeredYoungsModuli(setup.grid, request.settings.material.youngsModulus,
                             request.shellThickness, request.shellStiffness);
-    setup.settings.fixedNodes = supportsOnGrid(coarse, setup.grid);
+    setup.settings.fixedNodes = supportsOnGrid(coarse, setup.grid, up);
     setup.settings.validate(setup.grid);
     return setup;
 }

@@ -53,14 +53,14 @@ struct AccurateRequest {
     AccurateRequest() { gridOptions.cellsAlongLongestAxis = int(kAccurateCells.defaultValue); }
 };
 
-// Throws InvalidParameter (a setting out of range, a support that holds no node of the
-// finer grid) or Error (a skin that encloses no volume).
-AccurateSetup buildAccurateSetup(const IndexedMesh& skin, const CoarseSetup& coarse,
+// Gravity pulls along -up. Throws InvalidParameter (a setting out of range, a support
+// that holds no node of the finer grid) or Error (a skin that encloses no volume).
+AccurateSetup buildAccurateSetup(const IndexedMesh& skin, UpAxis up, const CoarseSetup& coarse,
                                  const AccurateRequest& request);
 
 // The coarse supports on another grid: boxes and planes as they are, the coarse grid's
-// "bottom layer" as this grid's own bottom layer (along the axes that are not the
-// longest, a finer lattice's lowest nodes can lie higher than the coarse one's).
-std::vector<int> supportsOnGrid(const CoarseSetup& coarse, const HexGrid& grid);
+// "bottom layer" along `up` as this grid's own bottom layer (along the axes that are
+// not the longest, a finer lattice's lowest nodes can lie higher than the coarse one's).
+std::vector<int> supportsOnGrid(const CoarseSetup& coarse, const HexGrid& grid, UpAxis up);
 
 } // namespace sf

@@ -40,36 +40,40 @@ double thicknessAlong(const IndexedMesh& skin, const Eigen::Vector3d& origin,
     return farthest;
 }
 
-PressPoint topPressPoint(const IndexedMesh& skin) {
+PressPoint topPressPoint(const IndexedMesh& skin, UpAxis up) {
     if (skin.positions.empty() || skin.triangles.empty())
         throw Error("the skin is empty: nothing to press");
     PressPoint p;
     p.vertex = static_cast<int>(
         std::max_element(skin.positions.begin(), skin.positions.end(),
-                         [](const auto& a, const auto& b) { return a.z() < b.z(); }) -
+                         [up](const auto& a, const auto& b) {
+                             return heightOf(a, up) < heightOf(b, up);
+                         }) -
         skin.positions.begin());
     p.position = skin.positions[p.vertex];
     const SurfaceMesh mesh = buildSurfaceMesh(skin);
     const auto n = mesh.normal(mesh.vertex_handle(p.vertex));
     p.inwardNormal = -Eigen::Vector3d(n[0], n[1], n[2]);
     if (!(p.inwardNormal.norm() > 0.5)) // an isolated or flat-fan vertex: press straight down
-        p.inwardNormal = Eigen::Vector3d(0, 0, -1);
+        p.inwardNormal = -upVector(up);
     p.inwardNormal.normalize();
     // Start the ray a hair inside, so the press point's own triangles do not count.
     const double diagonal = skin.bounds().diagonal();
     p.thickness = thicknessAlong(skin, p.position + 1e-9 * diagonal * p.inwardNormal, p.inwardNormal);
-    if (!(p.thickness > 0.0))
-        p.thickness = skin.bounds().max.z() - skin.bounds().min.z();
+    if (!(p.thickness > 0.0)) {
+        const int k = upComponent(up);
+        p.thickness = skin.bounds().max[k] - skin.bounds().min[k];
+    }
     return p;
 }
 
-Trajectory generatedTrajectory(const IndexedMesh& skin, GeneratedMove move, double depthFraction,
-                               double toolRadius, int frames) {
+Trajectory generatedTrajectory(const IndexedMesh& skin, UpAxis up, GeneratedMove move,
+                               double depthFraction, double toolRadius, int frames) {
     if (!(depthFraction > 0.0 && depthFraction < 1.0))
         throw InvalidParameter("depth", "must be a fraction of the thickness in (0, 1)");
     if (frames < 4)
         throw InvalidParameter("frames", "a press needs at least 4 frames");
-    const PressPoint at = topPressPoint(skin);
+    const PressPoint at = topPressPoint(skin, up);
     PressMove m;
     m.surfacePoint = at.position;
     m.inwardNormal = at.inwardNormal;
@@ -85,7 +89,8 @@ Trajectory generatedTrajectory(const IndexedMesh& skin, GeneratedMove move, doub
         // Along the longer horizontal side, towards the middle so it stays on the skin.
         const BoundingBox box = skin.bounds();
         const Eigen::Vector3d extent = box.max - box.min;
-        const int axis = extent.x() >= extent.y() ? 0 : 1;
+        const int first = (upComponent(up) + 1) % 3, second = (upComponent(up) + 2) % 3;
+        const int axis = extent[first] >= extent[second] ? first : second;
         const double towardsMiddle = 0.5 * (box.min[axis] + box.max[axis]) - at.position[axis];
         m.slideDirection = Eigen::Vector3d::Unit(axis) * (towardsMiddle >= 0.0 ? 1.0 : -1.0);
         m.slideDistance = extent[axis] / 3.0;

@@ -1,10 +1,11 @@
 #pragma once
 // Where a generated press goes when the user does not say: the skin vertex
-// highest along +z, pressed along its inward normal (cli.md), with the depth a
-// fraction of the object's thickness there.
+// highest along the project's up axis, pressed along its inward normal (cli.md),
+// with the depth a fraction of the object's thickness there.
 
 #include "common/Parameter.h"
 #include "mesh/IndexedMesh.h"
+#include "mesh/UpAxis.h"
 #include "train/Trajectory.h"
 
 namespace sf {
@@ -31,7 +32,7 @@ struct PressPoint {
 };
 
 // Throws Error for an empty skin.
-PressPoint topPressPoint(const IndexedMesh& skin);
+PressPoint topPressPoint(const IndexedMesh& skin, UpAxis up);
 
 // Distance from `origin` along the unit `direction` to the farthest skin
 // crossing (the object's extent along the ray); 0 if the ray misses the skin.
@@ -40,10 +41,10 @@ double thicknessAlong(const IndexedMesh& skin, const Eigen::Vector3d& origin,
 
 enum class GeneratedMove { Press, Slide };
 
-// A press (or press-then-slide) at the top press point. `depthFraction` of the
-// thickness, in (0, 1); the slide runs along the skin's longest horizontal
-// extent for a third of it.
-Trajectory generatedTrajectory(const IndexedMesh& skin, GeneratedMove move, double depthFraction,
-                               double toolRadius, int frames);
+// A press (or press-then-slide) at the top press point along `up`. `depthFraction`
+// of the thickness, in (0, 1); the slide runs along the skin's longer horizontal
+// extent (of the two axes perpendicular to up) for a third of it.
+Trajectory generatedTrajectory(const IndexedMesh& skin, UpAxis up, GeneratedMove move,
+                               double depthFraction, double toolRadius, int frames);
 
 } // namespace sf

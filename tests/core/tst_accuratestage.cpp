@@ -23,7 +23,7 @@ CoarseSetup coarseBall(const IndexedMesh& skin) {
     CoarseSetup c;
     c.gridOptions.cellsAlongLongestAxis = 5;
     c.grid = buildHexGrid(skin, c.gridOptions).grid;
-    c.supports = {bottomLayerSupport(c.grid)};
+    c.supports = {bottomLayerSupport(c.grid, UpAxis::PlusZ)};
     c.settings.fixedNodes = fixedNodes(c.grid.nodes, c.supports, 1e-6 * c.grid.cellSize);
     return c;
 }
@@ -98,7 +98,7 @@ void TestAccurateStage::finerGridWithTheCoarseSupports() {
     request.gridOptions.cellsAlongLongestAxis = 12;
     request.shellThickness = 0.2;
     request.shellStiffness = 5.0;
-    const AccurateSetup a = buildAccurateSetup(ball, coarse, request);
+    const AccurateSetup a = buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request);
     QVERIFY(a.grid.elementCount() > 8 * coarse.grid.elementCount());
     QCOMPARE(a.settings.youngsModuli.size(), a.grid.elements.size());
     QVERIFY(std::count(a.settings.youngsModuli.begin(), a.settings.youngsModuli.end(),
@@ -113,7 +113,7 @@ void TestAccurateStage::finerGridWithTheCoarseSupports() {
     for (int n : a.settings.fixedNodes)
         QVERIFY(std::abs(a.grid.nodes[std::size_t(n)].z() - lowest) < 1e-9);
     QCOMPARE(a.settings.fixedNodes,
-             fixedNodes(a.grid.nodes, {bottomLayerSupport(a.grid)}, 1e-6 * a.grid.cellSize));
+             fixedNodes(a.grid.nodes, {bottomLayerSupport(a.grid, UpAxis::PlusZ)}, 1e-6 * a.grid.cellSize));
 }
 
 void TestAccurateStage::boxSupportCarriesOver() {
@@ -122,7 +122,7 @@ void TestAccurateStage::boxSupportCarriesOver() {
     coarse.supports = {boxSupport({-2, -2, -2}, {-0.5, 2, 2})};
     AccurateRequest request;
     request.gridOptions.cellsAlongLongestAxis = 10;
-    const AccurateSetup a = buildAccurateSetup(ball, coarse, request);
+    const AccurateSetup a = buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request);
     QVERIFY(!a.settings.fixedNodes.empty());
     for (int n : a.settings.fixedNodes)
         QVERIFY(a.grid.nodes[std::size_t(n)].x() <= -0.5 + 1e-9);
@@ -134,13 +134,13 @@ void TestAccurateStage::badSettingsAreRefused() {
     const CoarseSetup coarse = coarseBall(ball);
     AccurateRequest request;
     request.shellStiffness = 0.0;
-    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, coarse, request));
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
     request = {};
     request.settings.material.poissonRatio = 0.5;
-    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, coarse, request));
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
     request = {};
     request.gridOptions.cellsAlongLongestAxis = 0;
-    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, coarse, request));
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
 }
 
 QTEST_APPLESS_MAIN(TestAccurateStage)

@@ -52,14 +52,15 @@ SupportRegion boxAround(const std::vector<Eigen::Vector3d>& points, double margi
     return boxSupport(min.array() - margin, max.array() + margin);
 }
 
-SupportRegion bottomLayerSupport(const HexGrid& grid) {
+SupportRegion bottomLayerSupport(const HexGrid& grid, UpAxis up) {
     if (grid.nodes.empty())
         throw InvalidParameter("supports", "the grid has no nodes to hold");
-    double lowest = grid.nodes.front().z();
+    double lowest = heightOf(grid.nodes.front(), up);
     for (const Eigen::Vector3d& n : grid.nodes)
-        lowest = std::min(lowest, n.z());
+        lowest = std::min(lowest, heightOf(n, up));
     // A quarter cell above the lowest layer: that layer, and nothing of the next.
-    return halfSpaceSupport({0, 0, lowest + 0.25 * grid.cellSize}, {0, 0, 1});
+    const Eigen::Vector3d u = upVector(up);
+    return halfSpaceSupport((lowest + 0.25 * grid.cellSize) * u, u);
 }
 
 std::vector<int> fixedNodes(const std::vector<Eigen::Vector3d>& nodes,

@@ -4,6 +4,7 @@
 // a half-space; painted node sets come later with the GUI's paint tool.
 
 #include "mesh/HexGrid.h"
+#include "mesh/UpAxis.h"
 
 #include <Eigen/Core>
 
@@ -31,8 +32,8 @@ SupportRegion halfSpaceSupport(const Eigen::Vector3d& point, const Eigen::Vector
 // on screen: the nodes the user framed, through the whole depth). Throws
 // InvalidParameter for no points.
 SupportRegion boxAround(const std::vector<Eigen::Vector3d>& points, double margin);
-// The half-space holding the grid's lowest node layer (along z): "fix the bottom".
-SupportRegion bottomLayerSupport(const HexGrid& grid);
+// The half-space holding the grid's lowest node layer along `up`: "fix the bottom".
+SupportRegion bottomLayerSupport(const HexGrid& grid, UpAxis up);
 
 // The sorted indices of the nodes inside any region. `tolerance` (absolute, e.g.
 // a small fraction of the cell size) keeps nodes lying on a region's boundary.
