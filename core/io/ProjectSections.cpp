@@ -8,6 +8,7 @@
 #include <QCborStreamWriter>
 #include <QCborValue>
 #include <climits>
+#include <optional>
 #include <utility>
 
 namespace sf::io {
@@ -109,6 +110,28 @@ void decodeSkinSource(const FieldReader& section, Project& project) {
         source.repair.*f.member = repair.count(f.key, std::uint64_t(INT64_MAX));
 }
 
+// orientation: the skin's up axis. Written only when it is not +Z, which is
+// what a file without the section means (files from before it existed), so
+// that an older build opens a +Z project and refuses a +Y one rather than
+// silently treating it as +Z.
+void encodeOrientation(QCborStreamWriter& out, const Project& project) {
+    out.startMap(1);
+    put(out, "up"_L1, formatUpAxis(project.up));
+    out.endMap();
+}
+
+void decodeOrientation(const FieldReader& section, Project& project) {
+    const std::string text = section.text("up");
+    const std::optional<UpAxis> up = parseUpAxis(text);
+    if (!up)
+        section.fail("the field 'up' is '" + text + "', not one of +x, -x, +y, -y, +z, -z");
+    project.up = *up;
+}
+
+bool hasOrientation(const Project& project) {
+    return project.up != kDefaultUpAxis;
+}
+
 struct Section {
     QLatin1StringView name;
     void (*encode)(QCborStreamWriter&, const Project&); // writes one map
@@ -124,6 +147,7 @@ constexpr Section kSections[] = {
     {"meta"_L1, encodeMeta, decodeMeta, true},
     {"skin"_L1, encodeSkin, decodeSkin, true},
     {"skin_source"_L1, encodeSkinSource, decodeSkinSource, true},
+    {"orientation"_L1, encodeOrientation, decodeOrientation, false, hasOrientation},
     {"coarse"_L1, encodeCoarse, decodeCoarse, false, hasCoarse},
     {"accurate"_L1, encodeAccurate, decodeAccurate, false, hasAccurate},
     {"probe"_L1, encodeProbe, decodeProbe, false},

@@ -227,6 +227,7 @@ private slots:
     void malformedPayloadIsRefused();
     void corruptPayloadWithValidChecksumIsSafe();
     void optionalAdditionsAreIgnored();
+    void fileWithoutUpAxisOpensAsPlusZ();
     void unreadablePathIsRefused_data();
     void unreadablePathIsRefused();
 
@@ -264,6 +265,11 @@ void TestProjectFile::roundTripIsExact_data() {
     repaired.skinSource.repair = {1, 2, 3, 4, 5, 6, 7, 8, std::size_t(1) << 53};
     QTest::newRow("repair counts") << repaired;
     QTest::newRow("large mesh") << gridProject(300);
+    for (sf::UpAxis up : {sf::UpAxis::PlusY, sf::UpAxis::MinusX, sf::UpAxis::MinusZ}) {
+        sf::Project turned = quadProject();
+        turned.up = up;
+        QTest::newRow(("up " + sf::formatUpAxis(up)).c_str()) << turned;
+    }
 }
 
 void TestProjectFile::roundTripIsExact() {
@@ -525,6 +531,13 @@ void TestProjectFile::malformedPayloadIsRefused_data() {
     addMalformedRow("array", QCborValue(QCborArray{1, 2}).toCbor(), "top level is not a CBOR map");
     addMalformedRow("bytes after the map", goodBytes + '\0', "unexpected bytes after");
     addMalformedRow("meta missing", without("meta"), "the required section 'meta' is missing");
+    QCborMap sideways = good;
+    sideways.insert("orientation"_L1, QCborMap{{"up"_L1, "sideways"_L1}});
+    addMalformedRow("up axis unknown", QCborValue(sideways).toCbor(),
+                    "the field 'up' is 'sideways', not one of +x, -x, +y, -y, +z, -z");
+    QCborMap numbered = good;
+    numbered.insert("orientation"_L1, QCborMap{{"up"_L1, 2}});
+    addMalformedRow("up axis not text", QCborValue(numbered).toCbor(), "'up'");
     addMalformedRow("skin missing", without("skin"), "the required section 'skin' is missing");
     addMalformedRow("skin_source missing", without("skin_source"),
                     "section 'skin_source' is missing");
@@ -640,6 +653,21 @@ void TestProjectFile::optionalAdditionsAreIgnored() {
     payload.insert("skin"_L1, skin);
     writeBytes(qpath("newer.sfproj"), frame(QCborValue(payload).toCbor()));
     QVERIFY(bitwiseEqual(sf::loadProject(path("newer.sfproj")), quadProject()));
+}
+
+// Files from before the orientation section (the quad payload has none) are +Z,
+// and a +Z project is written without it, so that older builds still open it.
+void TestProjectFile::fileWithoutUpAxisOpensAsPlusZ() {
+    writeBytes(qpath("old.sfproj"), frame(QCborValue(quadPayload()).toCbor()));
+    QCOMPARE(sf::loadProject(path("old.sfproj")).up, sf::UpAxis::PlusZ);
+    sf::saveProject(quadProject(), path("z.sfproj"));
+    QVERIFY(!payloadOf(readBytes(qpath("z.sfproj"))).contains("orientation"_L1));
+    sf::Project turned = quadProject();
+    turned.up = sf::UpAxis::PlusY;
+    sf::saveProject(turned, path("y.sfproj"));
+    const QCborMap orientation =
+        payloadOf(readBytes(qpath("y.sfproj"))).value("orientation"_L1).toMap();
+    QCOMPARE(orientation.value("up"_L1).toString(), "+y");
 }
 
 void TestProjectFile::unreadablePathIsRefused_data() {
