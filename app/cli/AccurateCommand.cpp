@@ -124,6 +124,7 @@ int runAccurate(const Args& argv) {
     Report report;
     report.set("frames", trajectory.frameCount());
     report.set("trajectory", QString::fromStdString(trajectory.name));
+    report.set("up", QString::fromStdString(formatUpAxis(project.up)));
     report.set("accurate_elements", project.accurate->grid.elementCount());
     report.set("threads", tandem.accurate().threadCount());
     report.set("solve_ms", median(totals.solveMs));

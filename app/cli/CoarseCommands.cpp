@@ -165,6 +165,7 @@ int runSimulate(const Args& argv) {
     Report report;
     report.set("frames", trajectory.frameCount());
     report.set("trajectory", QString::fromStdString(trajectory.name));
+    report.set("up", QString::fromStdString(formatUpAxis(project.up)));
     report.set("coarse_elements", coarse.grid.elementCount());
     report.set("step_ms", median(stepMs));
     report.set("step_max_ms", maximum(stepMs));

@@ -26,6 +26,7 @@ ImportLimits importLimits(const CliArgs& args) {
 
 void addMeshFields(Report& report, const ImportedMesh& imported, const MeshStats& stats) {
     report.set("format", QString::fromStdString(imported.format));
+    report.set("up", QString::fromStdString(formatUpAxis(imported.up)));
     report.set("vertices", qint64(stats.vertices));
     report.set("faces", qint64(stats.faces));
     report.set("components", qint64(stats.components));
@@ -43,6 +44,17 @@ void addMeshFields(Report& report, const ImportedMesh& imported, const MeshStats
     report.set("flipped_edges", qint64(r.flippedEdges));
     report.set("non_manifold_vertices", qint64(r.nonManifoldVertices));
     report.set("split_vertices", qint64(r.splitVertices));
+}
+
+// --up, checked before the mesh is imported so that a bad value costs nothing.
+std::optional<UpAxis> upOption(const CliArgs& args) {
+    const auto text = args.value("up");
+    if (!text)
+        return std::nullopt;
+    const std::optional<UpAxis> up = parseUpAxis(*text);
+    if (!up)
+        throw InvalidParameter("--up", "'" + *text + "' is not one of +x, -x, +y, -y, +z, -z");
+    return up;
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
@@ -71,7 +83,7 @@ int runInfo(const Args& argv) {
 
 int runNew(const Args& argv) {
     std::set<std::string> options = kImportOptions;
-    options.insert({"mesh", "name"});
+    options.insert({"mesh", "name", "up"});
     const CliArgs args(argv, options, {"json", "quiet", "force"});
     if (args.positional().size() != 1 || !args.value("mesh"))
         throw UsageError{"new: expects a project and a mesh (stampforge-cli new PROJECT --mesh MESH)"};
@@ -79,12 +91,15 @@ int runNew(const Args& argv) {
     const std::string meshPath = *args.value("mesh");
     if (std::filesystem::exists(projectPath) && !args.flag("force"))
         throw InvalidParameter(projectPath, "already exists (use --force to replace it)");
-    const ImportedMesh imported = importMeshIsolated(meshPath, importLimits(args));
+    const std::optional<UpAxis> up = upOption(args);
+    ImportedMesh imported = importMeshIsolated(meshPath, importLimits(args));
+    imported.up = up.value_or(imported.up);
     const MeshStats stats = computeStats(buildSurfaceMesh(imported.mesh));
     Project project;
     project.name = args.value("name").value_or(
         std::filesystem::path(projectPath).stem().string());
     project.skin = imported.mesh;
+    project.up = imported.up;
     project.skinSource = {std::filesystem::path(meshPath).filename().string(), imported.format,
                           imported.repair};
     saveProject(project, projectPath);

@@ -24,6 +24,7 @@ int runShow(const Args& argv) {
     report.set("file_bytes", qint64(std::filesystem::file_size(path)));
     report.set("source_file", QString::fromStdString(project.skinSource.fileName));
     report.set("source_format", QString::fromStdString(project.skinSource.format));
+    report.set("up", QString::fromStdString(formatUpAxis(project.up)));
     report.set("vertices", qint64(stats.vertices));
     report.set("faces", qint64(stats.faces));
     report.set("components", qint64(stats.components));

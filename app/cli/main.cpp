@@ -17,8 +17,8 @@ const std::vector<Command>& commands() {
         {"info", "import a mesh file and describe it",
          "stampforge-cli info MESH [--json] [--import-timeout S] [--import-memory MIB]", runInfo},
         {"new", "create a project from a mesh",
-         "stampforge-cli new PROJECT --mesh MESH [--name NAME] [--force] [--json]\n"
-         "                  [--import-timeout S] [--import-memory MIB]",
+         "stampforge-cli new PROJECT --mesh MESH [--name NAME] [--up +x|-x|+y|-y|+z|-z]\n"
+         "                   [--force] [--json] [--import-timeout S] [--import-memory MIB]",
          runNew},
         {"show", "describe a project", "stampforge-cli show PROJECT [--json]", runShow},
         {"grid", "build the coarse and the accurate grid, embeddings, supports and materials",
@@ -27,7 +27,7 @@ const std::vector<Command>& commands() {
          "                   [--support bottom|box:X0,Y0,Z0,X1,Y1,Z1|plane:PX,PY,PZ,NX,NY,NZ]...\n"
          "                   [--youngs-modulus PA] [--poisson-ratio NU] [--density KG_M3]\n"
          "                   [--mass-damping A] [--stiffness-damping B] [--time-step S]\n"
-         "                   [--gravity on|off]\n"
+         "                   [--gravity on|off] (bottom and gravity follow the project's up axis)\n"
          "                   [--accurate-cells M] [--shell-thickness M] [--shell-stiffness F]\n"
          "                   [--accurate-youngs-modulus PA] [--accurate-poisson-ratio NU]\n"
          "                   [--accurate-density KG_M3] [--volume-integration selective-reduced|full]\n"

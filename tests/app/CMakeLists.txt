@@ -26,3 +26,9 @@ stampforge_add_test(tst_accuratetools
 
 stampforge_add_test(tst_cli_accurate SOURCES tst_cli_accurate.cpp LABEL app)
 add_dependencies(tst_cli_accurate stampforge-cli)
+
+stampforge_add_test(tst_cli_upaxis
+  SOURCES tst_cli_upaxis.cpp ../core/MeshFixtures.cpp ../core/ShapeFixtures.cpp
+  LIBS stampforge_io
+  LABEL app)
+add_dependencies(tst_cli_upaxis stampforge-cli)
