@@ -9,6 +9,8 @@
 #include "ProjectDocument.h"
 #include "RecoveryStore.h"
 #include "Settings.h"
+#include "UpAxisChoice.h"
+#include "UpAxisEdit.h"
 
 #include "common/Error.h"
 #include "panels/AccuratePanel.h"
@@ -97,6 +99,10 @@ MainWindow::MainWindow(QWidget* parent)
     connect(document_, &ProjectDocument::projectReplaced, this, &MainWindow::refreshFromDocument);
     connect(document_, &ProjectDocument::stateChanged, this, &MainWindow::refreshTitle);
     connect(document_, &ProjectDocument::coarseChanged, this, &MainWindow::refreshCoarse);
+    connect(document_, &ProjectDocument::upAxisChanged, this, [this] {
+        viewport_->setUpAxis(document_->project().up);
+        summary_->showProject(&document_->project());
+    });
     coarseWatcher_ = new QFutureWatcher<CoarseResult>(this);
     connect(coarseWatcher_, &QFutureWatcher<CoarseResult>::finished, this, [this] {
         coarsePanel_->setBusy(false);
@@ -255,6 +261,7 @@ void MainWindow::createDocks() {
     addDock(tr("Workflow"), "workflowDock", workflow_, Qt::LeftDockWidgetArea);
     summary_ = new widgets::ProjectSummaryPanel(this);
     addDock(tr("Properties"), "propertiesDock", summary_, Qt::RightDockWidgetArea);
+    connect(summary_, &widgets::ProjectSummaryPanel::upAxisChosen, this, &MainWindow::changeUpAxis);
     coarsePanel_ = new widgets::CoarsePanel(this);
     auto* coarseScroll = new QScrollArea(this);
     coarseScroll->setWidget(coarsePanel_);
@@ -307,10 +314,12 @@ void MainWindow::refreshFromDocument() {
     // Before the skin is replaced: the probe puts the old one back at rest.
     coarseTools_->probe()->stop();
     const bool has = document_->hasProject();
-    if (has)
+    if (has) {
+        viewport_->setUpAxis(document_->project().up);
         viewport_->setSkin(document_->project().skin);
-    else
+    } else {
         viewport_->clearSkin();
+    }
     summary_->showProject(has ? &document_->project() : nullptr);
     workflow_->setState(widgets::WorkflowPanel::Stage::Mesh,
                         has ? widgets::WorkflowPanel::State::Done
@@ -359,13 +368,25 @@ void MainWindow::refreshAccurate() {
                         has ? tr("%1 elements").arg(accurate->grid.elementCount()) : QString());
 }
 
+void MainWindow::changeUpAxis(UpAxis up) {
+    if (!document_->hasProject() || document_->project().up == up)
+        return;
+    try {
+        document_->undoStack()->push(new SetUpAxisCommand(document_, up));
+        log(tr("Up axis set to %1").arg(QString::fromStdString(formatUpAxis(up))));
+    } catch (const Error& e) {
+        showError(tr("Cannot change the up axis"), QString::fromUtf8(e.what()),
+                  tr("The project is unchanged. Move or remove that support first."));
+        summary_->showProject(&document_->project()); // the box back on the project's axis
+    }
+}
+
 void MainWindow::buildCoarse() {
     if (!document_->hasProject() || coarseWatcher_->isRunning())
         return;
     CoarseRequest request{document_->project().skin, document_->project().up,
-                          coarsePanel_->gridOptions(),
-                          coarsePanel_->settings(), coarsePanel_->fixBottom(),
-                          document_->project().coarse};
+                          coarsePanel_->gridOptions(), coarsePanel_->settings(),
+                          coarsePanel_->fixBottom(), document_->project().coarse};
     coarsePanel_->setBusy(true);
     log(tr("Building the coarse grid (%1 cells along the longest axis) …")
             .arg(request.gridOptions.cellsAlongLongestAxis));
@@ -432,13 +453,13 @@ bool MainWindow::openProject(const QString& path) {
     return true;
 }
 
-void MainWindow::importMesh(const QString& path) {
+void MainWindow::importMesh(const QString& path, std::optional<UpAxis> up) {
     if (importJob_->isRunning())
         importJob_->cancel();
     setLastFolder(path);
     log(tr("Importing %1 …").arg(path));
     const int timeoutMs = settings::importTimeoutSeconds() * 1000;
-    importJob_->start(path, timeoutMs);
+    importJob_->start(path, timeoutMs, up);
     if (!interactive_)
         return;
     if (!importProgress_) {
@@ -500,8 +521,11 @@ void MainWindow::newFromMesh() {
         return;
     const QString path =
         QFileDialog::getOpenFileName(this, tr("New Project from Mesh"), lastFolder(), tr(kMeshFilter));
-    if (!path.isEmpty())
-        importMesh(path);
+    if (path.isEmpty())
+        return;
+    const std::optional<std::optional<UpAxis>> up = askImportUpAxis(this);
+    if (up)
+        importMesh(path, *up);
 }
 
 void MainWindow::open() {

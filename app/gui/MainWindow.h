@@ -51,7 +51,8 @@ public:
     // dialog (unless `quiet`, then only logged); returns whether it worked.
     bool openPath(const QString& path);
     bool openProject(const QString& path);
-    void importMesh(const QString& path);
+    // `up`: the user's choice over the up axis the file declares (nullopt: keep it).
+    void importMesh(const QString& path, std::optional<UpAxis> up = std::nullopt);
     bool saveProjectAs(const QString& path);
     // Offers what crashed sessions left behind (call once the window is shown).
     void offerRecovery();
@@ -61,6 +62,9 @@ public:
 
     // Builds the coarse stage from the coarse panel's values, off the GUI thread.
     void buildCoarse();
+    // The mesh properties' up-axis edit, through the undo stack; a support that
+    // would hold nothing along the new axis is refused with a dialog.
+    void changeUpAxis(UpAxis up);
 
 signals:
     // A mesh import finished, successfully or not.

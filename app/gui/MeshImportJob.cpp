@@ -37,15 +37,18 @@ QString MeshImportJob::cliPath() {
 
 bool MeshImportJob::isRunning() const { return active_; }
 
-void MeshImportJob::start(const QString& meshPath, int timeoutMs) {
+void MeshImportJob::start(const QString& meshPath, int timeoutMs, std::optional<UpAxis> up) {
     meshPath_ = meshPath;
     active_ = true;
     scratch_ = std::make_unique<QTemporaryDir>();
     const QString out = scratch_->filePath("import.sfproj");
     const QString seconds = QString::number(timeoutMs / 1000.0);
-    process_.start(cliPath(), {"new", out, "--mesh", meshPath, "--force", "--quiet",
-                               "--import-timeout", seconds,
-                               "--name", QFileInfo(meshPath).completeBaseName()});
+    QStringList args = {"new", out, "--mesh", meshPath, "--force", "--quiet",
+                        "--import-timeout", seconds,
+                        "--name", QFileInfo(meshPath).completeBaseName()};
+    if (up)
+        args << "--up" << QString::fromStdString(formatUpAxis(*up));
+    process_.start(cliPath(), args);
     watchdog_.start(timeoutMs + 5000); // the CLI enforces the limit; this is the backstop
 }
 

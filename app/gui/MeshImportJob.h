@@ -12,6 +12,7 @@
 #include <QTimer>
 
 #include <memory>
+#include <optional>
 
 namespace sf::gui {
 
@@ -24,7 +25,8 @@ public:
     // The CLI executable used: $STAMPFORGE_CLI, else stampforge-cli next to this program.
     static QString cliPath();
 
-    void start(const QString& meshPath, int timeoutMs);
+    // `up`: the user's override of the up axis the file declares (nullopt: keep it).
+    void start(const QString& meshPath, int timeoutMs, std::optional<UpAxis> up = std::nullopt);
     void cancel();
     bool isRunning() const;
 

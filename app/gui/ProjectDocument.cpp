@@ -47,6 +47,11 @@ void ProjectDocument::open(const QString& path) {
     reset(std::move(loaded), QFileInfo(path).absoluteFilePath());
 }
 
+void ProjectDocument::setUpAxis(UpAxis up) {
+    project_.up = up;
+    emit upAxisChanged();
+}
+
 void ProjectDocument::setCoarse(std::optional<CoarseSetup> coarse) {
     project_.coarse = std::move(coarse);
     emit coarseChanged();

@@ -29,7 +29,9 @@ public:
     // Throws sf::Error naming the file; the document is unchanged on failure.
     void open(const QString& path);
     void saveAs(const QString& path);
-    // Through SetCoarseCommand / SetAccurateCommand only, so that they can be undone.
+    // Through SetCoarseCommand / SetAccurateCommand / SetUpAxisCommand only, so that
+    // they can be undone.
+    void setUpAxis(UpAxis up);
     void setCoarse(std::optional<CoarseSetup> coarse);
     void setAccurate(std::optional<AccurateSetup> accurate);
 
@@ -42,6 +44,8 @@ signals:
     void coarseChanged();
     // The accurate stage was built, changed or removed.
     void accurateChanged();
+    // The project's up axis changed.
+    void upAxisChanged();
 
 private:
     Project project_;

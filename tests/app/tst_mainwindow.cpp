@@ -11,6 +11,7 @@
 #include "viewport/Viewport.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QApplication>
 #include <QDockWidget>
 #include <QPushButton>
@@ -89,6 +90,8 @@ private slots:
     void recoveryFindsACrashedSession();
     void buildCoarseGridIsUndoable();
     void coarseBuildErrorLeavesProjectIntact();
+    void upAxisEditIsUndoable();
+    void importTakesTheDeclaredOrChosenUpAxis();
 };
 
 void TestMainWindow::init() {
@@ -275,6 +278,65 @@ void TestMainWindow::coarseBuildErrorLeavesProjectIntact() {
     QVERIFY2(window_->lastError().contains("encloses no volume"), qPrintable(window_->lastError()));
     QVERIFY(window_->document()->project() == before);
     QCOMPARE(window_->document()->undoStack()->count(), 0);
+}
+
+// The mesh properties' up axis: the bottom support, gravity and the view turn
+// with it, and undo gives back exactly the project that was there.
+void TestMainWindow::upAxisEditIsUndoable() {
+    QVERIFY(window_->openProject(projectFile("turned")));
+    window_->findChild<QSpinBox*>("cells")->setValue(4);
+    QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
+    window_->buildCoarse();
+    QVERIFY(built.wait(30000));
+    QVERIFY(built.first().first().toBool());
+    window_->document()->undoStack()->setClean();
+    const Project before = window_->document()->project();
+    QCOMPARE(before.up, UpAxis::PlusZ);
+    const QImage zUp = frame();
+
+    auto* box = window_->findChild<QComboBox*>("upAxisBox");
+    QVERIFY(box);
+    QCOMPARE(box->currentText(), "+z");
+    box->setCurrentIndex(box->findText("+y"));
+    const Project& turned = window_->document()->project();
+    QCOMPARE(turned.up, UpAxis::PlusY);
+    const HexGrid& grid = turned.coarse->grid;
+    double lowest = HUGE_VAL;
+    for (const Eigen::Vector3d& n : grid.nodes)
+        lowest = std::min(lowest, n.y());
+    QVERIFY(!turned.coarse->settings.fixedNodes.empty());
+    for (int i : turned.coarse->settings.fixedNodes)
+        QVERIFY(grid.nodes[i].y() < lowest + 1e-6 * grid.cellSize);
+    QCOMPARE(turned.coarse->settings.gravity, Eigen::Vector3d(0, -9.81, 0));
+    QCOMPARE(window_->viewport()->upAxis(), UpAxis::PlusY);
+    QVERIFY(window_->document()->isModified());
+    QVERIFY(imageDifference(zUp, frame()) > 0.01); // the view stands the box on y
+
+    window_->document()->undoStack()->undo();
+    QVERIFY(window_->document()->project() == before);
+    QCOMPARE(box->currentText(), "+z");
+    QCOMPARE(window_->viewport()->upAxis(), UpAxis::PlusZ);
+    QVERIFY(!window_->document()->isModified());
+    window_->document()->undoStack()->redo();
+    QCOMPARE(window_->document()->project().up, UpAxis::PlusY);
+    QCOMPARE(box->currentText(), "+y");
+    const QString saved = dir_.filePath("turned-saved.sfproj");
+    QVERIFY(window_->saveProjectAs(saved));
+    QVERIFY(loadProject(saved.toStdString()) == window_->document()->project());
+}
+
+void TestMainWindow::importTakesTheDeclaredOrChosenUpAxis() {
+    const QString mesh = dir_.filePath("declared.dae");
+    QVERIFY(test::writeFile(mesh, test::colladaBox(1, 2, 3, "Y_UP")));
+    QSignalSpy done(window_.get(), &gui::MainWindow::importFinished);
+    window_->importMesh(mesh);
+    QVERIFY(done.wait(30000));
+    QCOMPARE(window_->document()->project().up, UpAxis::PlusY);
+    QCOMPARE(window_->findChild<QComboBox*>("upAxisBox")->currentText(), "+y");
+    window_->importMesh(mesh, UpAxis::MinusX);
+    QVERIFY(done.wait(30000));
+    QCOMPARE(window_->document()->project().up, UpAxis::MinusX);
+    QCOMPARE(window_->viewport()->upAxis(), UpAxis::MinusX);
 }
 
 int main(int argc, char** argv) {

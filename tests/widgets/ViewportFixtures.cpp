@@ -16,6 +16,9 @@ ViewportHarness::ViewportHarness() {
     viewport = new widgets::Viewport(&window);
     layout->addWidget(viewport);
     viewport->setAxesVisible(false);
+    // The render tests were laid out for a +Y-up view (front down -Z); the ones
+    // about the up axis set their own.
+    viewport->setUpAxis(UpAxis::PlusY);
     window.resize(400, 300);
     window.show();
 }

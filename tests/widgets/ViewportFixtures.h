@@ -13,7 +13,8 @@
 namespace sf::test {
 
 // A shown 400 x 300 top-level window filled by a viewport with its axes marker hidden (the
-// corner marker would spoil background checks). Wait for it to be exposed before grabbing.
+// corner marker would spoil background checks), its views standing on +Y. Wait for it to be
+// exposed before grabbing.
 class ViewportHarness {
 public:
     ViewportHarness();

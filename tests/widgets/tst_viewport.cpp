@@ -18,6 +18,8 @@
 using namespace sf::test;
 using sf::widgets::Viewport;
 
+Q_DECLARE_METATYPE(sf::UpAxis)
+
 namespace {
 
 double shorterSpan(const Coverage& c, const QImage& image) {
@@ -47,6 +49,8 @@ private slots:
     void testKeysFitAndReset();
     void testStandardViews_data();
     void testStandardViews();
+    void testDefaultViewLooksDownOnTheUpAxis_data();
+    void testDefaultViewLooksDownOnTheUpAxis();
     void testSkinVisibility();
     void testEdgesAndAxes();
     void testReplaceAndClearSkin();
@@ -224,20 +228,35 @@ void TestViewport::testKeysFitAndReset() {
 }
 
 void TestViewport::testStandardViews_data() {
+    using V = Viewport::StandardView;
+    QTest::addColumn<sf::UpAxis>("up");
     QTest::addColumn<Viewport::StandardView>("view");
     QTest::addColumn<double>("aspect"); // silhouette width / height of radii 1.6, 1.0, 0.6
-    QTest::newRow("front") << Viewport::StandardView::Front << 1.6;
-    QTest::newRow("back") << Viewport::StandardView::Back << 1.6;
-    QTest::newRow("left") << Viewport::StandardView::Left << 0.6;
-    QTest::newRow("right") << Viewport::StandardView::Right << 0.6;
-    QTest::newRow("top") << Viewport::StandardView::Top << 1.6 / 0.6;
-    QTest::newRow("bottom") << Viewport::StandardView::Bottom << 1.6 / 0.6;
+    // +Y up: the front sees x by y, the sides z by y, the top x by z.
+    QTest::newRow("+y front") << sf::UpAxis::PlusY << V::Front << 1.6;
+    QTest::newRow("+y back") << sf::UpAxis::PlusY << V::Back << 1.6;
+    QTest::newRow("+y left") << sf::UpAxis::PlusY << V::Left << 0.6;
+    QTest::newRow("+y right") << sf::UpAxis::PlusY << V::Right << 0.6;
+    QTest::newRow("+y top") << sf::UpAxis::PlusY << V::Top << 1.6 / 0.6;
+    QTest::newRow("+y bottom") << sf::UpAxis::PlusY << V::Bottom << 1.6 / 0.6;
+    // +Z up: the front sees x by z, the sides y by z, the top x by y.
+    QTest::newRow("+z front") << sf::UpAxis::PlusZ << V::Front << 1.6 / 0.6;
+    QTest::newRow("+z back") << sf::UpAxis::PlusZ << V::Back << 1.6 / 0.6;
+    QTest::newRow("+z left") << sf::UpAxis::PlusZ << V::Left << 1.0 / 0.6;
+    QTest::newRow("+z right") << sf::UpAxis::PlusZ << V::Right << 1.0 / 0.6;
+    QTest::newRow("+z top") << sf::UpAxis::PlusZ << V::Top << 1.6;
+    QTest::newRow("+z bottom") << sf::UpAxis::PlusZ << V::Bottom << 1.6;
+    // +X up: the front sees y by x (1.0 / 1.6), the top y by z.
+    QTest::newRow("+x front") << sf::UpAxis::PlusX << V::Front << 1.0 / 1.6;
+    QTest::newRow("+x top") << sf::UpAxis::PlusX << V::Top << 1.0 / 0.6;
 }
 
 void TestViewport::testStandardViews() {
+    QFETCH(sf::UpAxis, up);
     QFETCH(Viewport::StandardView, view);
     QFETCH(double, aspect);
     const QImage background = grabBackground();
+    viewport->setUpAxis(up);
     viewport->setSkin(defaultMesh());
     viewport->setStandardView(view);
     const QImage image = grab();
@@ -245,6 +264,26 @@ void TestViewport::testStandardViews() {
     const double measured = c.box.width() / double(c.box.height());
     VERIFY_IMAGE(std::abs(measured / aspect - 1.0) < 0.12, image, "standard-view");
     VERIFY_IMAGE(image.rect().adjusted(1, 1, -1, -1).contains(c.box), image, "standard-view");
+}
+
+void TestViewport::testDefaultViewLooksDownOnTheUpAxis_data() {
+    QTest::addColumn<sf::UpAxis>("up");
+    for (int i = 0; i < 6; ++i)
+        QTest::newRow(sf::formatUpAxis(sf::UpAxis(i)).c_str()) << sf::UpAxis(i);
+}
+
+// From above along up (25 degrees of elevation), whatever the axis.
+void TestViewport::testDefaultViewLooksDownOnTheUpAxis() {
+    QFETCH(sf::UpAxis, up);
+    viewport->setSkin(defaultMesh());
+    viewport->setUpAxis(up);
+    grab();
+    const double down = -viewport->cameraDirection().dot(sf::upVector(up));
+    QVERIFY2(std::abs(down - std::sin(25.0 * M_PI / 180.0)) < 1e-6,
+             qPrintable(QString::number(down)));
+    viewport->setStandardView(Viewport::StandardView::Top);
+    grab();
+    QVERIFY((viewport->cameraDirection() + sf::upVector(up)).norm() < 1e-6);
 }
 
 void TestViewport::testSkinVisibility() {

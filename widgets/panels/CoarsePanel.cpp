@@ -64,7 +64,8 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
                          tr("Such hinges make the coarse model floppy"),
                          defaults.dropWeakConnections, this);
     fixBottom_ = checkBox(tr("Fix the bottom node layer"),
-                          tr("Holds the lowest nodes (along z) in place"), true, this);
+                          tr("Holds the lowest nodes along the project's up axis in place"),
+                          true, this);
     fixBottom_->setObjectName("fixBottom");
     form->addRow(surfaceCells_);
     form->addRow(dropWeak_);
@@ -86,7 +87,7 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
         parameters_.push_back(box);
         form->addRow(tr(p->label), box);
     }
-    gravity_ = checkBox(tr("Gravity"), tr("9.81 m/s² along -z"), false, this);
+    gravity_ = checkBox(tr("Gravity"), tr("9.81 m/s² against the project's up axis"), false, this);
     form->addRow(gravity_);
     build_ = new QPushButton(tr("Build Coarse Grid"), this);
     build_->setObjectName("buildGrid");

@@ -3,16 +3,39 @@
 #include "mesh/MeshStats.h"
 #include "project/Project.h"
 
+#include <QComboBox>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLocale>
+#include <QVBoxLayout>
 
 namespace sf::widgets {
 
 ProjectSummaryPanel::ProjectSummaryPanel(QWidget* parent)
-    : QWidget(parent), form_(new QFormLayout(this)) {
+    : QWidget(parent), form_(new QFormLayout), upAxis_(new QComboBox(this)) {
     setObjectName("projectSummaryPanel");
     form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // The up axis sits in a form of its own: showProject rebuilds the other one.
+    auto* edits = new QFormLayout;
+    edits->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    upAxis_->setObjectName("upAxisBox");
+    for (int i = 0; i < 6; ++i) {
+        const auto up = static_cast<UpAxis>(i);
+        upAxis_->addItem(QString::fromStdString(formatUpAxis(up)), i);
+    }
+    upAxis_->setToolTip(tr("Which way is up in the skin's coordinates: gravity pulls the other "
+                           "way, the bottom support holds the lowest nodes along it, the "
+                           "generated press comes down from the highest point, and the standard "
+                           "views stand the object on it."));
+    edits->addRow(tr("Up axis"), upAxis_);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form_);
+    layout->addLayout(edits);
+    layout->addStretch();
+    connect(upAxis_, &QComboBox::currentIndexChanged, this, [this](int index) {
+        if (!refreshing_ && index >= 0)
+            emit upAxisChosen(static_cast<UpAxis>(upAxis_->itemData(index).toInt()));
+    });
     showProject(nullptr);
 }
 
@@ -46,6 +69,10 @@ QString ProjectSummaryPanel::fieldText(const QString& field) const {
 void ProjectSummaryPanel::showProject(const Project* project) {
     while (form_->rowCount() > 0)
         form_->removeRow(0);
+    refreshing_ = true;
+    upAxis_->setCurrentIndex(upAxis_->findData(int(project ? project->up : kDefaultUpAxis)));
+    refreshing_ = false;
+    upAxis_->setEnabled(project != nullptr);
     if (!project) {
         setField(tr("Project"), tr("none open — File ▸ New from Mesh, or drop a file here"));
         return;

@@ -47,9 +47,27 @@ Eigen::Vector3d silhouetteOffset(const Eigen::Ref<const Eigen::Matrix3Xd>& point
     return middle.x() * frame.right + middle.y() * frame.up;
 }
 
-} // namespace
+// The rotation taking the +Y-up views to `up` (its columns: where x, y, z go).
+Eigen::Matrix3d turnFromYUp(UpAxis up) {
+    using V = Eigen::Vector3d;
+    Eigen::Matrix3d r;
+    switch (up) {
+    case UpAxis::PlusX: r << V(0, -1, 0), V(1, 0, 0), V(0, 0, 1); break;
+    case UpAxis::MinusX: r << V(0, 1, 0), V(-1, 0, 0), V(0, 0, 1); break;
+    case UpAxis::PlusY: r.setIdentity(); break;
+    case UpAxis::MinusY: r << V(1, 0, 0), V(0, -1, 0), V(0, 0, -1); break;
+    case UpAxis::PlusZ: r << V(1, 0, 0), V(0, 0, 1), V(0, -1, 0); break;
+    case UpAxis::MinusZ: r << V(1, 0, 0), V(0, 0, -1), V(0, 1, 0); break;
+    }
+    return r;
+}
 
-ViewDirection viewDirection(Viewport::StandardView view) {
+ViewDirection turned(const ViewDirection& yUp, UpAxis up) {
+    const Eigen::Matrix3d r = turnFromYUp(up);
+    return {r * yUp.towardsCamera, r * yUp.up};
+}
+
+ViewDirection yUpViewDirection(Viewport::StandardView view) {
     using V = Eigen::Vector3d;
     switch (view) {
     case Viewport::StandardView::Front:
@@ -70,12 +88,20 @@ ViewDirection viewDirection(Viewport::StandardView view) {
     return {V(1, 1, 1).normalized(), V(0, 1, 0)};
 }
 
-ViewDirection defaultDirection() {
+} // namespace
+
+ViewDirection viewDirection(Viewport::StandardView view, UpAxis up) {
+    return turned(yUpViewDirection(view), up);
+}
+
+ViewDirection defaultDirection(UpAxis up) {
     const double azimuth = 35.0 * M_PI / 180.0;
     const double elevation = 25.0 * M_PI / 180.0;
-    return {Eigen::Vector3d(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
-                            std::cos(azimuth) * std::cos(elevation)),
-            Eigen::Vector3d(0, 1, 0)};
+    const ViewDirection yUp{Eigen::Vector3d(std::sin(azimuth) * std::cos(elevation),
+                                            std::sin(elevation),
+                                            std::cos(azimuth) * std::cos(elevation)),
+                            Eigen::Vector3d(0, 1, 0)};
+    return turned(yUp, up);
 }
 
 ViewFrame fitFrame(const Eigen::Vector3d& forward, const Eigen::Vector3d& viewUp, double viewAngle,

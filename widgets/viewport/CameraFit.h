@@ -3,6 +3,7 @@
 // geometry: the directions of the standard views, and where to put a perspective camera so
 // that the skin fills the view.
 
+#include "mesh/UpAxis.h"
 #include "viewport/Viewport.h"
 
 #include <Eigen/Core>
@@ -15,11 +16,13 @@ struct ViewDirection {
     Eigen::Vector3d up;
 };
 
-// Y is up (the convention of OBJ, glTF and most DCC exports); the front looks down -Z.
-ViewDirection viewDirection(Viewport::StandardView view);
+// The views stand the object on the project's up axis. For +Y the front looks down -Z;
+// for another axis the same views turned so that +Y goes to `up` (for +Z: the front
+// looks along +Y, the right side along -X, as in CAD).
+ViewDirection viewDirection(Viewport::StandardView view, UpAxis up);
 // Front-right-above, less steep than isometric: shows the front, a side and the top
 // while keeping the silhouette readable.
-ViewDirection defaultDirection();
+ViewDirection defaultDirection(UpAxis up);
 
 // The camera's orthonormal axes, and the half-extents (as tangents of the half-angles) of
 // the part of the view a fit fills.

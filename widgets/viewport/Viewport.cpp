@@ -41,7 +41,7 @@ Viewport::Impl::Impl(Viewport* owner) : q(owner) {
     setUpXray();
     setUpAxes();
     setUpFrameTimeText();
-    setDirection(defaultDirection());
+    setDirection(defaultDirection(up));
 }
 
 void Viewport::Impl::setUpWindow() {
@@ -434,7 +434,18 @@ void Viewport::setFrameTimeVisible(bool visible) {
 void Viewport::resetCamera() {
     vtkCamera* camera = d->renderer->GetActiveCamera();
     camera->SetViewAngle(30.0);
-    d->setDirection(defaultDirection());
+    d->setDirection(defaultDirection(d->up));
+}
+
+void Viewport::setUpAxis(UpAxis up) {
+    if (up == d->up)
+        return;
+    d->up = up;
+    resetCamera();
+}
+
+UpAxis Viewport::upAxis() const {
+    return d->up;
 }
 
 void Viewport::fitView() {
@@ -442,7 +453,7 @@ void Viewport::fitView() {
 }
 
 void Viewport::setStandardView(StandardView view) {
-    d->setDirection(viewDirection(view));
+    d->setDirection(viewDirection(view, d->up));
 }
 
 void Viewport::initializeGL() {

@@ -3,6 +3,8 @@
 // module is built against Qt 5 on Debian 12, so the bridge is ours). No VTK type
 // appears in this header; everything VTK lives in the .cpp files next to it.
 
+#include "mesh/UpAxis.h"
+
 #include <Eigen/Core>
 #include <QImage>
 #include <QOpenGLWidget>
@@ -50,6 +52,11 @@ public:
     // Sets the default QSurfaceFormat (OpenGL 3.2 core, what VTK needs) and shares
     // contexts between widgets. Call it in main() before the QApplication exists.
     static void prepareSurfaceFormat();
+
+    // The up axis of the default and the standard views (+Z until set). A change
+    // resets the camera to the default view.
+    void setUpAxis(sf::UpAxis up);
+    sf::UpAxis upAxis() const;
 
     // Shows `mesh` as the skin (replacing any previous one) and fits the camera.
     void setSkin(const sf::IndexedMesh& mesh);

@@ -85,6 +85,7 @@ struct Viewport::Impl {
     // True from a fit until the user moves the camera: while it holds, a resize refits.
     bool fitted = false;
     int wheelRemainder = 0;
+    UpAxis up = kDefaultUpAxis; // of the default and the standard views
     Viewport::Interaction interaction = Viewport::Interaction::Camera;
     // The left button is down in Probe or BoxSelect mode (not rotating the camera).
     bool leftToMode = false;
