@@ -71,8 +71,8 @@ int runGrid(const Args& argv) {
     const Embedding embedding = embedPoints(project.skin.positions, setup.grid);
     const AffineErrorReport affine = embeddingAffineError(project.skin.positions, setup.grid, embedding);
     const auto accurateStart = std::chrono::steady_clock::now();
-    const AccurateSetup accurate =
-        buildAccurateSetup(project.skin, project.up, setup, accurateRequestFrom(args, project, setup));
+    const AccurateSetup accurate = buildAccurateSetup(project.skin, project.up, setup,
+                                                      accurateRequestFrom(args, project, setup));
     const double accurateGridMs = msSince(accurateStart);
     const Embedding accurateEmbedding = embedPoints(project.skin.positions, accurate.grid);
     project.coarse = setup;

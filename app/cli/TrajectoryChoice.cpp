@@ -46,9 +46,10 @@ Trajectory chooseTrajectory(const Project& project, const CliArgs& args, double 
     const int frames = static_cast<int>(args.number("frames", 120, 4, 1e7));
     const double depth = args.parameter(kPressDepth, kPressDepth.defaultValue);
     if (choice == "press" || choice == "slide") {
-        Trajectory t = generatedTrajectory(
-            project.skin, project.up, choice == "press" ? GeneratedMove::Press : GeneratedMove::Slide, depth,
-            toolRadius, frames);
+        Trajectory t =
+            generatedTrajectory(project.skin, project.up,
+                                choice == "press" ? GeneratedMove::Press : GeneratedMove::Slide,
+                                depth, toolRadius, frames);
         t.frameSeconds = frameSeconds;
         return t;
     }

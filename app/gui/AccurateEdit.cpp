@@ -11,8 +11,8 @@ namespace sf::gui {
 AccurateBuildResult buildAccurate(const AccurateBuildRequest& request) {
     AccurateBuildResult result;
     try {
-        result.setup = buildAccurateSetup(request.skin, request.up, request.coarse,
-                                          request.request);
+        result.setup =
+            buildAccurateSetup(request.skin, request.up, request.coarse, request.request);
     } catch (const Error& e) {
         result.error = e.what();
     }

@@ -70,8 +70,7 @@ void AccurateTools::build() {
     if (!document_->hasProject() || !document_->project().coarse || buildWatcher_.isRunning())
         return;
     AccurateBuildRequest request{document_->project().skin, document_->project().up,
-                                 *document_->project().coarse,
-                                 panel_->request()};
+                                 *document_->project().coarse, panel_->request()};
     panel_->setBusy(true);
     emit logged(tr("Building the accurate grid (%1 cells along the longest axis) …")
                     .arg(request.request.gridOptions.cellsAlongLongestAxis));

@@ -27,7 +27,8 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request) {
                     setup.supports.push_back(r);
         }
         if (request.fixBottom)
-            setup.supports.insert(setup.supports.begin(), bottomLayerSupport(setup.grid, request.up));
+            setup.supports.insert(setup.supports.begin(),
+                                  bottomLayerSupport(setup.grid, request.up));
         setup.settings = request.settings;
         setup.settings.gravity = gravityFor(request.up);
         if (request.previous && request.previous->grid == setup.grid)

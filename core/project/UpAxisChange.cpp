@@ -12,8 +12,8 @@ CoarseSetup reorientedCoarse(CoarseSetup coarse, UpAxis from, UpAxis to) {
         if (r == oldBottom)
             r = bottomLayerSupport(coarse.grid, to);
     // A millionth of a cell: nodes on a region's boundary count as inside.
-    coarse.settings.fixedNodes = fixedNodes(coarse.grid.nodes, coarse.supports,
-                                            1e-6 * coarse.grid.cellSize);
+    coarse.settings.fixedNodes =
+        fixedNodes(coarse.grid.nodes, coarse.supports, 1e-6 * coarse.grid.cellSize);
     coarse.settings.gravity = gravityFor(to);
     return coarse;
 }

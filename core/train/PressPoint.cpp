@@ -44,11 +44,11 @@ PressPoint topPressPoint(const IndexedMesh& skin, UpAxis up) {
     if (skin.positions.empty() || skin.triangles.empty())
         throw Error("the skin is empty: nothing to press");
     PressPoint p;
+    const auto lower = [up](const auto& a, const auto& b) {
+        return heightOf(a, up) < heightOf(b, up);
+    };
     p.vertex = static_cast<int>(
-        std::max_element(skin.positions.begin(), skin.positions.end(),
-                         [up](const auto& a, const auto& b) {
-                             return heightOf(a, up) < heightOf(b, up);
-                         }) -
+        std::max_element(skin.positions.begin(), skin.positions.end(), lower) -
         skin.positions.begin());
     p.position = skin.positions[p.vertex];
     const SurfaceMesh mesh = buildSurfaceMesh(skin);

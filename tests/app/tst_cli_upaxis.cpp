@@ -139,7 +139,8 @@ void TestCliUpAxis::yUpProjectIsHeldPressedAndPulledAlongY() {
         QCOMPARE(p.coarse->settings.gravity, down);
         QCOMPARE(p.accurate->settings.gravity, down);
     }
-    const Result s = run({"simulate", project, "--frames", "30", "--settle", "0", "--store", "--json"});
+    const Result s =
+        run({"simulate", project, "--frames", "30", "--settle", "0", "--store", "--json"});
     QCOMPARE(s.exitCode, 0);
     QCOMPARE(s.json["up"].toString(), "+y");
     QVERIFY(s.json["contact_frames"].toInt() > 0);

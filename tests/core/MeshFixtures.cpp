@@ -186,7 +186,8 @@ QByteArray colladaMesh(const QList<double>& xyz, const QList<int>& triangles,
     <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
    </accessor></technique_common></source>
   <vertices id="cube-vtx"><input semantic="POSITION" source="#cube-pos"/></vertices>
-  <triangles count=")" + counts[2] + R"("><input semantic="VERTEX" source="#cube-vtx" offset="0"/><p>)" +
+  <triangles count=")" + counts[2] +
+           R"("><input semantic="VERTEX" source="#cube-vtx" offset="0"/><p>)" +
            indices + R"(</p></triangles>
  </mesh></geometry></library_geometries>
  <library_visual_scenes><visual_scene id="scene"><node id="n"><instance_geometry url="#cube"/></node>

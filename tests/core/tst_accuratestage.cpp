@@ -113,7 +113,8 @@ void TestAccurateStage::finerGridWithTheCoarseSupports() {
     for (int n : a.settings.fixedNodes)
         QVERIFY(std::abs(a.grid.nodes[std::size_t(n)].z() - lowest) < 1e-9);
     QCOMPARE(a.settings.fixedNodes,
-             fixedNodes(a.grid.nodes, {bottomLayerSupport(a.grid, UpAxis::PlusZ)}, 1e-6 * a.grid.cellSize));
+             fixedNodes(a.grid.nodes, {bottomLayerSupport(a.grid, UpAxis::PlusZ)},
+                        1e-6 * a.grid.cellSize));
 }
 
 void TestAccurateStage::boxSupportCarriesOver() {
@@ -134,13 +135,16 @@ void TestAccurateStage::badSettingsAreRefused() {
     const CoarseSetup coarse = coarseBall(ball);
     AccurateRequest request;
     request.shellStiffness = 0.0;
-    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter,
+                             buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
     request = {};
     request.settings.material.poissonRatio = 0.5;
-    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter,
+                             buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
     request = {};
     request.gridOptions.cellsAlongLongestAxis = 0;
-    QVERIFY_THROWS_EXCEPTION(InvalidParameter, buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter,
+                             buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request));
 }
 
 QTEST_APPLESS_MAIN(TestAccurateStage)

@@ -33,9 +33,11 @@ Scene ballScene(bool layered) {
     s.coarseGrid = buildHexGrid(s.skin, options).grid;
     options.cellsAlongLongestAxis = 12;
     s.accurateGrid = buildHexGrid(s.skin, options).grid;
-    s.coarse.fixedNodes = fixedNodes(s.coarseGrid.nodes, {bottomLayerSupport(s.coarseGrid, UpAxis::PlusZ)},
+    s.coarse.fixedNodes = fixedNodes(s.coarseGrid.nodes,
+                                     {bottomLayerSupport(s.coarseGrid, UpAxis::PlusZ)},
                                      1e-6 * s.coarseGrid.cellSize);
-    s.accurate.fixedNodes = fixedNodes(s.accurateGrid.nodes, {bottomLayerSupport(s.accurateGrid, UpAxis::PlusZ)},
+    s.accurate.fixedNodes = fixedNodes(s.accurateGrid.nodes,
+                                       {bottomLayerSupport(s.accurateGrid, UpAxis::PlusZ)},
                                        1e-6 * s.accurateGrid.cellSize);
     s.accurate.material = s.coarse.material;
     if (layered)

@@ -134,7 +134,8 @@ void TestUpAxis::colladaKeepsItsCoordinatesAndUpAxis() {
     QFETCH(QByteArray, declared);
     QFETCH(UpAxis, up);
     const std::string path =
-        written("box_" + QString::fromLatin1(declared) + ".dae", test::colladaBox(1, 2, 3, declared));
+        written("box_" + QString::fromLatin1(declared) + ".dae",
+                test::colladaBox(1, 2, 3, declared));
     const ImportedMesh m = importMesh(path);
     QCOMPARE(m.up, up);
     const BoundingBox box = m.mesh.bounds();
@@ -156,7 +157,8 @@ void TestUpAxis::formatsWithoutADeclaration_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<QByteArray>("data");
     QTest::addColumn<UpAxis>("up");
-    QTest::newRow("glTF (+Y by its specification)") << "cube.gltf" << test::cubeGltf() << UpAxis::PlusY;
+    QTest::newRow("glTF (+Y by its specification)")
+        << "cube.gltf" << test::cubeGltf() << UpAxis::PlusY;
     QTest::newRow("obj") << "cube.obj" << test::cubeObj() << UpAxis::PlusZ;
     QTest::newRow("stl") << "cube.stl" << test::cubeStlBinary() << UpAxis::PlusZ;
     QTest::newRow("ply") << "cube.ply" << test::cubePlyAscii() << UpAxis::PlusZ;
@@ -227,7 +229,8 @@ void TestUpAxis::generatedPressComesDownAlongUp() {
 
 void TestUpAxis::slideStaysHorizontal() {
     const IndexedMesh skin = stretchedOctahedron();
-    const Trajectory t = generatedTrajectory(skin, UpAxis::PlusY, GeneratedMove::Slide, 0.2, 0.1, 100);
+    const Trajectory t =
+        generatedTrajectory(skin, UpAxis::PlusY, GeneratedMove::Slide, 0.2, 0.1, 100);
     // Frames 50..79 slide (in 40%, hold 10%, slide 30%); the longer horizontal
     // extent of the stretched octahedron is along z (4 against 2 along x).
     const Eigen::Vector3d slide = t.poses[79].position - t.poses[51].position;
