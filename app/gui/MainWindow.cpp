@@ -523,9 +523,9 @@ void MainWindow::newFromMesh() {
         QFileDialog::getOpenFileName(this, tr("New Project from Mesh"), lastFolder(), tr(kMeshFilter));
     if (path.isEmpty())
         return;
-    const std::optional<std::optional<UpAxis>> up = askImportUpAxis(this);
-    if (up)
-        importMesh(path, *up);
+    const ImportUpAxisAnswer answer = askImportUpAxis(this);
+    if (answer.accepted)
+        importMesh(path, answer.up);
 }
 
 void MainWindow::open() {

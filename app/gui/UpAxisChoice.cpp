@@ -5,7 +5,7 @@
 
 namespace sf::gui {
 
-std::optional<std::optional<UpAxis>> askImportUpAxis(QWidget* parent) {
+ImportUpAxisAnswer askImportUpAxis(QWidget* parent) {
     QStringList items = {QObject::tr("As the file declares (+Z if it says nothing)")};
     for (int i = 0; i < 6; ++i)
         items << QString::fromStdString(formatUpAxis(static_cast<UpAxis>(i)));
@@ -16,12 +16,12 @@ std::optional<std::optional<UpAxis>> askImportUpAxis(QWidget* parent) {
                     "the standard views follow it; it can be changed later in the mesh "
                     "properties):"),
         items, 0, false, &ok);
-    if (!ok)
-        return std::nullopt;
+    ImportUpAxisAnswer answer;
+    answer.accepted = ok;
     const int index = int(items.indexOf(choice));
-    if (index <= 0)
-        return std::optional<UpAxis>();
-    return std::optional<UpAxis>(static_cast<UpAxis>(index - 1));
+    if (ok && index > 0)
+        answer.up = static_cast<UpAxis>(index - 1);
+    return answer;
 }
 
 } // namespace sf::gui

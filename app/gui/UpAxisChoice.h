@@ -10,8 +10,11 @@ class QWidget;
 
 namespace sf::gui {
 
-// nullopt: the user cancelled. Otherwise the override, nullopt inside for "as
-// the file declares".
-std::optional<std::optional<UpAxis>> askImportUpAxis(QWidget* parent);
+struct ImportUpAxisAnswer {
+    bool accepted = false;    // false: the user cancelled the import
+    std::optional<UpAxis> up; // the override; nullopt: as the file declares
+};
+
+ImportUpAxisAnswer askImportUpAxis(QWidget* parent);
 
 } // namespace sf::gui

@@ -5,6 +5,7 @@
 #include "MainWindow.h"
 #include "ProjectDocument.h"
 #include "RecoveryStore.h"
+#include "UpAxisChoice.h"
 
 #include "io/ProjectFile.h"
 #include "panels/WorkflowPanel.h"
@@ -12,6 +13,8 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QInputDialog>
+#include <QTimer>
 #include <QApplication>
 #include <QDockWidget>
 #include <QPushButton>
@@ -92,6 +95,8 @@ private slots:
     void coarseBuildErrorLeavesProjectIntact();
     void upAxisEditIsUndoable();
     void importTakesTheDeclaredOrChosenUpAxis();
+    void importUpAxisQuestion_data();
+    void importUpAxisQuestion();
 };
 
 void TestMainWindow::init() {
@@ -337,6 +342,37 @@ void TestMainWindow::importTakesTheDeclaredOrChosenUpAxis() {
     QVERIFY(done.wait(30000));
     QCOMPARE(window_->document()->project().up, UpAxis::MinusX);
     QCOMPARE(window_->viewport()->upAxis(), UpAxis::MinusX);
+}
+
+void TestMainWindow::importUpAxisQuestion_data() {
+    QTest::addColumn<QString>("pick"); // empty: cancel
+    QTest::addColumn<bool>("accepted");
+    QTest::addColumn<QString>("up");   // empty: as the file declares
+    QTest::newRow("as declared") << "As the file declares (+Z if it says nothing)" << true << "";
+    QTest::newRow("+y") << "+y" << true << "+y";
+    QTest::newRow("-z") << "-z" << true << "-z";
+    QTest::newRow("cancel") << "" << false << "";
+}
+
+// New from Mesh's question, answered as a user would in the dialog.
+void TestMainWindow::importUpAxisQuestion() {
+    QFETCH(QString, pick);
+    QFETCH(bool, accepted);
+    QFETCH(QString, up);
+    QTimer::singleShot(0, this, [&] {
+        auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+        QVERIFY(dialog);
+        if (pick.isEmpty()) {
+            dialog->reject();
+            return;
+        }
+        QVERIFY(dialog->comboBoxItems().contains(pick));
+        dialog->setTextValue(pick);
+        dialog->accept();
+    });
+    const gui::ImportUpAxisAnswer answer = gui::askImportUpAxis(window_.get());
+    QCOMPARE(answer.accepted, accepted);
+    QCOMPARE(answer.up ? QString::fromStdString(formatUpAxis(*answer.up)) : QString(), up);
 }
 
 int main(int argc, char** argv) {
