@@ -5,6 +5,8 @@ add_library(stampforge_core STATIC
   mesh/MeshRepair.cpp
   mesh/SurfaceMesh.cpp
   mesh/MeshStats.cpp
+  mesh/UpAxis.cpp
+  mesh/DeclaredUpAxis.cpp
   mesh/MeshImport.cpp
   mesh/IsolatedImport.cpp
   mesh/Voxeliser.cpp
@@ -15,6 +17,7 @@ add_library(stampforge_core STATIC
   mesh/NearestElement.cpp
   mesh/ShellLayers.cpp
   project/AccurateStage.cpp
+  project/UpAxisChange.cpp
   # sim/fem: what both models share (material, the hexahedron, supports, the
   # elements around each node)
   sim/fem/Material.cpp
