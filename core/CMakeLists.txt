@@ -14,6 +14,10 @@ add_library(stampforge_core STATIC
   mesh/Embedding.cpp
   mesh/NearestElement.cpp
   mesh/ShellLayers.cpp
+  mesh/SkinRecipe.cpp
+  mesh/SkinBuilder.cpp
+  mesh/TriangleTree.cpp
+  mesh/HausdorffDistance.cpp
   project/AccurateStage.cpp
   # sim/fem: what both models share (material, the hexahedron, supports)
   sim/fem/Material.cpp
@@ -37,7 +41,7 @@ add_library(stampforge_core STATIC
 target_include_directories(stampforge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_core
   PUBLIC Eigen3::Eigen OpenMeshCore
-  PRIVATE assimp::assimp)
+  PRIVATE assimp::assimp OpenMeshTools)
 # OpenMesh's headers need _USE_MATH_DEFINES on some platforms and warn under -Wshadow.
 target_compile_definitions(stampforge_core PUBLIC _USE_MATH_DEFINES)
 set_target_properties(stampforge_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -16,3 +16,4 @@ stampforge_add_test(tst_accuratelocking SOURCES tst_accuratelocking.cpp LIBS sta
 stampforge_add_test(tst_accuratestage SOURCES tst_accuratestage.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_tandem SOURCES tst_tandem.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_accuratecoarseagreement SOURCES tst_accuratecoarseagreement.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_skinbuilder SOURCES tst_skinbuilder.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
