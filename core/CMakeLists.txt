@@ -58,6 +58,7 @@ add_library(stampforge_io STATIC
   io/StageSections.cpp
   io/GridFields.cpp
   io/AccurateSection.cpp
+  io/SkinRecipeSection.cpp
 )
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
 stampforge_target_defaults(stampforge_io)

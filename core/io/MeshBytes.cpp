@@ -2,6 +2,7 @@
 
 #include "io/CborFields.h"
 
+#include <QLatin1StringView>
 #include <QtEndian>
 #include <climits>
 #include <cmath>
@@ -84,6 +85,30 @@ std::string meshProblem(const IndexedMesh& mesh) {
         }
     }
     return {};
+}
+
+void appendMeshFields(QCborStreamWriter& out, const IndexedMesh& mesh) {
+    out.append(QLatin1StringView("vertex_count"));
+    out.append(quint64(mesh.positions.size()));
+    out.append(QLatin1StringView("triangle_count"));
+    out.append(quint64(mesh.triangles.size()));
+    out.append(QLatin1StringView("positions"));
+    out.append(packPositions(mesh.positions));
+    out.append(QLatin1StringView("triangles"));
+    out.append(packTriangles(mesh.triangles));
+}
+
+IndexedMesh readMeshFields(const FieldReader& section) {
+    // Indices are int in memory, so neither count may pass INT_MAX; that also
+    // keeps the byte sizes below from overflowing.
+    const std::uint64_t vertices = section.count("vertex_count", INT_MAX);
+    const std::uint64_t triangles = section.count("triangle_count", INT_MAX);
+    const QByteArray positionBytes = section.bytes("positions", vertices * kPositionBytes);
+    const QByteArray triangleBytes = section.bytes("triangles", triangles * kTriangleBytes);
+    IndexedMesh mesh;
+    mesh.positions = unpackPositions(positionBytes, section);
+    mesh.triangles = unpackTriangles(triangleBytes, vertices, section);
+    return mesh;
 }
 
 } // namespace sf::io

@@ -6,6 +6,7 @@
 #include "mesh/IndexedMesh.h"
 
 #include <QByteArray>
+#include <QCborStreamWriter>
 #include <cstdint>
 #include <string>
 
@@ -24,6 +25,12 @@ class FieldReader;
 std::vector<Eigen::Vector3d> unpackPositions(const QByteArray& bytes, const FieldReader& section);
 std::vector<std::array<int, 3>> unpackTriangles(const QByteArray& bytes, std::uint64_t vertexCount,
                                                 const FieldReader& section);
+
+// A mesh as four entries of the map being written: vertex_count, triangle_count,
+// positions, triangles (the `skin` section's fields, docs/project-format.md).
+void appendMeshFields(QCborStreamWriter& out, const IndexedMesh& mesh);
+// Those four fields of `section`; fails through it for anything malformed.
+IndexedMesh readMeshFields(const FieldReader& section);
 
 // Why `mesh` would not load again (empty when it would): the loader's checks,
 // run before saving so that a save never writes a file that cannot be opened.

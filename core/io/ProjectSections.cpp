@@ -32,11 +32,6 @@ void put(QCborStreamWriter& out, QLatin1StringView key, std::size_t count) {
     out.append(quint64(count));
 }
 
-void put(QCborStreamWriter& out, QLatin1StringView key, const QByteArray& bytes) {
-    out.append(key);
-    out.append(bytes);
-}
-
 // meta: what describes the project as a whole.
 void encodeMeta(QCborStreamWriter& out, const Project& project) {
     out.startMap(1);
@@ -50,24 +45,13 @@ void decodeMeta(const FieldReader& section, Project& project) {
 
 // skin: the mesh, its arrays packed (see MeshBytes.h).
 void encodeSkin(QCborStreamWriter& out, const Project& project) {
-    const IndexedMesh& mesh = project.skin;
     out.startMap(4);
-    put(out, "vertex_count"_L1, mesh.positions.size());
-    put(out, "triangle_count"_L1, mesh.triangles.size());
-    put(out, "positions"_L1, packPositions(mesh.positions));
-    put(out, "triangles"_L1, packTriangles(mesh.triangles));
+    appendMeshFields(out, project.skin);
     out.endMap();
 }
 
 void decodeSkin(const FieldReader& section, Project& project) {
-    // Indices are int in memory, so neither count may pass INT_MAX; that also
-    // keeps the byte sizes below from overflowing.
-    const std::uint64_t vertices = section.count("vertex_count", INT_MAX);
-    const std::uint64_t triangles = section.count("triangle_count", INT_MAX);
-    const QByteArray positionBytes = section.bytes("positions", vertices * kPositionBytes);
-    const QByteArray triangleBytes = section.bytes("triangles", triangles * kTriangleBytes);
-    project.skin.positions = unpackPositions(positionBytes, section);
-    project.skin.triangles = unpackTriangles(triangleBytes, vertices, section);
+    project.skin = readMeshFields(section);
 }
 
 // skin_source: where the skin came from and what the repair changed.
@@ -124,6 +108,7 @@ constexpr Section kSections[] = {
     {"meta"_L1, encodeMeta, decodeMeta, true},
     {"skin"_L1, encodeSkin, decodeSkin, true},
     {"skin_source"_L1, encodeSkinSource, decodeSkinSource, true},
+    {"skin_recipe"_L1, encodeSkinRecipe, decodeSkinRecipe, false, hasSkinRecipe},
     {"coarse"_L1, encodeCoarse, decodeCoarse, false, hasCoarse},
     {"accurate"_L1, encodeAccurate, decodeAccurate, false, hasAccurate},
     {"probe"_L1, encodeProbe, decodeProbe, false},
@@ -179,8 +164,10 @@ void encodeProject(const Project& project, QCborStreamWriter& out) {
 
 qsizetype payloadSizeHint(const Project& project) {
     constexpr qsizetype kKeysAndCounts = 1024;
-    return qsizetype(project.skin.positions.size() * kPositionBytes +
-                     project.skin.triangles.size() * kTriangleBytes + project.name.size() +
+    const auto meshBytes = [](const IndexedMesh& m) {
+        return m.positions.size() * kPositionBytes + m.triangles.size() * kTriangleBytes;
+    };
+    return qsizetype(meshBytes(project.skin) + meshBytes(project.importedMesh) + project.name.size() +
                      project.skinSource.fileName.size() + project.skinSource.format.size()) +
            kKeysAndCounts;
 }
@@ -208,7 +195,15 @@ std::string unsavableReason(const Project& project) {
         if (!isUtf8(*text))
             return std::string("the ") + what + " is not valid UTF-8";
     }
-    return meshProblem(project.skin);
+    if (std::string problem = meshProblem(project.skin); !problem.empty())
+        return problem;
+    if (hasSkinRecipe(project)) {
+        if (project.importedMesh.empty())
+            return "the skin was built by a recipe, but the imported mesh it was built from is empty";
+        if (std::string problem = meshProblem(project.importedMesh); !problem.empty())
+            return "the imported mesh: " + problem;
+    }
+    return {};
 }
 
 } // namespace sf::io

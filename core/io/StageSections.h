@@ -11,6 +11,12 @@ namespace sf::io {
 
 class FieldReader;
 
+// skin_recipe: how the skin was built and the imported mesh it was built from;
+// written only for a built skin (SkinRecipeSection.cpp).
+void encodeSkinRecipe(QCborStreamWriter& out, const Project& project);
+void decodeSkinRecipe(const FieldReader& section, Project& project);
+bool hasSkinRecipe(const Project& project);
+
 void encodeCoarse(QCborStreamWriter& out, const Project& project);
 void decodeCoarse(const FieldReader& section, Project& project);
 bool hasCoarse(const Project& project);

@@ -6,6 +6,7 @@
 #include "mesh/HexGrid.h"
 #include "mesh/IndexedMesh.h"
 #include "mesh/MeshRepair.h"
+#include "mesh/SkinRecipe.h"
 #include "mesh/Voxeliser.h"
 #include "sim/accurate/AccurateSettings.h"
 #include "sim/coarse/CoarseModel.h"
@@ -71,11 +72,19 @@ struct Project {
     std::string name;
     IndexedMesh skin;
     SkinSource skinSource;
+    // How the skin was made from the imported mesh. Unless it is the imported mesh
+    // as is, importedMesh keeps that mesh (empty otherwise), so that every recipe
+    // starts from it and none compounds on an earlier one.
+    SkinRecipe skinRecipe;
+    IndexedMesh importedMesh;
     std::optional<CoarseSetup> coarse;
     std::optional<AccurateSetup> accurate;
     ProbeSetup probe;
     std::vector<Trajectory> trajectories;
 
+    const IndexedMesh& sourceMesh() const {
+        return skinRecipe.method == SkinMethod::Imported ? skin : importedMesh;
+    }
     bool operator==(const Project&) const = default;
 };
 

@@ -264,6 +264,15 @@ void TestProjectFile::roundTripIsExact_data() {
     repaired.skinSource.repair = {1, 2, 3, 4, 5, 6, 7, 8, std::size_t(1) << 53};
     QTest::newRow("repair counts") << repaired;
     QTest::newRow("large mesh") << gridProject(300);
+    for (const sf::SkinRecipe& recipe : {sf::SkinRecipe{sf::SkinMethod::Loop, 2, 0.0, 0},
+                                         sf::SkinRecipe{sf::SkinMethod::Sqrt3, 1, 0.0, 0},
+                                         sf::SkinRecipe{sf::SkinMethod::EdgeLength, 0, 0.1 / 3, 0},
+                                         sf::SkinRecipe{sf::SkinMethod::Decimate, 0, 0.0, 3}}) {
+        sf::Project built = gridProject(4);
+        built.importedMesh = quadProject().skin;
+        built.skinRecipe = recipe;
+        QTest::addRow("skin built by %s", sf::skinMethodName(recipe.method)) << built;
+    }
 }
 
 void TestProjectFile::roundTripIsExact() {
@@ -588,6 +597,13 @@ void TestProjectFile::malformedPayloadIsRefused_data() {
     QByteArray badUtf8 = withField("meta", "name", "@@"_L1);
     badUtf8.replace("\x62@@", "\x62\xff\xfe");
     addMalformedRow("name not UTF-8", badUtf8, "malformed payload");
+    QCborMap recipe = good.value("skin"_L1).toMap();
+    recipe.insert("method"_L1, "catmull_clark"_L1);
+    addMalformedRow("unknown skin method", with("skin_recipe", recipe),
+                    "the method 'catmull_clark' is not a skin recipe");
+    recipe.insert("method"_L1, "loop"_L1);
+    addMalformedRow("skin recipe without settings", with("skin_recipe", recipe),
+                    "section 'skin_recipe'");
 
     // Lengths that announce far more than the payload holds, and deep nesting.
     addMalformedRow("map of 2^32 entries", QByteArray("\xba\xff\xff\xff\xff", 5),
@@ -723,6 +739,12 @@ void TestProjectFile::unsavableProjectIsRefused_data() {
     p = quadProject();
     p.name = "caf\xe9";
     QTest::newRow("Latin-1 name") << p << "the project name is not valid UTF-8";
+    p = quadProject();
+    p.skinRecipe.method = sf::SkinMethod::Loop;
+    QTest::newRow("built skin without its source") << p << "the imported mesh it was built from is empty";
+    p.importedMesh = quadProject().skin;
+    p.importedMesh.triangles[0][1] = 9;
+    QTest::newRow("built skin, bad source") << p << "the imported mesh: triangle 0 refers to vertex 9";
 }
 
 void TestProjectFile::unsavableProjectIsRefused() {
