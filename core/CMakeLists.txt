@@ -19,6 +19,7 @@ add_library(stampforge_core STATIC
   mesh/TriangleTree.cpp
   mesh/HausdorffDistance.cpp
   project/AccurateStage.cpp
+  project/SkinStage.cpp
   # sim/fem: what both models share (material, the hexahedron, supports)
   sim/fem/Material.cpp
   sim/fem/HexElement.cpp

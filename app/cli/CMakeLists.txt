@@ -4,6 +4,7 @@ add_executable(stampforge-cli
   Report.cpp
   MeshCommands.cpp
   ShowCommand.cpp
+  SkinCommand.cpp
   CoarseCommands.cpp
   AccurateCommand.cpp
   CoarseOptions.cpp

@@ -23,6 +23,7 @@ int runShow(const Args& args);
 int runGrid(const Args& args);
 int runSimulate(const Args& args);
 int runAccurate(const Args& args);
+int runSkin(const Args& args);
 
 const std::vector<Command>& commands();
 

@@ -2,6 +2,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "Report.h"
+#include "SkinReport.h"
 
 #include "io/ProjectFile.h"
 #include "mesh/MeshStats.h"
@@ -24,6 +25,7 @@ int runShow(const Args& argv) {
     report.set("file_bytes", qint64(std::filesystem::file_size(path)));
     report.set("source_file", QString::fromStdString(project.skinSource.fileName));
     report.set("source_format", QString::fromStdString(project.skinSource.format));
+    addSkinFields(report, project);
     report.set("vertices", qint64(stats.vertices));
     report.set("faces", qint64(stats.faces));
     report.set("components", qint64(stats.components));

@@ -21,6 +21,12 @@ const std::vector<Command>& commands() {
          "                  [--import-timeout S] [--import-memory MIB]",
          runNew},
         {"show", "describe a project", "stampforge-cli show PROJECT [--json]", runShow},
+        {"skin", "build the skin from the imported mesh: subdivide, split edges or decimate",
+         "stampforge-cli skin PROJECT (--subdivide loop|sqrt3 [--levels N] | --edge-length L |\n"
+         "                   --target-vertices N | --imported) [--out PROJECT] [--json] [--quiet]\n"
+         "  The skin is always built from the imported mesh, so repeating a command does not\n"
+         "  compound. A new skin removes the coarse and accurate grids (rebuild them with grid).",
+         runSkin},
         {"grid", "build the coarse and the accurate grid, embeddings, supports and materials",
          "stampforge-cli grid PROJECT [--cells N | --cell-size S] [--no-surface-cells]\n"
          "                   [--drop-weak-connections] [--keep-all-components]\n"

@@ -35,9 +35,14 @@ MeshStats computeStats(const SurfaceMesh& mesh) {
     stats.vertices = mesh.n_vertices();
     stats.faces = mesh.n_faces();
     stats.components = countComponents(mesh);
-    for (auto e : mesh.edges())
+    double edgeLengths = 0.0;
+    for (auto e : mesh.edges()) {
         if (e.is_boundary())
             ++stats.boundaryEdges;
+        edgeLengths += mesh.calc_edge_length(e);
+    }
+    if (mesh.n_edges() > 0)
+        stats.meanEdgeLength = edgeLengths / double(mesh.n_edges());
     stats.closed = stats.faces > 0 && stats.boundaryEdges == 0;
     if (mesh.n_vertices() > 0) {
         const auto& p0 = mesh.point(*mesh.vertices_begin());

@@ -14,6 +14,7 @@ struct MeshStats {
     std::size_t components = 0;   // connected by shared vertices
     std::size_t boundaryEdges = 0;
     bool closed = false;          // no boundary edge (and at least one face)
+    double meanEdgeLength = 0.0;
     BoundingBox bounds;
 };
 

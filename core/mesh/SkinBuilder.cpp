@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sf {
 namespace {
@@ -57,6 +58,11 @@ std::optional<SkinProblem> sourceProblem(const IndexedMesh& source, SurfaceMesh&
     if (source.empty())
         return SkinProblem{SkinField::Source, "has no triangles"};
     try {
+        // OpenMesh would print its own complaint ("complex edge") to stderr.
+        struct Quiet {
+            Quiet() { omerr().disable(); }
+            ~Quiet() { omerr().enable(); }
+        } quiet;
         built = buildSurfaceMesh(withoutUnusedVertices(source));
     } catch (const Error&) {
         return SkinProblem{SkinField::Source, "is not manifold (OpenMesh refuses a triangle)"};
@@ -99,8 +105,11 @@ std::optional<SkinProblem> settingProblem(const SurfaceMesh& mesh, const Indexed
                                                       " is out of range: must be in [1, 8]"};
         break;
     case SkinMethod::EdgeLength:
-        if (!kSkinEdgeLength.accepts(recipe.edgeLength))
-            return SkinProblem{SkinField::EdgeLength, "must be a positive length in m"};
+        if (!kSkinEdgeLength.accepts(recipe.edgeLength)) {
+            char text[96];
+            std::snprintf(text, sizeof text, "%g is not a positive length (m)", recipe.edgeLength);
+            return SkinProblem{SkinField::EdgeLength, text};
+        }
         break;
     case SkinMethod::Decimate: {
         const std::size_t n = recipe.targetVertices, have = mesh.n_vertices();
@@ -169,9 +178,20 @@ bool decimate(SurfaceMesh& mesh, std::size_t target, const SkinProgress& progres
     return true;
 }
 
+std::size_t largestValence(const SurfaceMesh& mesh) {
+    std::size_t largest = 0;
+    for (auto v : mesh.vertices())
+        largest = std::max<std::size_t>(largest, mesh.valence(v));
+    return largest;
+}
+
 template <class Subdivider>
 bool subdivide(SurfaceMesh& mesh, int levels, const SkinProgress& progress) {
     Subdivider subdivider;
+    // Both schemes look their smoothing weights up by valence in a table of 50
+    // by default, and read past it at a vertex of more neighbours (the pole of a
+    // latitude-longitude sphere). Subdivision never raises a vertex's valence.
+    subdivider.init_weights(largestValence(mesh) + 1);
     for (int level = 0; level < levels; ++level) {
         if (progress && !progress(double(level) / levels))
             return false;

@@ -26,3 +26,6 @@ stampforge_add_test(tst_accuratetools
 
 stampforge_add_test(tst_cli_accurate SOURCES tst_cli_accurate.cpp LABEL app)
 add_dependencies(tst_cli_accurate stampforge-cli)
+
+stampforge_add_test(tst_cli_skin SOURCES tst_cli_skin.cpp LIBS stampforge_io LABEL app)
+add_dependencies(tst_cli_skin stampforge-cli)

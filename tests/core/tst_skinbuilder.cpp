@@ -130,6 +130,8 @@ private slots:
     void closedSubdivisionMultipliesFaces_data();
     void closedSubdivisionMultipliesFaces();
     void loopOnOpenMeshKeepsItManifold();
+    void highValenceVerticesAreSmoothed_data();
+    void highValenceVerticesAreSmoothed();
     void edgeSplittingReachesTheTarget_data();
     void edgeSplittingReachesTheTarget();
     void decimationReachesTheTarget_data();
@@ -189,6 +191,27 @@ void TestSkinBuilder::loopOnOpenMeshKeepsItManifold() {
     QCOMPARE(after.boundaryEdges, 4 * before.boundaryEdges); // each boundary edge halved twice
     QCOMPARE(after.components, std::size_t(1));
     QVERIFY(manifold(skin));
+}
+
+void TestSkinBuilder::highValenceVerticesAreSmoothed_data() {
+    QTest::addColumn<int>("method");
+    QTest::newRow("loop") << int(SkinMethod::Loop);
+    QTest::newRow("sqrt3") << int(SkinMethod::Sqrt3);
+}
+
+// A latitude-longitude sphere's poles have 64 neighbours, past OpenMesh's
+// default weight table of 50. Both schemes move every vertex towards the
+// centre of its neighbours, so the subdivided unit sphere stays inside it and
+// within the source's largest sagitta (under 0.02 here) of it.
+void TestSkinBuilder::highValenceVerticesAreSmoothed() {
+    QFETCH(int, method);
+    const IndexedMesh source = uvSphere(16, 64);
+    const IndexedMesh skin = built(source, subdivision(SkinMethod(method), 1));
+    double farthest = 0.0;
+    for (const Eigen::Vector3d& p : skin.positions)
+        farthest = std::max(farthest, std::abs(p.norm() - 1.0));
+    QVERIFY2(farthest < 0.02, qPrintable(QString::number(farthest)));
+    QCOMPARE(built(source, subdivision(SkinMethod(method), 1)), skin); // repeatable
 }
 
 void TestSkinBuilder::edgeSplittingReachesTheTarget_data() {
