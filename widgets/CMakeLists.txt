@@ -13,6 +13,7 @@ add_library(stampforge_widgets STATIC
   viewport/DetailOverlay.cpp
   panels/WorkflowPanel.cpp
   panels/ProjectSummaryPanel.cpp
+  panels/SkinPanel.cpp
   panels/CoarsePanel.cpp
   panels/AccuratePanel.cpp
   panels/ParameterSpinBox.cpp

@@ -3,6 +3,8 @@ add_library(stampforge_gui STATIC
   MainWindow.cpp
   CoarseEdit.cpp
   AccurateEdit.cpp
+  SkinEdit.cpp
+  SkinTools.cpp
   AccurateSolveJob.cpp
   AccurateTools.cpp
   CoarseTools.cpp

@@ -9,11 +9,13 @@
 #include "ProjectDocument.h"
 #include "RecoveryStore.h"
 #include "Settings.h"
+#include "SkinTools.h"
 
 #include "common/Error.h"
 #include "panels/AccuratePanel.h"
 #include "panels/CoarsePanel.h"
 #include "panels/ProjectSummaryPanel.h"
+#include "panels/SkinPanel.h"
 #include "panels/WorkflowPanel.h"
 #include "viewport/Viewport.h"
 
@@ -38,6 +40,7 @@
 #include <QToolBar>
 #include <QtConcurrent>
 #include <QUndoStack>
+#include <QVBoxLayout>
 
 namespace sf::gui {
 namespace {
@@ -66,6 +69,7 @@ MainWindow::MainWindow(QWidget* parent)
     gridPreview_ = new GridPreview(document_, viewport_, coarsePanel_, this);
     accurateTools_ =
         new AccurateTools(document_, viewport_, accuratePanel_, coarseTools_->probe(), this);
+    skinTools_ = new SkinTools(document_, viewport_, skinPanel_, this);
     createMenus();
     statusCounts_ = new QLabel(this);
     statusProbe_ = new QLabel(this);
@@ -81,6 +85,11 @@ MainWindow::MainWindow(QWidget* parent)
     connect(accurateTools_, &AccurateTools::solved, this,
             [this](const QString& summary) { statusBar()->showMessage(summary, 15000); });
     connect(document_, &ProjectDocument::accurateChanged, this, &MainWindow::refreshAccurate);
+    connect(document_, &ProjectDocument::skinChanged, this, &MainWindow::refreshFromDocument);
+    connect(skinTools_, &SkinTools::logged, this, &MainWindow::log);
+    connect(skinTools_, &SkinTools::failed, this, [this](const QString& t, const QString& m) {
+        showError(t, m, tr("The project is unchanged. Change the setting named in the message."));
+    });
     connect(coarseTools_, &CoarseTools::failed, this, [this](const QString& title, const QString& m) {
         showError(title, m, tr("The project is unchanged."));
     });
@@ -144,6 +153,7 @@ MainWindow::~MainWindow() {
     // While the viewport still exists: the probe hands it back at rest, solves end.
     coarseTools_->probe()->stop();
     accurateTools_->shutDown();
+    skinTools_->shutDown();
 }
 
 void MainWindow::createActions() {
@@ -253,8 +263,19 @@ void MainWindow::createDocks() {
     };
     workflow_ = new widgets::WorkflowPanel(this);
     addDock(tr("Workflow"), "workflowDock", workflow_, Qt::LeftDockWidgetArea);
+    // The mesh stage's properties: what the skin is, and the skin builder.
     summary_ = new widgets::ProjectSummaryPanel(this);
-    addDock(tr("Properties"), "propertiesDock", summary_, Qt::RightDockWidgetArea);
+    skinPanel_ = new widgets::SkinPanel(this);
+    auto* meshStage = new QWidget(this);
+    auto* meshLayout = new QVBoxLayout(meshStage);
+    meshLayout->addWidget(summary_);
+    meshLayout->addWidget(skinPanel_);
+    meshLayout->addStretch();
+    auto* meshScroll = new QScrollArea(this);
+    meshScroll->setWidget(meshStage);
+    meshScroll->setWidgetResizable(true);
+    meshScroll->setFrameShape(QFrame::NoFrame);
+    addDock(tr("Properties"), "propertiesDock", meshScroll, Qt::RightDockWidgetArea);
     coarsePanel_ = new widgets::CoarsePanel(this);
     auto* coarseScroll = new QScrollArea(this);
     coarseScroll->setWidget(coarsePanel_);
@@ -312,9 +333,12 @@ void MainWindow::refreshFromDocument() {
     else
         viewport_->clearSkin();
     summary_->showProject(has ? &document_->project() : nullptr);
+    skinTools_->refresh();
     workflow_->setState(widgets::WorkflowPanel::Stage::Mesh,
                         has ? widgets::WorkflowPanel::State::Done
-                            : widgets::WorkflowPanel::State::NotStarted);
+                            : widgets::WorkflowPanel::State::NotStarted,
+                        has ? QString::fromStdString(describe(document_->project().skinRecipe))
+                            : QString());
     const QLocale locale;
     statusCounts_->setText(
         has ? tr("Mesh: %1 vertices, %2 faces")
@@ -325,6 +349,20 @@ void MainWindow::refreshFromDocument() {
     closeAction_->setEnabled(has);
     refreshCoarse();
     refreshTitle();
+}
+
+// A grid stage: done when built; stale when a skin edit removed its grid.
+widgets::WorkflowPanel::State MainWindow::stageState(bool built) const {
+    using State = widgets::WorkflowPanel::State;
+    if (built)
+        return State::Done;
+    return document_->hasProject() && document_->gridsStale() ? State::Stale : State::NotStarted;
+}
+
+QString MainWindow::stageDetail() const {
+    return document_->hasProject() && document_->gridsStale()
+               ? tr("the skin changed: build again")
+               : QString();
 }
 
 void MainWindow::refreshCoarse() {
@@ -341,11 +379,9 @@ void MainWindow::refreshCoarse() {
     coarsePanel_->setEnabled(has);
     if (!coarseTools_->probe()->running())
         statusProbe_->clear();
-    workflow_->setState(widgets::WorkflowPanel::Stage::Coarse,
-                        has && coarse ? widgets::WorkflowPanel::State::Done
-                                      : widgets::WorkflowPanel::State::NotStarted,
+    workflow_->setState(widgets::WorkflowPanel::Stage::Coarse, stageState(has && coarse),
                         has && coarse ? tr("%1 elements").arg(coarse->grid.elementCount())
-                                      : QString());
+                                      : stageDetail());
     refreshAccurate();
 }
 
@@ -353,10 +389,9 @@ void MainWindow::refreshAccurate() {
     const auto& accurate = document_->project().accurate;
     const bool has = document_->hasProject() && accurate;
     accurateTools_->refresh();
-    workflow_->setState(widgets::WorkflowPanel::Stage::Accurate,
-                        has ? widgets::WorkflowPanel::State::Done
-                            : widgets::WorkflowPanel::State::NotStarted,
-                        has ? tr("%1 elements").arg(accurate->grid.elementCount()) : QString());
+    workflow_->setState(widgets::WorkflowPanel::Stage::Accurate, stageState(has),
+                        has ? tr("%1 elements").arg(accurate->grid.elementCount())
+                            : stageDetail());
 }
 
 void MainWindow::buildCoarse() {
@@ -602,6 +637,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     coarseWatcher_->waitForFinished();
     coarseTools_->probe()->stop();
     accurateTools_->shutDown();
+    skinTools_->shutDown();
     recovery_->discard();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());

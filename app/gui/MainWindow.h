@@ -4,6 +4,8 @@
 
 #include "CoarseEdit.h"
 
+#include "panels/WorkflowPanel.h"
+
 #include <QFutureWatcher>
 #include <QMainWindow>
 #include <QStringList>
@@ -21,8 +23,8 @@ namespace sf::widgets {
 class AccuratePanel;
 class CoarsePanel;
 class ProjectSummaryPanel;
+class SkinPanel;
 class Viewport;
-class WorkflowPanel;
 } // namespace sf::widgets
 
 namespace sf::gui {
@@ -33,6 +35,7 @@ class GridPreview;
 class MeshImportJob;
 class ProjectDocument;
 class RecoveryStore;
+class SkinTools;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -46,6 +49,8 @@ public:
     CoarseTools* coarseTools() const { return coarseTools_; }
     GridPreview* gridPreview() const { return gridPreview_; }
     AccurateTools* accurateTools() const { return accurateTools_; }
+    SkinTools* skinTools() const { return skinTools_; }
+    widgets::SkinPanel* skinPanel() const { return skinPanel_; }
 
     // Opens a project or imports a mesh, by extension. Errors are shown in a
     // dialog (unless `quiet`, then only logged); returns whether it worked.
@@ -81,6 +86,8 @@ private:
     void refreshFromDocument();
     void refreshCoarse();
     void refreshAccurate();
+    widgets::WorkflowPanel::State stageState(bool built) const;
+    QString stageDetail() const;
     void refreshTitle();
     void updateRecentMenu();
     void addRecentFile(const QString& path);
@@ -100,6 +107,8 @@ private:
     widgets::Viewport* viewport_;
     widgets::WorkflowPanel* workflow_ = nullptr;
     widgets::ProjectSummaryPanel* summary_ = nullptr;
+    widgets::SkinPanel* skinPanel_ = nullptr;
+    SkinTools* skinTools_ = nullptr;
     widgets::CoarsePanel* coarsePanel_ = nullptr;
     QFutureWatcher<CoarseResult>* coarseWatcher_ = nullptr;
     CoarseTools* coarseTools_ = nullptr;

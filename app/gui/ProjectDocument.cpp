@@ -27,6 +27,7 @@ void ProjectDocument::reset(Project project, const QString& path) {
     hasProject_ = true;
     filePath_ = path;
     neverSaved_ = path.isEmpty();
+    gridsStale_ = false;
     undoStack_.clear();
     emit projectReplaced();
     emit stateChanged();
@@ -36,6 +37,7 @@ void ProjectDocument::close() {
     project_ = Project{};
     hasProject_ = false;
     neverSaved_ = false;
+    gridsStale_ = false;
     filePath_.clear();
     undoStack_.clear();
     emit projectReplaced();
@@ -55,6 +57,12 @@ void ProjectDocument::setCoarse(std::optional<CoarseSetup> coarse) {
 void ProjectDocument::setAccurate(std::optional<AccurateSetup> accurate) {
     project_.accurate = std::move(accurate);
     emit accurateChanged();
+}
+
+void ProjectDocument::setSkinStage(SkinStage stage, bool gridsStale) {
+    sf::setSkinStage(project_, std::move(stage));
+    gridsStale_ = gridsStale;
+    emit skinChanged();
 }
 
 void ProjectDocument::saveAs(const QString& path) {

@@ -3,6 +3,7 @@
 // the undo stack that every edit goes through, and whether it needs saving.
 
 #include "project/Project.h"
+#include "project/SkinStage.h"
 
 #include <QObject>
 #include <QString>
@@ -32,6 +33,10 @@ public:
     // Through SetCoarseCommand / SetAccurateCommand only, so that they can be undone.
     void setCoarse(std::optional<CoarseSetup> coarse);
     void setAccurate(std::optional<AccurateSetup> accurate);
+    // Through SetSkinCommand only. `gridsStale`: the grids were removed by a skin edit
+    // and wait for a rebuild (the workflow shows those stages as stale).
+    void setSkinStage(SkinStage stage, bool gridsStale);
+    bool gridsStale() const { return gridsStale_; }
 
 signals:
     // The project was replaced (opened, created, closed).
@@ -42,11 +47,14 @@ signals:
     void coarseChanged();
     // The accurate stage was built, changed or removed.
     void accurateChanged();
+    // The skin was replaced by a skin edit (its grids with it).
+    void skinChanged();
 
 private:
     Project project_;
     bool hasProject_ = false;
     bool neverSaved_ = false;
+    bool gridsStale_ = false;
     QString filePath_;
     QUndoStack undoStack_;
 };

@@ -28,7 +28,7 @@ inline constexpr ParameterInfo kSkinLevels{
     "levels", "Levels", "", 1, 8, true, true, 1,
     "Subdivision steps: each multiplies the faces by 4 (Loop) or 3 (sqrt(3))"};
 inline constexpr ParameterInfo kSkinEdgeLength{
-    "edge_length", "Longest edge", "m", 0, 1e9, false, true, 0.01,
+    "edge_length", "Longest edge", "m", 0, 1e4, false, true, 0.01,
     "Edges longer than this are split at their midpoints, longest first"};
 inline constexpr ParameterInfo kSkinTargetVertices{
     "target_vertices", "Target vertices", "", 4, 1e9, true, true, 1000,

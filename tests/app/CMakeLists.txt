@@ -29,3 +29,8 @@ add_dependencies(tst_cli_accurate stampforge-cli)
 
 stampforge_add_test(tst_cli_skin SOURCES tst_cli_skin.cpp LIBS stampforge_io LABEL app)
 add_dependencies(tst_cli_skin stampforge-cli)
+
+stampforge_add_test(tst_skintools
+  SOURCES tst_skintools.cpp ../core/ShapeFixtures.cpp
+  LIBS stampforge_gui
+  LABEL app)
