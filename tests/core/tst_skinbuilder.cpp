@@ -144,6 +144,8 @@ private slots:
     void closestPointOnTriangleByRegion();
     void hausdorffOfParallelPlanes();
     void hausdorffOfTranslatedCube();
+    void hausdorffMeasuresToTriangleInteriors();
+    void hausdorffTakesBothDirections();
     void hausdorffIsFastOnLargeMeshes();
 };
 
@@ -384,6 +386,31 @@ void TestSkinBuilder::hausdorffOfTranslatedCube() {
     // cube's corner (1, 1, 1), its nearest point.
     const IndexedMesh diagonal = scaled(cube, 1.0, Eigen::Vector3d::Constant(d));
     QVERIFY(std::abs(hausdorffDistance(cube, diagonal) - std::sqrt(3.0) * d) < 1e-12);
+}
+
+// A fine sheet against two large triangles of the same plane moved by d along its
+// normal: the fine sheet's inner vertices have their feet inside the large
+// triangles (far from any of their vertices), so only an exact point-to-triangle
+// distance gives d.
+void TestSkinBuilder::hausdorffMeasuresToTriangleInteriors() {
+    const IndexedMesh fine = openSheet(10);
+    const Eigen::Vector3d normal = Eigen::Vector3d(-0.1, -0.05, 1.0).normalized();
+    const double d = 0.01;
+    const IndexedMesh coarse = scaled(openSheet(1), 1.0, d * normal);
+    QVERIFY(std::abs(directedHausdorffDistance(fine, coarse) - d) < 1e-12);
+    QVERIFY(std::abs(hausdorffDistance(fine, coarse) - d) < 1e-12);
+}
+
+// The unit square against its lower-right half (0,0)-(1,0)-(1,1): the half lies on
+// the square (0 one way), and the square's corner (0,1) is 1/sqrt 2 from the half's
+// diagonal, its closest point (1/2, 1/2) (the other way). Either order gives the larger.
+void TestSkinBuilder::hausdorffTakesBothDirections() {
+    const IndexedMesh square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
+    const IndexedMesh half{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 1, 2}}};
+    QCOMPARE(directedHausdorffDistance(half, square), 0.0);
+    QVERIFY(std::abs(directedHausdorffDistance(square, half) - std::sqrt(0.5)) < 1e-15);
+    QVERIFY(std::abs(hausdorffDistance(half, square) - std::sqrt(0.5)) < 1e-15);
+    QVERIFY(std::abs(hausdorffDistance(square, half) - std::sqrt(0.5)) < 1e-15);
 }
 
 void TestSkinBuilder::hausdorffIsFastOnLargeMeshes() {
