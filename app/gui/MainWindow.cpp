@@ -40,7 +40,6 @@
 #include <QToolBar>
 #include <QtConcurrent>
 #include <QUndoStack>
-#include <QVBoxLayout>
 
 namespace sf::gui {
 namespace {
@@ -263,19 +262,14 @@ void MainWindow::createDocks() {
     };
     workflow_ = new widgets::WorkflowPanel(this);
     addDock(tr("Workflow"), "workflowDock", workflow_, Qt::LeftDockWidgetArea);
-    // The mesh stage's properties: what the skin is, and the skin builder.
     summary_ = new widgets::ProjectSummaryPanel(this);
+    addDock(tr("Properties"), "propertiesDock", summary_, Qt::RightDockWidgetArea);
     skinPanel_ = new widgets::SkinPanel(this);
-    auto* meshStage = new QWidget(this);
-    auto* meshLayout = new QVBoxLayout(meshStage);
-    meshLayout->addWidget(summary_);
-    meshLayout->addWidget(skinPanel_);
-    meshLayout->addStretch();
-    auto* meshScroll = new QScrollArea(this);
-    meshScroll->setWidget(meshStage);
-    meshScroll->setWidgetResizable(true);
-    meshScroll->setFrameShape(QFrame::NoFrame);
-    addDock(tr("Properties"), "propertiesDock", meshScroll, Qt::RightDockWidgetArea);
+    auto* skinScroll = new QScrollArea(this);
+    skinScroll->setWidget(skinPanel_);
+    skinScroll->setWidgetResizable(true);
+    skinScroll->setFrameShape(QFrame::NoFrame);
+    addDock(tr("Skin"), "skinDock", skinScroll, Qt::RightDockWidgetArea);
     coarsePanel_ = new widgets::CoarsePanel(this);
     auto* coarseScroll = new QScrollArea(this);
     coarseScroll->setWidget(coarsePanel_);
@@ -288,13 +282,15 @@ void MainWindow::createDocks() {
     accurateScroll->setWidgetResizable(true);
     accurateScroll->setFrameShape(QFrame::NoFrame);
     addDock(tr("Accurate Model"), "accurateDock", accurateScroll, Qt::RightDockWidgetArea);
-    tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("coarseDock"));
+    tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("skinDock"));
+    tabifyDockWidget(findChild<QDockWidget*>("skinDock"), findChild<QDockWidget*>("coarseDock"));
     tabifyDockWidget(findChild<QDockWidget*>("coarseDock"), findChild<QDockWidget*>("accurateDock"));
     connect(coarsePanel_, &widgets::CoarsePanel::buildRequested, this, &MainWindow::buildCoarse);
     connect(workflow_, &widgets::WorkflowPanel::stageSelected, this,
             [this](widgets::WorkflowPanel::Stage stage) {
                 using Stage = widgets::WorkflowPanel::Stage;
-                const char* dock = stage == Stage::Coarse     ? "coarseDock"
+                const char* dock = stage == Stage::Mesh       ? "skinDock"
+                                   : stage == Stage::Coarse   ? "coarseDock"
                                    : stage == Stage::Accurate ? "accurateDock"
                                                               : "propertiesDock";
                 findChild<QDockWidget*>(dock)->raise();

@@ -15,6 +15,7 @@
 #include "panels/WorkflowPanel.h"
 
 #include <QComboBox>
+#include <QDockWidget>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -79,6 +80,16 @@ private:
             qFatal("the skin build did not finish");
         return finished.first().first().toBool();
     }
+    // With STAMPFORGE_TEST_SHOTS=DIR set, the window as it looks, for a person to check.
+    void saveShot(const QString& name) {
+        const QString shots = qEnvironmentVariable("STAMPFORGE_TEST_SHOTS");
+        if (shots.isEmpty())
+            return;
+        window_->resize(1400, 800);
+        window_->findChild<QDockWidget*>("skinDock")->raise();
+        QTest::qWait(200);
+        window_->grab().save(shots + "/" + name + ".png");
+    }
     widgets::WorkflowPanel::State stateOf(widgets::WorkflowPanel::Stage stage) {
         return window_->findChild<widgets::WorkflowPanel*>()->state(stage);
     }
@@ -112,6 +123,7 @@ void TestSkinTools::previewIsShownNotApplied() {
     QVERIFY(tools()->previewShown());
     QVERIFY(window_->skinPanel()->previewText().contains("2,562 vertices"));
     QVERIFY(window_->skinPanel()->previewText().contains("Hausdorff"));
+    saveShot("skin-preview");
     QVERIFY(project() == original_);
     QVERIFY(!window_->document()->isModified());
     // Another recipe drops the preview: the project's own skin is shown again.

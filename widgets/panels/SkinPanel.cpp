@@ -77,6 +77,7 @@ SkinPanel::SkinPanel(QWidget* parent)
     method_->setToolTip(tr("How the skin is made from the imported mesh: always from the "
                            "imported mesh, so recipes never compound"));
     edgeLength_->setDecimals(5);
+    settings_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
     settings_->addWidget(new QWidget);
     settings_->addWidget(labelled(tr(kSkinLevels.label), levels_));
     settings_->addWidget(labelled(tr(kSkinEdgeLength.label), edgeLength_));
