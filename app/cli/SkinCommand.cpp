@@ -6,7 +6,6 @@
 #include "Progress.h"
 #include "Report.h"
 #include "SkinReport.h"
-
 #include "common/Error.h"
 #include "io/ProjectFile.h"
 #include "mesh/HausdorffDistance.h"
@@ -94,7 +93,8 @@ int runSkin(const Args& argv) {
     const CliArgs args(argv, {"subdivide", "levels", "edge-length", "target-vertices", "out"},
                        {"imported", "json", "quiet"});
     if (args.positional().size() != 1)
-        throw UsageError{"skin: expects one project (stampforge-cli skin PROJECT --subdivide loop)"};
+        throw UsageError{
+            "skin: expects one project (stampforge-cli skin PROJECT --subdivide loop)"};
     const std::string& path = args.positional()[0];
     const SkinRecipe recipe = recipeFrom(args);
     Project project = loadProject(path);

@@ -4,7 +4,6 @@
 // imported mesh's counts (source_vertices, source_faces).
 
 #include "Report.h"
-
 #include "project/Project.h"
 
 namespace sf::cli {

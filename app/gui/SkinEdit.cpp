@@ -1,7 +1,6 @@
 #include "SkinEdit.h"
 
 #include "ProjectDocument.h"
-
 #include "common/Error.h"
 #include "mesh/HausdorffDistance.h"
 #include "mesh/MeshStats.h"
@@ -47,8 +46,12 @@ SetSkinCommand::SetSkinCommand(ProjectDocument* document, SkinStage after)
                 .arg(after_.skin.positions.size()));
 }
 
-void SetSkinCommand::undo() { document_->setSkinStage(before_, staleBefore_); }
+void SetSkinCommand::undo() {
+    document_->setSkinStage(before_, staleBefore_);
+}
 
-void SetSkinCommand::redo() { document_->setSkinStage(after_, staleAfter_); }
+void SetSkinCommand::redo() {
+    document_->setSkinStage(after_, staleAfter_);
+}
 
 } // namespace sf::gui

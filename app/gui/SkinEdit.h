@@ -7,7 +7,6 @@
 #include "project/SkinStage.h"
 
 #include <QUndoCommand>
-
 #include <atomic>
 #include <functional>
 #include <optional>

@@ -1,7 +1,6 @@
 #include "SkinTools.h"
 
 #include "ProjectDocument.h"
-
 #include "mesh/MeshStats.h"
 #include "panels/SkinPanel.h"
 #include "viewport/Viewport.h"
@@ -88,11 +87,11 @@ void SkinTools::start(bool applyWhenBuilt) {
     emit logged(tr("Building the skin: %1 …").arg(QString::fromStdString(describe(recipe))));
     // The panel is the context: a queued progress report after it is gone is dropped.
     auto progress = [panel = panel_](double fraction) {
-        QMetaObject::invokeMethod(panel, [panel, fraction] { panel->showProgress(fraction); },
-                                  Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            panel, [panel, fraction] { panel->showProgress(fraction); }, Qt::QueuedConnection);
     };
-    watcher_.setFuture(QtConcurrent::run(
-        [this, source = document_->project().sourceMesh(), recipe, progress] {
+    watcher_.setFuture(
+        QtConcurrent::run([this, source = document_->project().sourceMesh(), recipe, progress] {
             return buildSkinResult(source, recipe, cancel_, progress);
         }));
 }

@@ -7,7 +7,6 @@
 
 #include <QFutureWatcher>
 #include <QObject>
-
 #include <atomic>
 #include <optional>
 

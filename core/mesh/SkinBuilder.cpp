@@ -10,7 +10,6 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/LongestEdgeT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -141,7 +140,8 @@ public:
         : Observer(std::max<std::size_t>(1, collapses / 100)), collapses_(collapses),
           progress_(progress) {}
     void notify(std::size_t step) override {
-        cancelled_ = progress_ && !progress_(double(step) / double(std::max<std::size_t>(1, collapses_)));
+        cancelled_ =
+            progress_ && !progress_(double(step) / double(std::max<std::size_t>(1, collapses_)));
     }
     bool abort() const override { return cancelled_; }
 
@@ -242,9 +242,10 @@ std::size_t estimatedFaces(const IndexedMesh& source, const SkinRecipe& recipe) 
         for (const auto& t : source.triangles) {
             double longest = 0.0;
             for (int i = 0; i < 3; ++i)
-                longest = std::max(longest, (source.positions[std::size_t(t[std::size_t(i)])] -
-                                             source.positions[std::size_t(t[std::size_t((i + 1) % 3)])])
-                                                .norm());
+                longest =
+                    std::max(longest, (source.positions[std::size_t(t[std::size_t(i)])] -
+                                       source.positions[std::size_t(t[std::size_t((i + 1) % 3)])])
+                                          .norm());
             // Halving until short enough splits each edge into a power of two of
             // pieces; bisection leaves about twice the square of that in triangles.
             const double pieces =

@@ -54,9 +54,10 @@ TriangleTree::TriangleTree(const IndexedMesh& mesh) : mesh_(mesh) {
     for (int t = 0; t < n; ++t) {
         order_[std::size_t(t)] = t;
         const auto& tri = mesh.triangles[std::size_t(t)];
-        centroids_[std::size_t(t)] = (mesh.positions[std::size_t(tri[0])] +
-                                      mesh.positions[std::size_t(tri[1])] +
-                                      mesh.positions[std::size_t(tri[2])]) / 3.0;
+        centroids_[std::size_t(t)] =
+            (mesh.positions[std::size_t(tri[0])] + mesh.positions[std::size_t(tri[1])] +
+             mesh.positions[std::size_t(tri[2])]) /
+            3.0;
     }
     nodes_.reserve(std::size_t(2 * n / kLeafSize + 2));
     build(0, n);
@@ -97,7 +98,9 @@ double TriangleTree::triangleDistance(int triangle, const Eigen::Vector3d& p) co
     const auto& t = mesh_.triangles[std::size_t(triangle)];
     const auto& x = mesh_.positions;
     return (closestPointOnTriangle(p, x[std::size_t(t[0])], x[std::size_t(t[1])],
-                                   x[std::size_t(t[2])]) - p).squaredNorm();
+                                   x[std::size_t(t[2])]) -
+            p)
+        .squaredNorm();
 }
 
 // Branch and bound: the nearer child first, a subtree skipped when its box is

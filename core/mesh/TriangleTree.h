@@ -6,7 +6,6 @@
 #include "mesh/IndexedMesh.h"
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace sf {
@@ -27,7 +26,7 @@ public:
 private:
     struct Node {
         Eigen::Vector3d min, max;
-        int first = 0, count = 0; // a leaf: triangles order_[first, first + count)
+        int first = 0, count = 0;  // a leaf: triangles order_[first, first + count)
         int left = -1, right = -1; // an inner node: its children
     };
 

@@ -18,7 +18,8 @@ void setSkinStage(Project& project, SkinStage stage) {
 SkinStage withSkin(const Project& project, IndexedMesh skin, const SkinRecipe& recipe) {
     SkinStage stage;
     const bool sameSkin = skin == project.skin;
-    stage.importedMesh = recipe.method == SkinMethod::Imported ? IndexedMesh{} : project.sourceMesh();
+    stage.importedMesh =
+        recipe.method == SkinMethod::Imported ? IndexedMesh{} : project.sourceMesh();
     stage.skin = std::move(skin);
     stage.recipe = recipe;
     if (sameSkin) {

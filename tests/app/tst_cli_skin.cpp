@@ -3,7 +3,6 @@
 // removes, show reporting how the skin was made, and exit status 2 with
 // "error: --option: why" and a byte-identical project for every bad request.
 #include "CliRunner.h"
-
 #include "io/ProjectFile.h"
 
 #include <QFile>
@@ -64,10 +63,12 @@ void TestCliSkin::skinReportsTheContractFields_data() {
     QTest::addColumn<QStringList>("options");
     QTest::addColumn<QString>("method");
     QTest::addColumn<int>("faces"); // 0: not known in advance
-    QTest::newRow("loop") << QStringList{"--subdivide", "loop", "--levels", "2"} << "loop" << 16 * 6016;
+    QTest::newRow("loop") << QStringList{"--subdivide", "loop", "--levels", "2"} << "loop"
+                          << 16 * 6016;
     QTest::newRow("sqrt3") << QStringList{"--subdivide", "sqrt3"} << "sqrt3" << 3 * 6016;
     QTest::newRow("edge length") << QStringList{"--edge-length", "0.02"} << "edge_length" << 0;
-    QTest::newRow("decimate") << QStringList{"--target-vertices", "1000"} << "decimate" << 2 * 1000 - 4;
+    QTest::newRow("decimate") << QStringList{"--target-vertices", "1000"} << "decimate"
+                              << 2 * 1000 - 4;
     QTest::newRow("imported") << QStringList{"--imported"} << "imported" << 6016;
 }
 
@@ -154,18 +155,19 @@ void TestCliSkin::badRequestsExitTwoAndKeepTheProject_data() {
                                   << "error: --levels: '1.5' is not a whole number";
     QTest::newRow("unknown scheme") << QStringList{"--subdivide", "butterfly"}
                                     << "error: --subdivide: 'butterfly' is neither loop nor sqrt3";
-    QTest::newRow("target above the source") << QStringList{"--target-vertices", "3011"}
-                                             << "error: --target-vertices: 3011 is above the source's 3010";
+    QTest::newRow("target above the source")
+        << QStringList{"--target-vertices", "3011"}
+        << "error: --target-vertices: 3011 is above the source's 3010";
     QTest::newRow("target of 3") << QStringList{"--target-vertices", "3"}
                                  << "error: --target-vertices: 3 is below 4";
     QTest::newRow("negative target") << QStringList{"--target-vertices", "-5"}
                                      << "error: --target-vertices: '-5' is not a whole number";
-    QTest::newRow("zero edge length") << QStringList{"--edge-length", "0"}
-                                      << "error: --edge-length: 0 is not a positive length";
+    QTest::newRow("zero edge length")
+        << QStringList{"--edge-length", "0"} << "error: --edge-length: 0 is not a positive length";
     QTest::newRow("negative edge length") << QStringList{"--edge-length", "-0.1"}
                                           << "error: --edge-length: -0.1 is not a positive length";
-    QTest::newRow("edge length over the budget") << QStringList{"--edge-length", "1e-5"}
-                                                 << "error: --edge-length: would make about";
+    QTest::newRow("edge length over the budget")
+        << QStringList{"--edge-length", "1e-5"} << "error: --edge-length: would make about";
     QTest::newRow("no method") << QStringList{} << "error: skin: choose one of";
     QTest::newRow("two methods") << QStringList{"--imported", "--edge-length", "1"}
                                  << "error: skin: choose one of";
@@ -189,7 +191,8 @@ void TestCliSkin::badSourcesExitTwoAndKeepTheProject_data() {
     QTest::addColumn<sf::IndexedMesh>("skin");
     QTest::addColumn<QStringList>("options");
     QTest::addColumn<QString>("error");
-    const sf::IndexedMesh sheet{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
+    const sf::IndexedMesh sheet{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}},
+                                {{0, 1, 2}, {0, 2, 3}}};
     // Three triangles on the edge 0-1: OpenMesh's subdividers assume two at most.
     const sf::IndexedMesh fin{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}},
                               {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}};
@@ -197,8 +200,9 @@ void TestCliSkin::badSourcesExitTwoAndKeepTheProject_data() {
                            << ": the imported mesh: has no triangles";
     QTest::newRow("non-manifold") << fin << QStringList{"--target-vertices", "4"}
                                   << ": the imported mesh: is not manifold";
-    QTest::newRow("sqrt3 on an open sheet") << sheet << QStringList{"--subdivide", "sqrt3"}
-                                            << "error: --subdivide: sqrt(3) subdivision needs a closed mesh";
+    QTest::newRow("sqrt3 on an open sheet")
+        << sheet << QStringList{"--subdivide", "sqrt3"}
+        << "error: --subdivide: sqrt(3) subdivision needs a closed mesh";
 }
 
 void TestCliSkin::badSourcesExitTwoAndKeepTheProject() {

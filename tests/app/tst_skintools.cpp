@@ -4,12 +4,10 @@
 // them stale), saved and reopened exactly, undone exactly; a long build can be
 // cancelled and a bad recipe is refused with the project unchanged.
 #include "../core/ShapeFixtures.h"
-
 #include "CoarseEdit.h"
 #include "MainWindow.h"
 #include "ProjectDocument.h"
 #include "SkinTools.h"
-
 #include "io/ProjectFile.h"
 #include "panels/SkinPanel.h"
 #include "panels/WorkflowPanel.h"

@@ -156,8 +156,10 @@ void TestSkinBuilder::closedSubdivisionMultipliesFaces_data() {
     QTest::addColumn<int>("factor");
     for (const char* shape : {"octahedron", "torus", "two boxes"}) {
         for (int levels : {1, 2}) {
-            QTest::addRow("loop %s x%d", shape, levels) << shape << int(SkinMethod::Loop) << levels << 4;
-            QTest::addRow("sqrt3 %s x%d", shape, levels) << shape << int(SkinMethod::Sqrt3) << levels << 3;
+            QTest::addRow("loop %s x%d", shape, levels)
+                << shape << int(SkinMethod::Loop) << levels << 4;
+            QTest::addRow("sqrt3 %s x%d", shape, levels)
+                << shape << int(SkinMethod::Sqrt3) << levels << 3;
         }
     }
 }
@@ -237,7 +239,8 @@ void TestSkinBuilder::edgeSplittingReachesTheTarget() {
     QVERIFY(manifold(skin));
     // Midpoint splits only add points on the source's own triangles.
     QVERIFY(directedHausdorffDistance(skin, source) < 1e-12 * source.bounds().diagonal());
-    QCOMPARE(computeStats(buildSurfaceMesh(skin)).closed, computeStats(buildSurfaceMesh(source)).closed);
+    QCOMPARE(computeStats(buildSurfaceMesh(skin)).closed,
+             computeStats(buildSurfaceMesh(source)).closed);
 }
 
 void TestSkinBuilder::decimationReachesTheTarget_data() {
@@ -272,16 +275,16 @@ void TestSkinBuilder::decimationReachesTheTarget() {
     const double aPriori = sagitta(2.0 * edge / std::sqrt(3.0));
     double largestSagitta = 0.0;
     for (const auto& t : skin.triangles)
-        largestSagitta = std::max(largestSagitta,
-                                  sagitta(circumradius(skin.positions[std::size_t(t[0])],
-                                                       skin.positions[std::size_t(t[1])],
-                                                       skin.positions[std::size_t(t[2])])));
+        largestSagitta =
+            std::max(largestSagitta, sagitta(circumradius(skin.positions[std::size_t(t[0])],
+                                                          skin.positions[std::size_t(t[1])],
+                                                          skin.positions[std::size_t(t[2])])));
     timer.restart();
     const double distance = hausdorffDistance(sphere, skin);
     qInfo("decimated to %d in %lld ms: Hausdorff %.5f (relative %.5f), a priori bound %.5f, "
           "largest sagitta %.5f, Hausdorff in %lld ms",
-          target, buildMs, distance, distance / sphere.bounds().diagonal(), aPriori,
-          largestSagitta, timer.elapsed());
+          target, buildMs, distance, distance / sphere.bounds().diagonal(), aPriori, largestSagitta,
+          timer.elapsed());
     QVERIFY(distance > 0.0);
     QVERIFY(distance <= aPriori);
     QVERIFY(distance <= largestSagitta + 1e-12);
@@ -304,20 +307,27 @@ void TestSkinBuilder::badRecipesAreRefused_data() {
     QTest::addColumn<SkinRecipe>("recipe");
     QTest::addColumn<int>("field");
     // fine sphere: 5120 faces; 5120 * 4^4 = 1.3M fits, 4^5 = 5.2M does not.
-    QTest::newRow("loop over budget") << "fine sphere" << subdivision(SkinMethod::Loop, 5)
-                                      << int(SkinField::Levels);
-    QTest::newRow("sqrt3 over budget") << "fine sphere" << subdivision(SkinMethod::Sqrt3, 7)
-                                       << int(SkinField::Levels);
-    QTest::newRow("no levels") << "sphere" << subdivision(SkinMethod::Loop, 0) << int(SkinField::Levels);
-    QTest::newRow("sqrt3 with a boundary") << "sheet" << subdivision(SkinMethod::Sqrt3, 1)
-                                           << int(SkinField::Method);
+    QTest::newRow("loop over budget")
+        << "fine sphere" << subdivision(SkinMethod::Loop, 5) << int(SkinField::Levels);
+    QTest::newRow("sqrt3 over budget")
+        << "fine sphere" << subdivision(SkinMethod::Sqrt3, 7) << int(SkinField::Levels);
+    QTest::newRow("no levels") << "sphere" << subdivision(SkinMethod::Loop, 0)
+                               << int(SkinField::Levels);
+    QTest::newRow("sqrt3 with a boundary")
+        << "sheet" << subdivision(SkinMethod::Sqrt3, 1) << int(SkinField::Method);
     QTest::newRow("zero edge length") << "sphere" << edgeSplit(0.0) << int(SkinField::EdgeLength);
-    QTest::newRow("negative edge length") << "sphere" << edgeSplit(-0.1) << int(SkinField::EdgeLength);
-    QTest::newRow("edge length over budget") << "sphere" << edgeSplit(1e-4) << int(SkinField::EdgeLength);
-    QTest::newRow("target above the source") << "sphere" << decimation(643) << int(SkinField::TargetVertices);
-    QTest::newRow("target below the boundary") << "sheet" << decimation(20) << int(SkinField::TargetVertices);
-    QTest::newRow("target below a tetrahedron") << "sphere" << decimation(3) << int(SkinField::TargetVertices);
-    QTest::newRow("empty source") << "empty" << subdivision(SkinMethod::Loop, 1) << int(SkinField::Source);
+    QTest::newRow("negative edge length")
+        << "sphere" << edgeSplit(-0.1) << int(SkinField::EdgeLength);
+    QTest::newRow("edge length over budget")
+        << "sphere" << edgeSplit(1e-4) << int(SkinField::EdgeLength);
+    QTest::newRow("target above the source")
+        << "sphere" << decimation(643) << int(SkinField::TargetVertices);
+    QTest::newRow("target below the boundary")
+        << "sheet" << decimation(20) << int(SkinField::TargetVertices);
+    QTest::newRow("target below a tetrahedron")
+        << "sphere" << decimation(3) << int(SkinField::TargetVertices);
+    QTest::newRow("empty source") << "empty" << subdivision(SkinMethod::Loop, 1)
+                                  << int(SkinField::Source);
 }
 
 void TestSkinBuilder::badRecipesAreRefused() {
@@ -357,7 +367,8 @@ void TestSkinBuilder::closestPointOnTriangleByRegion() {
     QFETCH(Eigen::Vector3d, p);
     QFETCH(Eigen::Vector3d, closest);
     const Eigen::Vector3d q = closestPointOnTriangle(p, {0, 0, 0}, {2, 0, 0}, {0, 2, 0});
-    QVERIFY2((q - closest).norm() < 1e-14, qPrintable(QString("%1 %2 %3").arg(q.x()).arg(q.y()).arg(q.z())));
+    QVERIFY2((q - closest).norm() < 1e-14,
+             qPrintable(QString("%1 %2 %3").arg(q.x()).arg(q.y()).arg(q.z())));
 }
 
 // A planar sheet and its copy moved by d along the plane's normal: every vertex
@@ -414,7 +425,7 @@ void TestSkinBuilder::hausdorffTakesBothDirections() {
 }
 
 void TestSkinBuilder::hausdorffIsFastOnLargeMeshes() {
-    const IndexedMesh sphere = icosphere(5);  // 10242 vertices
+    const IndexedMesh sphere = icosphere(5); // 10242 vertices
     const IndexedMesh fine = built(icosphere(3), subdivision(SkinMethod::Loop, 3)); // 40962
     QElapsedTimer timer;
     timer.start();

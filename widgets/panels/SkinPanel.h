@@ -8,7 +8,6 @@
 #include "mesh/SkinRecipe.h"
 
 #include <QWidget>
-
 #include <cstddef>
 
 class QComboBox;
