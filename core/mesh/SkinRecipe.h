@@ -25,36 +25,15 @@ struct SkinRecipe {
 };
 
 inline constexpr ParameterInfo kSkinLevels{
-    .key = "levels",
-    .label = "Levels",
-    .unit = "",
-    .minimum = 1,
-    .maximum = 8,
-    .minimumIncluded = true,
-    .maximumIncluded = true,
-    .defaultValue = 1,
-    .tooltip = "Subdivision steps: each multiplies the faces by 4 (Loop) or 3 (sqrt(3))"};
+    "levels", "Levels", "", 1, 8, true, true, 1,
+    "Subdivision steps: each multiplies the faces by 4 (Loop) or 3 (sqrt(3))"};
 inline constexpr ParameterInfo kSkinEdgeLength{
-    .key = "edge_length",
-    .label = "Longest edge",
-    .unit = "m",
-    .minimum = 0.0,
-    .maximum = 1e4,
-    .minimumIncluded = false,
-    .maximumIncluded = true,
-    .defaultValue = 0.01,
-    .tooltip = "Edges longer than this are split at their midpoints, longest first"};
+    "edge_length", "Longest edge", "m", 0, 1e4, false, true, 0.01,
+    "Edges longer than this are split at their midpoints, longest first"};
 inline constexpr ParameterInfo kSkinTargetVertices{
-    .key = "target_vertices",
-    .label = "Target vertices",
-    .unit = "",
-    .minimum = 4,
-    .maximum = 1e9,
-    .minimumIncluded = true,
-    .maximumIncluded = true,
-    .defaultValue = 1000,
-    .tooltip = "Quadric decimation collapses edges until this many vertices remain; boundary "
-               "vertices never move or go"};
+    "target_vertices", "Target vertices", "", 4, 1e9, true, true, 1000,
+    "Quadric decimation collapses edges until this many vertices remain; boundary "
+    "vertices never move or go"};
 
 // A skin of more faces than this is refused before any work (about 0.5 GB as an
 // OpenMesh mesh, and more than the run time embeds at interactive rates).
