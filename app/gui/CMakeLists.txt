@@ -5,6 +5,8 @@ add_library(stampforge_gui STATIC
   AccurateEdit.cpp
   UpAxisEdit.cpp
   UpAxisChoice.cpp
+  SkinEdit.cpp
+  SkinTools.cpp
   AccurateSolveJob.cpp
   AccurateTools.cpp
   CoarseTools.cpp

@@ -11,11 +11,13 @@
 #include "Settings.h"
 #include "UpAxisChoice.h"
 #include "UpAxisEdit.h"
+#include "SkinTools.h"
 
 #include "common/Error.h"
 #include "panels/AccuratePanel.h"
 #include "panels/CoarsePanel.h"
 #include "panels/ProjectSummaryPanel.h"
+#include "panels/SkinPanel.h"
 #include "panels/WorkflowPanel.h"
 #include "viewport/Viewport.h"
 
@@ -68,6 +70,7 @@ MainWindow::MainWindow(QWidget* parent)
     gridPreview_ = new GridPreview(document_, viewport_, coarsePanel_, this);
     accurateTools_ =
         new AccurateTools(document_, viewport_, accuratePanel_, coarseTools_->probe(), this);
+    skinTools_ = new SkinTools(document_, viewport_, skinPanel_, this);
     createMenus();
     statusCounts_ = new QLabel(this);
     statusProbe_ = new QLabel(this);
@@ -83,6 +86,11 @@ MainWindow::MainWindow(QWidget* parent)
     connect(accurateTools_, &AccurateTools::solved, this,
             [this](const QString& summary) { statusBar()->showMessage(summary, 15000); });
     connect(document_, &ProjectDocument::accurateChanged, this, &MainWindow::refreshAccurate);
+    connect(document_, &ProjectDocument::skinChanged, this, &MainWindow::refreshFromDocument);
+    connect(skinTools_, &SkinTools::logged, this, &MainWindow::log);
+    connect(skinTools_, &SkinTools::failed, this, [this](const QString& t, const QString& m) {
+        showError(t, m, tr("The project is unchanged. Change the setting named in the message."));
+    });
     connect(coarseTools_, &CoarseTools::failed, this, [this](const QString& title, const QString& m) {
         showError(title, m, tr("The project is unchanged."));
     });
@@ -150,6 +158,7 @@ MainWindow::~MainWindow() {
     // While the viewport still exists: the probe hands it back at rest, solves end.
     coarseTools_->probe()->stop();
     accurateTools_->shutDown();
+    skinTools_->shutDown();
 }
 
 void MainWindow::createActions() {
@@ -262,6 +271,12 @@ void MainWindow::createDocks() {
     summary_ = new widgets::ProjectSummaryPanel(this);
     addDock(tr("Properties"), "propertiesDock", summary_, Qt::RightDockWidgetArea);
     connect(summary_, &widgets::ProjectSummaryPanel::upAxisChosen, this, &MainWindow::changeUpAxis);
+    skinPanel_ = new widgets::SkinPanel(this);
+    auto* skinScroll = new QScrollArea(this);
+    skinScroll->setWidget(skinPanel_);
+    skinScroll->setWidgetResizable(true);
+    skinScroll->setFrameShape(QFrame::NoFrame);
+    addDock(tr("Skin"), "skinDock", skinScroll, Qt::RightDockWidgetArea);
     coarsePanel_ = new widgets::CoarsePanel(this);
     auto* coarseScroll = new QScrollArea(this);
     coarseScroll->setWidget(coarsePanel_);
@@ -274,13 +289,15 @@ void MainWindow::createDocks() {
     accurateScroll->setWidgetResizable(true);
     accurateScroll->setFrameShape(QFrame::NoFrame);
     addDock(tr("Accurate Model"), "accurateDock", accurateScroll, Qt::RightDockWidgetArea);
-    tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("coarseDock"));
+    tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("skinDock"));
+    tabifyDockWidget(findChild<QDockWidget*>("skinDock"), findChild<QDockWidget*>("coarseDock"));
     tabifyDockWidget(findChild<QDockWidget*>("coarseDock"), findChild<QDockWidget*>("accurateDock"));
     connect(coarsePanel_, &widgets::CoarsePanel::buildRequested, this, &MainWindow::buildCoarse);
     connect(workflow_, &widgets::WorkflowPanel::stageSelected, this,
             [this](widgets::WorkflowPanel::Stage stage) {
                 using Stage = widgets::WorkflowPanel::Stage;
-                const char* dock = stage == Stage::Coarse     ? "coarseDock"
+                const char* dock = stage == Stage::Mesh       ? "skinDock"
+                                   : stage == Stage::Coarse   ? "coarseDock"
                                    : stage == Stage::Accurate ? "accurateDock"
                                                               : "propertiesDock";
                 findChild<QDockWidget*>(dock)->raise();
@@ -321,9 +338,12 @@ void MainWindow::refreshFromDocument() {
         viewport_->clearSkin();
     }
     summary_->showProject(has ? &document_->project() : nullptr);
+    skinTools_->refresh();
     workflow_->setState(widgets::WorkflowPanel::Stage::Mesh,
                         has ? widgets::WorkflowPanel::State::Done
-                            : widgets::WorkflowPanel::State::NotStarted);
+                            : widgets::WorkflowPanel::State::NotStarted,
+                        has ? QString::fromStdString(describe(document_->project().skinRecipe))
+                            : QString());
     const QLocale locale;
     statusCounts_->setText(
         has ? tr("Mesh: %1 vertices, %2 faces")
@@ -334,6 +354,20 @@ void MainWindow::refreshFromDocument() {
     closeAction_->setEnabled(has);
     refreshCoarse();
     refreshTitle();
+}
+
+// A grid stage: done when built; stale when a skin edit removed its grid.
+widgets::WorkflowPanel::State MainWindow::stageState(bool built) const {
+    using State = widgets::WorkflowPanel::State;
+    if (built)
+        return State::Done;
+    return document_->hasProject() && document_->gridsStale() ? State::Stale : State::NotStarted;
+}
+
+QString MainWindow::stageDetail() const {
+    return document_->hasProject() && document_->gridsStale()
+               ? tr("the skin changed: build again")
+               : QString();
 }
 
 void MainWindow::refreshCoarse() {
@@ -350,11 +384,9 @@ void MainWindow::refreshCoarse() {
     coarsePanel_->setEnabled(has);
     if (!coarseTools_->probe()->running())
         statusProbe_->clear();
-    workflow_->setState(widgets::WorkflowPanel::Stage::Coarse,
-                        has && coarse ? widgets::WorkflowPanel::State::Done
-                                      : widgets::WorkflowPanel::State::NotStarted,
+    workflow_->setState(widgets::WorkflowPanel::Stage::Coarse, stageState(has && coarse),
                         has && coarse ? tr("%1 elements").arg(coarse->grid.elementCount())
-                                      : QString());
+                                      : stageDetail());
     refreshAccurate();
 }
 
@@ -362,10 +394,9 @@ void MainWindow::refreshAccurate() {
     const auto& accurate = document_->project().accurate;
     const bool has = document_->hasProject() && accurate;
     accurateTools_->refresh();
-    workflow_->setState(widgets::WorkflowPanel::Stage::Accurate,
-                        has ? widgets::WorkflowPanel::State::Done
-                            : widgets::WorkflowPanel::State::NotStarted,
-                        has ? tr("%1 elements").arg(accurate->grid.elementCount()) : QString());
+    workflow_->setState(widgets::WorkflowPanel::Stage::Accurate, stageState(has),
+                        has ? tr("%1 elements").arg(accurate->grid.elementCount())
+                            : stageDetail());
 }
 
 void MainWindow::changeUpAxis(UpAxis up) {
@@ -627,6 +658,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     coarseWatcher_->waitForFinished();
     coarseTools_->probe()->stop();
     accurateTools_->shutDown();
+    skinTools_->shutDown();
     recovery_->discard();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());

@@ -7,6 +7,7 @@
 #include "mesh/IndexedMesh.h"
 #include "mesh/MeshRepair.h"
 #include "mesh/UpAxis.h"
+#include "mesh/SkinRecipe.h"
 #include "mesh/Voxeliser.h"
 #include "sim/accurate/AccurateSettings.h"
 #include "sim/coarse/CoarseModel.h"
@@ -75,11 +76,19 @@ struct Project {
     IndexedMesh skin;
     SkinSource skinSource;
     UpAxis up = kDefaultUpAxis; // of the skin's coordinates: gravity, bottom, press, views
+    // How the skin was made from the imported mesh. Unless it is the imported mesh
+    // as is, importedMesh keeps that mesh (empty otherwise), so that every recipe
+    // starts from it and none compounds on an earlier one.
+    SkinRecipe skinRecipe;
+    IndexedMesh importedMesh;
     std::optional<CoarseSetup> coarse;
     std::optional<AccurateSetup> accurate;
     ProbeSetup probe;
     std::vector<Trajectory> trajectories;
 
+    const IndexedMesh& sourceMesh() const {
+        return skinRecipe.method == SkinMethod::Imported ? skin : importedMesh;
+    }
     bool operator==(const Project&) const = default;
 };
 

@@ -20,3 +20,4 @@ stampforge_add_test(tst_upaxis
   SOURCES tst_upaxis.cpp MeshFixtures.cpp ShapeFixtures.cpp
   LIBS stampforge_core
   LABEL core)
+stampforge_add_test(tst_skinbuilder SOURCES tst_skinbuilder.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
