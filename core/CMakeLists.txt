@@ -18,6 +18,7 @@ add_library(stampforge_core STATIC
   mesh/ShellLayers.cpp
   mesh/SkinRecipe.cpp
   mesh/SkinBuilder.cpp
+  mesh/TriangleGeometry.cpp
   mesh/TriangleTree.cpp
   mesh/HausdorffDistance.cpp
   project/AccurateStage.cpp
@@ -39,7 +40,6 @@ add_library(stampforge_core STATIC
   sim/coarse/CoarseModel.cpp
   sim/coarse/CoarseStep.cpp
   # sim/contact: the probe against the coarse skin
-  sim/contact/TriangleGeometry.cpp
   sim/contact/SkinTriangleIndex.cpp
   sim/contact/ProbeContact.cpp
   sim/contact/ProbeSimulation.cpp

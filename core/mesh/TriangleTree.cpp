@@ -1,5 +1,7 @@
 #include "mesh/TriangleTree.h"
 
+#include "mesh/TriangleGeometry.h"
+
 #include <algorithm>
 #include <cassert>
 #include <limits>
@@ -16,35 +18,6 @@ double boxSquaredDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& min,
 }
 
 } // namespace
-
-Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-    const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0.0 && d2 <= 0.0)
-        return a;
-    const Eigen::Vector3d bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0.0 && d4 <= d3)
-        return b;
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-        return a + d1 / (d1 - d3) * ab;
-    const Eigen::Vector3d cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0.0 && d5 <= d6)
-        return c;
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-        return a + d2 / (d2 - d6) * ac;
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
-        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    const double denominator = va + vb + vc;
-    if (denominator <= 0.0) // a degenerate triangle: its vertices' regions cover it
-        return (p - a).squaredNorm() < (p - b).squaredNorm() ? a : b;
-    return a + ab * (vb / denominator) + ac * (vc / denominator);
-}
 
 TriangleTree::TriangleTree(const IndexedMesh& mesh) : mesh_(mesh) {
     assert(!mesh.triangles.empty());
@@ -98,7 +71,7 @@ double TriangleTree::triangleDistance(int triangle, const Eigen::Vector3d& p) co
     const auto& t = mesh_.triangles[std::size_t(triangle)];
     const auto& x = mesh_.positions;
     return (closestPointOnTriangle(p, x[std::size_t(t[0])], x[std::size_t(t[1])],
-                                   x[std::size_t(t[2])]) -
+                                   x[std::size_t(t[2])]).point -
             p)
         .squaredNorm();
 }

@@ -10,11 +10,6 @@
 
 namespace sf {
 
-// The closest point on triangle (a, b, c) to p (Ericson, Real-Time Collision
-// Detection, 5.1.5: by the Voronoi regions of the vertices, edges and face).
-Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c);
-
 class TriangleTree {
 public:
     // `mesh` must outlive the tree; it must have at least one triangle.

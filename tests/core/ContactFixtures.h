@@ -7,7 +7,7 @@
 #include "mesh/IndexedMesh.h"
 #include "mesh/MeshRepair.h"
 #include "sim/contact/ProbeContact.h"
-#include "sim/contact/TriangleGeometry.h"
+#include "mesh/TriangleGeometry.h"
 
 #include <cmath>
 #include <limits>

@@ -11,7 +11,7 @@
 #include "sim/contact/ProbeContact.h"
 #include "sim/contact/ProbeSimulation.h"
 #include "sim/contact/SkinTriangleIndex.h"
-#include "sim/contact/TriangleGeometry.h"
+#include "mesh/TriangleGeometry.h"
 #include "mesh/Voxeliser.h"
 #include "sim/fem/Supports.h"
 #include "train/PressPoint.h"

@@ -8,6 +8,7 @@
 #include "mesh/MeshStats.h"
 #include "mesh/SkinBuilder.h"
 #include "mesh/SurfaceMesh.h"
+#include "mesh/TriangleGeometry.h"
 #include "mesh/TriangleTree.h"
 
 #include <Eigen/Geometry>
@@ -366,7 +367,7 @@ void TestSkinBuilder::closestPointOnTriangleByRegion_data() {
 void TestSkinBuilder::closestPointOnTriangleByRegion() {
     QFETCH(Eigen::Vector3d, p);
     QFETCH(Eigen::Vector3d, closest);
-    const Eigen::Vector3d q = closestPointOnTriangle(p, {0, 0, 0}, {2, 0, 0}, {0, 2, 0});
+    const Eigen::Vector3d q = closestPointOnTriangle(p, {0, 0, 0}, {2, 0, 0}, {0, 2, 0}).point;
     QVERIFY2((q - closest).norm() < 1e-14,
              qPrintable(QString("%1 %2 %3").arg(q.x()).arg(q.y()).arg(q.z())));
 }

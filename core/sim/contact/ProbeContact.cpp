@@ -1,6 +1,6 @@
 #include "sim/contact/ProbeContact.h"
 
-#include "sim/contact/TriangleGeometry.h"
+#include "mesh/TriangleGeometry.h"
 
 #include <Eigen/Geometry>
 

@@ -24,7 +24,7 @@
 #include "mesh/IndexedMesh.h"
 #include "sim/contact/SkinTriangleIndex.h"
 #include "sim/contact/ToolPose.h"
-#include "sim/contact/TriangleGeometry.h"
+#include "mesh/TriangleGeometry.h"
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 #include "sim/contact/SkinTriangleIndex.h"
 
-#include "sim/contact/TriangleGeometry.h"
+#include "mesh/TriangleGeometry.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "sim/contact/TriangleGeometry.h"
+#include "mesh/TriangleGeometry.h"
 
 #include <Eigen/Geometry>
 
