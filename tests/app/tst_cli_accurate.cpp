@@ -63,6 +63,7 @@ private slots:
     void realWorldMeshPress();
     void frameThatCannotConvergeExitsOne();
     void manyFailedFramesListedUpToTwenty();
+    void footprintHoldsMoreThanTheTouchedSet();
     void badOptionsExitTwo_data();
     void badOptionsExitTwo();
     void needsTheAccurateGrid();
@@ -197,6 +198,22 @@ void TestCliAccurate::manyFailedFramesListedUpToTwenty() {
              r.err.constData());
 }
 
+// The tandem constraint over the tool's footprint holds more skin vertices
+// than the touched set, and both runs converge.
+void TestCliAccurate::footprintHoldsMoreThanTheTouchedSet() {
+    const Result touched = run({"accurate", capsule_, "--frames", "24", "--json"});
+    const Result footprint = run({"accurate", capsule_, "--frames", "24", "--constraint", "footprint", "--json"});
+    QVERIFY2(touched.exitCode == 0, touched.err.constData());
+    QVERIFY2(footprint.exitCode == 0, footprint.err.constData());
+    QCOMPARE(touched.json["constraint"].toString(), QString("touched"));
+    QCOMPARE(footprint.json["constraint"].toString(), QString("footprint"));
+    QVERIFY(touched.json["max_constraint_vertices"].toInt() > 0);
+    QVERIFY2(footprint.json["max_constraint_vertices"].toInt() > touched.json["max_constraint_vertices"].toInt(),
+             qPrintable(QString("%1 vs %2").arg(footprint.json["max_constraint_vertices"].toInt())
+                            .arg(touched.json["max_constraint_vertices"].toInt())));
+    QCOMPARE(footprint.json["converged_frames"].toInt(), 24);
+}
+
 void TestCliAccurate::badOptionsExitTwo_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
@@ -208,6 +225,8 @@ void TestCliAccurate::badOptionsExitTwo_data() {
     QTest::newRow("threads") << QStringList{"--threads", "-1"} << "--threads";
     QTest::newRow("frames") << QStringList{"--frames", "2"} << "--frames";
     QTest::newRow("unknown") << QStringList{"--accurate-cells", "4"} << "accurate-cells";
+    QTest::newRow("constraint region") << QStringList{"--constraint", "everywhere"} << "--constraint";
+    QTest::newRow("negative margin") << QStringList{"--footprint-margin", "-1"} << "--footprint-margin";
 }
 
 void TestCliAccurate::badOptionsExitTwo() {

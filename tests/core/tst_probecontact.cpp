@@ -244,7 +244,7 @@ void TestProbeContact::generatedPressOnACoarseMesh() {
     const double radius = 0.5 * test::meanEdgeLength(skin);
     ProbeSimulation sim(grid, settings, skin, radius);
     const int frames = 120;
-    const Trajectory press = generatedTrajectory(skin, GeneratedMove::Press, 0.2, radius, frames);
+    const Trajectory press = generatedTrajectory(skin, UpAxis::PlusZ, GeneratedMove::Press, 0.2, radius, frames);
     const int holdBegin = frames * 4 / 10, holdEnd = holdBegin + frames / 10;
     std::vector<Eigen::Vector3d> deformed;
     for (int f = 0; f < press.frameCount(); ++f) {

@@ -2,7 +2,7 @@
 // probe (10 m/s), a probe that teleports into the object, a press to 90% of the
 // thickness. In each: positions stay finite, the energy stays bounded, and the
 // object returns to rest after the tool has left.
-#include "mesh/MeshRepair.h"
+#include "ContactFixtures.h"
 #include "mesh/Voxeliser.h"
 #include "sim/contact/ProbeSimulation.h"
 #include "sim/fem/Supports.h"
@@ -16,33 +16,8 @@ namespace {
 
 // A 0.2 x 0.1 x 0.1 m block (a hand-sized, soft object), its bottom fixed. The
 // skin is finely tessellated (16 x 16 quads a face).
-IndexedMesh fineBoxSkin(const Eigen::Vector3d& size, int n) {
-    IndexedMesh soup;
-    auto quad = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-        for (int i = 0; i < n; ++i)
-            for (int j = 0; j < n; ++j) {
-                const Eigen::Vector3d p = o + u * i / n + v * j / n;
-                const int b = static_cast<int>(soup.positions.size());
-                soup.positions.insert(soup.positions.end(),
-                                      {p, p + u / n, p + u / n + v / n, p + v / n});
-                soup.triangles.push_back({b, b + 1, b + 2});
-                soup.triangles.push_back({b, b + 2, b + 3});
-            }
-    };
-    const Eigen::Vector3d x(size.x(), 0, 0), y(0, size.y(), 0), z(0, 0, size.z());
-    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-    quad(zero, y, x);     // bottom, facing -z
-    quad(z, x, y);        // top
-    quad(zero, x, z);     // front, -y
-    quad(y, z, x);        // back
-    quad(zero, z, y);     // left, -x
-    quad(x, y, z);        // right
-    RepairReport report;
-    return repairMesh(soup, report);
-}
-
 struct Block {
-    IndexedMesh skin = fineBoxSkin({0.2, 0.1, 0.1}, 16);
+    IndexedMesh skin = test::boxSkin({0.2, 0.1, 0.1}, 16);
     HexGrid grid;
     CoarseSettings settings;
     Block() {
