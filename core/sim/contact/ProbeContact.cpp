@@ -169,15 +169,29 @@ std::optional<ProbeContact::Push> ProbeContact::pushOf(const Eigen::VectorXd& x,
 
 // Orders the candidates deepest first, so that a press is resolved from its
 // centre outwards: the first push is then the straightest, and the order of
-// the triangles does not tilt the whole push. On the frame's last substep,
-// records the touched triangles before any push: the contact as found.
+// the triangles does not tilt the whole push. Keeps for the sweeps only the
+// triangles the pushes can reach: a push moves skin by about its depth (a
+// vertex on a node by up to twice that), so those farther from the sphere
+// than a few times the deepest penetration stay where they are. On the
+// frame's last substep, records the touched triangles before any push: the
+// contact as found.
 void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
                                 double radius, const Eigen::Vector3d& stepMotion, bool record) {
     byDepth_.clear();
+    double deepest = 0.0;
     for (int t : candidates_) {
         const auto push = pushOf(x, t, centre, radius, stepMotion);
-        byDepth_.emplace_back(push ? -std::max(push->depth, 0.0) : 0.0, t);
-        if (!push || !record)
+        if (!push) {
+            const auto& tri = skin_.triangles[std::size_t(t)];
+            const ClosestPoint q = closestPointOnTriangle(
+                centre, embeddedPoint(embedding_.weights, x, tri[0]),
+                embeddedPoint(embedding_.weights, x, tri[1]), embeddedPoint(embedding_.weights, x, tri[2]));
+            byDepth_.emplace_back(std::max(0.0, (q.point - centre).norm() - radius), t);
+            continue;
+        }
+        byDepth_.emplace_back(-std::max(push->depth, 0.0), t);
+        deepest = std::max(deepest, push->depth);
+        if (!record)
             continue;
         const double planeRadius = std::sqrt(std::max(0.0, radius * radius - push->height * push->height));
         const auto& [a, b, c] = push->corner;
@@ -186,8 +200,11 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
                             push->depth, cut.area, 0.5 * (b - a).cross(c - a).norm()});
     }
     std::sort(byDepth_.begin(), byDepth_.end());
-    for (std::size_t k = 0; k < byDepth_.size(); ++k)
-        candidates_[k] = byDepth_[k].second;
+    const double reach = kContactMargin * radius + 4.0 * deepest;
+    nearby_.clear();
+    for (const auto& [key, t] : byDepth_)
+        if (key <= reach)
+            nearby_.push_back(t);
 }
 
 // Pushes triangle t out of the sphere. `frameMotion` is given on the frame's
@@ -296,7 +313,7 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
             const Eigen::Vector3d* frameMotion = s == substeps ? &move : nullptr;
             orderByDepth(x, centre, tool.radius, stepMotion, frameMotion != nullptr);
             for (int sweep = 0; sweep < settings_.iterations; ++sweep)
-                for (int t : candidates_)
+                for (int t : nearby_)
                     pushTriangle(x, t, centre, tool.radius, stepMotion, frameMotion);
         }
     }

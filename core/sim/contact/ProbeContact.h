@@ -145,8 +145,9 @@ private:
     std::vector<char> fixed_;
     ContactSettings settings_;
     ContactState state_;
-    std::vector<int> candidates_;   // triangles near the tool's swept sphere, deepest first
-    std::vector<std::pair<double, int>> byDepth_; // (-depth, triangle): the sort
+    std::vector<int> candidates_;   // triangles near the tool's swept sphere
+    std::vector<std::pair<double, int>> byDepth_; // (-depth or gap, triangle): the sort
+    std::vector<int> nearby_;       // the candidates a substep's pushes can reach, deepest first
     std::vector<Touch> touches_;    // per touched triangle, as found
     std::vector<int> vertexMark_;   // == mark_: seen in this search
     int mark_ = 0;
