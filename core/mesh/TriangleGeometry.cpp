@@ -107,6 +107,14 @@ DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, cons
     result.centroid = onPlane;
     if (!(radius > 0.0) || !(twiceArea > 0.0))
         return result;
+    // The triangle wholly inside the disc: all of it.
+    const double r2 = radius * radius;
+    if ((a - onPlane).squaredNorm() <= r2 && (b - onPlane).squaredNorm() <= r2 &&
+        (c - onPlane).squaredNorm() <= r2) {
+        result.area = 0.5 * twiceArea;
+        result.centroid = (a + b + c) / 3.0;
+        return result;
+    }
     auto planar = [&](const Eigen::Vector3d& v) {
         const Eigen::Vector3d d = v - onPlane;
         return Eigen::Vector2d(d.dot(e1), d.dot(e2));

@@ -86,12 +86,34 @@ ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embeddi
                            const std::vector<std::array<int, 8>>& elements,
                            std::vector<double> nodeMass, std::vector<char> fixed,
                            ContactSettings settings)
-    : skin_(restSkin), embedding_(embedding), index_(restSkin, embedding, elements),
+    : skin_(restSkin), embedding_(embedding), elements_(elements),
+      index_(restSkin, embedding, elements),
       outward_(outwardSigns(restSkin)), nodeMass_(std::move(nodeMass)), fixed_(std::move(fixed)),
       settings_(settings),
       vertexMark_(restSkin.positions.size(), 0), before_(3 * nodeMass_.size()),
       previousX_(3 * nodeMass_.size()) {
     vertexNeighbours(restSkin, neighbourStart_, neighbours_);
+    // The embedding's trilinear weights, in the element's corner order.
+    cornerWeights_.resize(restSkin.positions.size());
+    for (std::size_t v = 0; v < cornerWeights_.size(); ++v)
+        for (std::size_t a = 0; a < 8; ++a) {
+            double w = 1.0;
+            for (std::size_t axis = 0; axis < 3; ++axis)
+                w *= kHexCorners[a][axis] ? embedding.local[v][int(axis)] : 1.0 - embedding.local[v][int(axis)];
+            cornerWeights_[v][a] = w;
+        }
+}
+
+// Skin vertex v from node positions x: the trilinear weights of its element's
+// corners (the embedding's row, in corner order), without the sparse row's
+// indirection.
+Eigen::Vector3d ProbeContact::skinPoint(const Eigen::VectorXd& x, int v) const {
+    const auto& nodes = elements_[std::size_t(embedding_.elementOf[std::size_t(v)])];
+    const auto& w = cornerWeights_[std::size_t(v)];
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (std::size_t a = 0; a < 8; ++a)
+        s += w[a] * x.segment<3>(3 * nodes[a]);
+    return s;
 }
 
 // Moves the free nodes under the point sum_i b_i s_i of a triangle so that the
@@ -101,31 +123,42 @@ void ProbeContact::movePoint(Eigen::VectorXd& x, const std::array<int, 3>& trian
                              const Eigen::Vector3d& barycentric, const Eigen::Vector3d& delta) {
     std::array<std::pair<int, double>, 24> coefficient;
     int n = 0;
+    const int e0 = embedding_.elementOf[std::size_t(triangle[0])];
+    const bool oneElement = embedding_.elementOf[std::size_t(triangle[1])] == e0 &&
+                            embedding_.elementOf[std::size_t(triangle[2])] == e0;
     for (int i = 0; i < 3; ++i) {
-        if (barycentric[i] == 0.0)
-            continue;
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(embedding_.weights,
-                                                                             triangle[std::size_t(i)]);
-             it; ++it) {
-            const int node = int(it.col());
-            if (fixed_[std::size_t(node)])
+        const int v = triangle[std::size_t(i)];
+        const auto& nodes = elements_[std::size_t(embedding_.elementOf[std::size_t(v)])];
+        for (std::size_t a = 0; a < 8; ++a) {
+            const double c = barycentric[i] * cornerWeights_[std::size_t(v)][a];
+            if (oneElement) { // the usual case: the same 8 nodes for all three
+                if (i == 0)
+                    coefficient[a] = {nodes[a], c};
+                else
+                    coefficient[a].second += c;
                 continue;
+            }
             auto slot = std::find_if(coefficient.begin(), coefficient.begin() + n,
-                                     [node](const auto& c) { return c.first == node; });
+                                     [&](const auto& k) { return k.first == nodes[a]; });
             if (slot == coefficient.begin() + n)
-                coefficient[std::size_t(n++)] = {node, 0.0};
-            slot->second += barycentric[i] * it.value();
+                coefficient[std::size_t(n++)] = {nodes[a], 0.0};
+            slot->second += c;
         }
     }
+    if (oneElement)
+        n = 8;
     double denominator = 0.0;
-    for (int k = 0; k < n; ++k)
-        denominator += coefficient[std::size_t(k)].second * coefficient[std::size_t(k)].second /
-                       nodeMass_[std::size_t(coefficient[std::size_t(k)].first)];
+    for (int k = 0; k < n; ++k) {
+        const auto [node, c] = coefficient[std::size_t(k)];
+        if (!fixed_[std::size_t(node)])
+            denominator += c * c / nodeMass_[std::size_t(node)];
+    }
     if (!(denominator > 0.0))
         return; // held by fixed nodes only: the support wins
     for (int k = 0; k < n; ++k) {
         const auto [node, c] = coefficient[std::size_t(k)];
-        x.segment<3>(3 * node) += (c / nodeMass_[std::size_t(node)] / denominator) * delta;
+        if (!fixed_[std::size_t(node)])
+            x.segment<3>(3 * node) += (c / nodeMass_[std::size_t(node)] / denominator) * delta;
     }
 }
 
@@ -138,7 +171,7 @@ std::optional<ProbeContact::Push> ProbeContact::pushOf(const Eigen::VectorXd& x,
     const auto& tri = skin_.triangles[std::size_t(t)];
     Push push;
     for (int i = 0; i < 3; ++i)
-        push.corner[std::size_t(i)] = embeddedPoint(embedding_.weights, x, tri[std::size_t(i)]);
+        push.corner[std::size_t(i)] = skinPoint(x, tri[std::size_t(i)]);
     const auto& [a, b, c] = push.corner;
     push.closest = closestPointOnTriangle(centre, a, b, c);
     const Eigen::Vector3d offset = centre - push.closest.point;
@@ -184,8 +217,7 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
         if (!push) {
             const auto& tri = skin_.triangles[std::size_t(t)];
             const ClosestPoint q = closestPointOnTriangle(
-                centre, embeddedPoint(embedding_.weights, x, tri[0]),
-                embeddedPoint(embedding_.weights, x, tri[1]), embeddedPoint(embedding_.weights, x, tri[2]));
+                centre, skinPoint(x, tri[0]), skinPoint(x, tri[1]), skinPoint(x, tri[2]));
             byDepth_.emplace_back(std::max(0.0, (q.point - centre).norm() - radius), t);
             continue;
         }
@@ -210,19 +242,20 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
 // Pushes triangle t out of the sphere. `frameMotion` is given on the frame's
 // last substep, where friction acts on the motion relative to the tool since
 // the last frame (Macklin et al. 2014, Sec. 6.1).
-void ProbeContact::pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
+bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
                                 double radius, const Eigen::Vector3d& stepMotion,
                                 const Eigen::Vector3d* frameMotion) {
     const auto push = pushOf(x, t, centre, radius, stepMotion);
-    if (!push || !(push->depth > 0.0))
-        return;
+    // Depths below a billionth of the radius are round-off of an earlier push.
+    if (!push || !(push->depth > 1e-9 * radius))
+        return false;
     const auto& tri = skin_.triangles[std::size_t(t)];
     const Eigen::Vector3d& b = push->closest.barycentric;
     Eigen::Vector3d delta = push->depth * push->direction;
     if (frameMotion && havePrevious_ && settings_.friction > 0.0) {
         Eigen::Vector3d previous = Eigen::Vector3d::Zero();
         for (int i = 0; i < 3; ++i)
-            previous += b[i] * embeddedPoint(embedding_.weights, previousX_, tri[std::size_t(i)]);
+            previous += b[i] * skinPoint(previousX_, tri[std::size_t(i)]);
         const Eigen::Vector3d relative = (push->closest.point + delta - previous) - *frameMotion;
         const Eigen::Vector3d tangential = relative - relative.dot(push->direction) * push->direction;
         const double slip = tangential.norm();
@@ -230,6 +263,7 @@ void ProbeContact::pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d
         delta -= slip <= limit ? tangential : Eigen::Vector3d(tangential * (limit / slip));
     }
     movePoint(x, tri, b, delta);
+    return true;
 }
 
 void ProbeContact::summarise(const Eigen::VectorXd& x, double h) {
@@ -312,9 +346,14 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
             const Eigen::Vector3d centre = s == substeps ? end : Eigen::Vector3d(previous.position + s * stepMotion);
             const Eigen::Vector3d* frameMotion = s == substeps ? &move : nullptr;
             orderByDepth(x, centre, tool.radius, stepMotion, frameMotion != nullptr);
-            for (int sweep = 0; sweep < settings_.iterations; ++sweep)
+            // Sweeps until one pushes nothing (deepest first, one or two do).
+            for (int sweep = 0; sweep < settings_.iterations; ++sweep) {
+                bool pushed = false;
                 for (int t : nearby_)
-                    pushTriangle(x, t, centre, tool.radius, stepMotion, frameMotion);
+                    pushed = pushTriangle(x, t, centre, tool.radius, stepMotion, frameMotion) || pushed;
+                if (!pushed)
+                    break;
+            }
         }
     }
     summarise(x, h);

@@ -63,7 +63,7 @@ inline constexpr ParameterInfo kToolRadius{
 
 struct ContactSettings {
     double friction = kFriction.defaultValue; // Coulomb coefficient mu (static = kinetic here)
-    int iterations = 4;                       // Gauss-Seidel sweeps over the touched triangles
+    int iterations = 4; // Gauss-Seidel sweeps over the touched triangles, at most (until one pushes nothing)
     bool operator==(const ContactSettings&) const = default;
 };
 
@@ -125,12 +125,13 @@ private:
         Eigen::Vector3d normal, direction;     // outward; where its closest point goes
         double height = 0.0, depth = 0.0;      // of the tool's centre; of the push
     };
+    Eigen::Vector3d skinPoint(const Eigen::VectorXd& x, int v) const;
     bool mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
     std::optional<Push> pushOf(const Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
                                double radius, const Eigen::Vector3d& stepMotion) const;
     void orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double radius,
                       const Eigen::Vector3d& stepMotion, bool record);
-    void pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre, double radius,
+    bool pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre, double radius,
                       const Eigen::Vector3d& stepMotion, const Eigen::Vector3d* frameMotion);
     void movePoint(Eigen::VectorXd& x, const std::array<int, 3>& triangle,
                    const Eigen::Vector3d& barycentric, const Eigen::Vector3d& delta);
@@ -138,6 +139,8 @@ private:
 
     const IndexedMesh& skin_;
     const Embedding& embedding_;
+    const std::vector<std::array<int, 8>>& elements_;
+    std::vector<std::array<double, 8>> cornerWeights_; // per skin vertex, in corner order
     SkinTriangleIndex index_;
     std::vector<double> outward_;   // +1 or -1 per triangle: its winding's normal points out
     std::vector<int> neighbourStart_, neighbours_; // CSR: skin vertex -> vertices over an edge
