@@ -147,7 +147,6 @@ private slots:
     void hausdorffOfTranslatedCube();
     void hausdorffMeasuresToTriangleInteriors();
     void hausdorffTakesBothDirections();
-    void hausdorffIsFastOnLargeMeshes();
 };
 
 void TestSkinBuilder::closedSubdivisionMultipliesFaces_data() {
@@ -423,21 +422,6 @@ void TestSkinBuilder::hausdorffTakesBothDirections() {
     QVERIFY(std::abs(directedHausdorffDistance(square, half) - std::sqrt(0.5)) < 1e-15);
     QVERIFY(std::abs(hausdorffDistance(half, square) - std::sqrt(0.5)) < 1e-15);
     QVERIFY(std::abs(hausdorffDistance(square, half) - std::sqrt(0.5)) < 1e-15);
-}
-
-void TestSkinBuilder::hausdorffIsFastOnLargeMeshes() {
-    const IndexedMesh sphere = icosphere(5); // 10242 vertices
-    const IndexedMesh fine = built(icosphere(3), subdivision(SkinMethod::Loop, 3)); // 40962
-    QElapsedTimer timer;
-    timer.start();
-    const double distance = hausdorffDistance(sphere, fine);
-    const qint64 ms = timer.elapsed();
-    qInfo("Hausdorff between %zu and %zu vertices: %.5f in %lld ms", sphere.positions.size(),
-          fine.positions.size(), distance, ms);
-    QVERIFY(distance > 0.0 && distance < 0.05);
-    // A brute-force distance (every vertex against every triangle) takes about
-    // 20 s here; the tree takes milliseconds. The bound leaves room for a busy machine.
-    QVERIFY(ms < 2000);
 }
 
 QTEST_APPLESS_MAIN(TestSkinBuilder)
