@@ -167,14 +167,27 @@ void TestCoarseTools::probePressesTheSkinOffTheGuiThread() {
 void TestCoarseTools::probeSlidesWithTheMouse() {
     tools()->probeAction()->trigger();
     gui::InteractiveProbe* probe = tools()->probe();
+    const auto pick = viewport()->pickSkin(centre()); // what the press picks
+    QVERIFY(pick.has_value());
     QTest::mousePress(viewport(), Qt::LeftButton, {}, centre());
     QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolActive, 2000);
-    const Eigen::Vector3d start = probe->shownFrame().toolCentre;
+    // The tool goes in along the normal first: wait until it has arrived.
+    Eigen::Vector3d start = probe->shownFrame().toolCentre;
+    QElapsedTimer settling;
+    settling.start();
+    for (bool moving = true; moving && settling.elapsed() < 5000;) {
+        const Eigen::Vector3d last = start;
+        QTest::qWait(100);
+        start = probe->shownFrame().toolCentre;
+        moving = (start - last).norm() > 1e-12;
+    }
     dragTo(viewport(), centre(), centre() + QPoint(60, 0), 10);
-    // Front view: screen right is +x; the tool slid that way, in the tangent plane.
+    // Front view: screen right is +x; the tool slid that way, in the tangent
+    // plane at the picked point (the surface may curve away under it).
     QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolCentre.x() - start.x() > 0.05, 5000);
     const Eigen::Vector3d moved = probe->shownFrame().toolCentre;
-    QVERIFY(std::abs(moved.y() - start.y()) < 0.05);
+    const double offPlane = std::abs((moved - start).dot(pick->normal));
+    QVERIFY2(offPlane < 1e-6 * (moved - start).norm(), qPrintable(QString::number(offPlane)));
     QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre() + QPoint(60, 0));
     tools()->probeAction()->trigger();
 }
