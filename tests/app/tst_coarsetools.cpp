@@ -152,10 +152,13 @@ void TestCoarseTools::probePressesTheSkinOffTheGuiThread() {
     QVERIFY2(pressed > 0.02, qPrintable(QString("skin moved %1 m").arg(pressed)));
 
     QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre());
-    // Back to rest within two seconds of simulated time once the tool has left.
+    // Back to rest once the tool has left. The worker steps in real time when
+    // it can and falls behind when the machine is loaded (it took 8.1 s of wall
+    // time beside a sanitizer build): the timeout is generous, the check is
+    // that the skin does come back.
     QTRY_VERIFY_WITH_TIMEOUT(!probe->shownFrame().toolActive, 2000);
     QTRY_VERIFY_WITH_TIMEOUT(maxDistance(probe->shownFrame().skin, before.skin.positions) < 1e-3,
-                             8000);
+                             30000);
     tools()->probeAction()->trigger(); // off
     QVERIFY(!probe->running());
     QCOMPARE(viewport()->interaction(), widgets::Viewport::Interaction::Camera);
