@@ -8,9 +8,11 @@
 // step, and a ProbeSimulation frame with the tool away from the sleeping
 // object (its quiet-frame reuse on and off). Last, the cost of the probe's
 // contact alone (ProbeContact::resolve) on a meniscus-sized grid (80 coarse
-// elements) as the skin grows from 3.2K to 29K vertices: the tool pressed into
-// the top over the same area, and away from the object.
-// Usage: bench_coarse [steps [elements [sag]]] (one case only if given).
+// elements) as the skin grows from 3.2K to 29K vertices, the tool pressed into
+// the top and away from the object: a 2 cm tool (its contact grows with the
+// skin), then a tool sized to touch about 100 vertices at every skin size.
+// Usage: bench_coarse [steps [elements [sag]]] (one case only if given), or
+// bench_coarse contact [frames] for the contact table alone.
 #include "../core/BoxGrid.h"
 #include "mesh/MeshRepair.h"
 #include "sim/coarse/CoarseModel.h"
@@ -23,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 #include <vector>
 
 using namespace sf;
@@ -165,47 +168,117 @@ void runAtRest(const Case& c, int frames) {
                 asleep && reused ? "" : "(not asleep!)");
 }
 
-// The contact alone: one resolve from the rest state, pressed and away.
-void runContact(int quads) {
-    const double cell = 0.01;
-    const HexGrid grid = test::boxGrid(8, 5, 2, cell); // 80 elements, like the meniscus
-    const Eigen::Vector3d size(8 * cell, 5 * cell, 2 * cell);
-    const IndexedMesh skin = boxSkin(size, quads);
-    CoarseSettings settings;
-    settings.fixedNodes = test::nodesAt(grid, 2, 0.0);
-    const CoarseModel model(grid, settings);
-    std::vector<double> mass(std::size_t(grid.nodeCount()));
-    std::vector<char> fixed(std::size_t(grid.nodeCount()), 0);
-    for (int i = 0; i < grid.nodeCount(); ++i)
-        mass[std::size_t(i)] = model.lumpedMass()[3 * i];
-    for (int i : settings.fixedNodes)
-        fixed[std::size_t(i)] = 1;
-    const Embedding embedding = embedPoints(skin.positions, grid);
-    ProbeContact contact(skin, embedding, grid.elements, mass, fixed);
-    // Radius 2 cm, 7.5 mm deep at the top's centre: a disc of about 1.6 cm.
-    SphereTool pressed;
-    pressed.radius = 0.02;
-    pressed.pose.position = Eigen::Vector3d(0.5 * size.x(), 0.5 * size.y(), size.z() + 0.02 - 0.0075);
-    SphereTool away = pressed;
-    away.pose.position.z() += 0.1;
-    const Eigen::VectorXd rest = model.positions();
-    Eigen::VectorXd x = rest;
-    int touched = 0;
-    const double pressUs = medianMicroseconds(20000, [&] {
-        x = rest;
-        touched = int(contact.resolve(x, pressed, pressed.pose, settings.timeStep).vertices.size());
-    });
-    const double awayUs = medianMicroseconds(20000, [&] {
-        x = rest;
-        contact.resolve(x, away, away.pose, settings.timeStep);
-    });
-    std::printf("%6d %7zu %9zu %8d %8d %10.2f %10.2f\n", grid.elementCount(), skin.positions.size(),
-                skin.triangles.size(), contact.index().clusterCount(), touched, pressUs, awayUs);
+// The contact alone on a meniscus-sized grid (8 x 5 x 2 cells of 1 cm, 80
+// elements) with a box skin of `quads` x `quads` quads a face.
+class ContactBench {
+public:
+    explicit ContactBench(int quads)
+        : grid_(test::boxGrid(8, 5, 2, kCell)), size_(8 * kCell, 5 * kCell, 2 * kCell),
+          skin_(boxSkin(size_, quads)), settings_(fixedBottom(grid_)), model_(grid_, settings_),
+          embedding_(embedPoints(skin_.positions, grid_)),
+          contact_(skin_, embedding_, grid_.elements, masses(), fixedFlags()),
+          rest_(model_.positions()) {}
+
+    // The tool of `radius` pressed into the top's centre by 3/8 of its radius
+    // (7.5 mm for 2 cm), from the rest state: the contact set's size.
+    int touchedBy(double radius) {
+        Eigen::VectorXd x = rest_;
+        const SphereTool tool = pressed(radius);
+        return int(contact_.resolve(x, tool, tool.pose, settings_.timeStep).vertices.size());
+    }
+
+    // The smallest radius (to 0.01 mm) whose press touches at least `count`
+    // vertices: the same contact at every skin size.
+    double radiusTouching(int count) {
+        double lo = 1e-4, hi = 0.04;
+        while (hi - lo > 1e-5) {
+            const double r = 0.5 * (lo + hi);
+            (touchedBy(r) >= count ? hi : lo) = r;
+        }
+        return hi;
+    }
+
+    // Prints the median cost of a resolve from rest over `frames`, pressed and away.
+    void print(const char* label, double radius, int frames) {
+        const SphereTool tool = pressed(radius);
+        SphereTool away = tool;
+        away.pose.position.z() += 0.1;
+        Eigen::VectorXd x = rest_;
+        const int touched = touchedBy(radius);
+        const double pressUs = medianMicroseconds(frames, [&] {
+            x = rest_;
+            contact_.resolve(x, tool, tool.pose, settings_.timeStep);
+        });
+        const double awayUs = medianMicroseconds(frames, [&] {
+            x = rest_;
+            contact_.resolve(x, away, away.pose, settings_.timeStep);
+        });
+        std::printf("%-12s %6d %7zu %9zu %8d %7.2f %8d %10.2f %10.2f\n", label,
+                    grid_.elementCount(), skin_.positions.size(), skin_.triangles.size(),
+                    contact_.index().clusterCount(), 1e3 * radius, touched, pressUs, awayUs);
+    }
+
+private:
+    static constexpr double kCell = 0.01;
+    static CoarseSettings fixedBottom(const HexGrid& grid) {
+        CoarseSettings settings;
+        settings.fixedNodes = test::nodesAt(grid, 2, 0.0);
+        return settings;
+    }
+    std::vector<double> masses() const {
+        std::vector<double> mass(std::size_t(grid_.nodeCount()));
+        for (int i = 0; i < grid_.nodeCount(); ++i)
+            mass[std::size_t(i)] = model_.lumpedMass()[3 * i];
+        return mass;
+    }
+    std::vector<char> fixedFlags() const {
+        std::vector<char> fixed(std::size_t(grid_.nodeCount()), 0);
+        for (int i : settings_.fixedNodes)
+            fixed[std::size_t(i)] = 1;
+        return fixed;
+    }
+    SphereTool pressed(double radius) const {
+        SphereTool tool;
+        tool.radius = radius;
+        tool.pose.position = Eigen::Vector3d(0.5 * size_.x(), 0.5 * size_.y(),
+                                             size_.z() + radius - 0.375 * radius);
+        return tool;
+    }
+
+    HexGrid grid_;
+    Eigen::Vector3d size_;
+    IndexedMesh skin_;
+    CoarseSettings settings_;
+    CoarseModel model_;
+    Embedding embedding_;
+    ProbeContact contact_;
+    Eigen::VectorXd rest_;
+};
+
+// The contact table: a 2 cm tool at every skin size (its contact grows with
+// the skin's resolution), then a tool sized to touch about 100 vertices at
+// every skin size (the cost of the same contact on a finer skin).
+void runContact(int frames) {
+    std::printf("\nContact alone (ProbeContact::resolve, 4 sweeps), median us of %d frames from "
+                "rest: the tool pressed 3/8 of its radius into the top's centre (touching the "
+                "vertices shown) and away\n", frames);
+    std::printf("%-12s %6s %7s %9s %8s %7s %8s %10s %10s\n", "tool", "elems", "skin v",
+                "triangles", "clusters", "r mm", "touched", "press us", "away us");
+    for (int quads : {23, 40, 70})
+        ContactBench(quads).print("2 cm", 0.02, frames);
+    for (int quads : {23, 40, 70}) {
+        ContactBench bench(quads);
+        bench.print("~100 touched", bench.radiusTouching(100), frames);
+    }
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 1 && std::string(argv[1]) == "contact") {
+        runContact(argc > 2 ? std::atoi(argv[2]) : 20000);
+        return 0;
+    }
     const int steps = argc > 1 ? std::atoi(argv[1]) : 300;
     const int only = argc > 2 ? std::atoi(argv[2]) : 0; // a case's element count, 0: all
     const double onlySag = argc > 3 ? std::atof(argv[3]) : 0.0;
@@ -228,11 +301,6 @@ int main(int argc, char** argv) {
     for (const Case& c : cases)
         if (only == 0 || only == c.length * c.width * c.height)
             runAtRest(c, 20 * steps);
-    std::printf("\nContact alone (ProbeContact::resolve, 4 sweeps), median us: the tool pressed "
-                "into the top (touching the vertices shown) and away\n");
-    std::printf("%6s %7s %9s %8s %8s %10s %10s\n", "elems", "skin v", "triangles", "clusters",
-                "touched", "press us", "away us");
-    for (int quads : {23, 40, 70})
-        runContact(quads);
+    runContact(20000);
     return 0;
 }
