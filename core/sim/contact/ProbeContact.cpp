@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <optional>
 
 namespace sf {
 namespace {
@@ -90,18 +89,34 @@ ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embeddi
       index_(restSkin, embedding, elements),
       outward_(outwardSigns(restSkin)), nodeMass_(std::move(nodeMass)), fixed_(std::move(fixed)),
       settings_(settings),
-      vertexMark_(restSkin.positions.size(), 0), before_(3 * nodeMass_.size()),
-      previousX_(3 * nodeMass_.size()) {
+      vertexMark_(restSkin.positions.size(), 0),
+      elementChanged_(elements.size(), 0), elementTravel_(elements.size(), 0.0),
+      vertexPosition_(restSkin.positions.size()), vertexStamp_(restSkin.positions.size(), 0),
+      before_(3 * nodeMass_.size()), previousX_(3 * nodeMass_.size()) {
     vertexNeighbours(restSkin, neighbourStart_, neighbours_);
     // The embedding's trilinear weights, in the element's corner order.
     cornerWeights_.resize(restSkin.positions.size());
-    for (std::size_t v = 0; v < cornerWeights_.size(); ++v)
+    for (std::size_t v = 0; v < cornerWeights_.size(); ++v) {
+        double sum = 0.0;
         for (std::size_t a = 0; a < 8; ++a) {
             double w = 1.0;
             for (std::size_t axis = 0; axis < 3; ++axis)
                 w *= kHexCorners[a][axis] ? embedding.local[v][int(axis)] : 1.0 - embedding.local[v][int(axis)];
             cornerWeights_[v][a] = w;
+            sum += std::abs(w);
         }
+        weightBound_ = std::max(weightBound_, sum);
+    }
+    nodeElementStart_.assign(nodeMass_.size() + 1, 0);
+    for (const auto& element : elements)
+        for (int node : element)
+            ++nodeElementStart_[std::size_t(node) + 1];
+    std::partial_sum(nodeElementStart_.begin(), nodeElementStart_.end(), nodeElementStart_.begin());
+    nodeElements_.resize(std::size_t(nodeElementStart_.back()));
+    std::vector<int> fill(nodeElementStart_.begin(), nodeElementStart_.end() - 1);
+    for (std::size_t e = 0; e < elements.size(); ++e)
+        for (int node : elements[e])
+            nodeElements_[std::size_t(fill[std::size_t(node)]++)] = int(e);
 }
 
 // Skin vertex v from node positions x: the trilinear weights of its element's
@@ -114,6 +129,37 @@ Eigen::Vector3d ProbeContact::skinPoint(const Eigen::VectorXd& x, int v) const {
     for (std::size_t a = 0; a < 8; ++a)
         s += w[a] * x.segment<3>(3 * nodes[a]);
     return s;
+}
+
+// Skin vertex v for the frame's node positions x, computed once until a push
+// moves one of its element's nodes.
+const Eigen::Vector3d& ProbeContact::skinVertex(const Eigen::VectorXd& x, int v) {
+    const std::uint64_t stamp = vertexStamp_[std::size_t(v)];
+    if (stamp < frameStart_ || stamp < elementChanged_[std::size_t(embedding_.elementOf[std::size_t(v)])]) {
+        vertexPosition_[std::size_t(v)] = skinPoint(x, v);
+        vertexStamp_[std::size_t(v)] = clock_;
+    }
+    return vertexPosition_[std::size_t(v)];
+}
+
+// No push has moved a node of the triangle's elements since tick `stamp`.
+bool ProbeContact::unchangedSince(const std::array<int, 3>& triangle, std::uint64_t stamp) const {
+    for (int v : triangle)
+        if (elementChanged_[std::size_t(embedding_.elementOf[std::size_t(v)])] > stamp)
+            return false;
+    return true;
+}
+
+// The sum of the travels of the triangle's vertices' elements this frame: none
+// of its points has moved farther (times weightBound_) since it was smaller.
+double ProbeContact::travelOf(const std::array<int, 3>& triangle) const {
+    double travel = 0.0;
+    for (int v : triangle) {
+        const auto e = std::size_t(embedding_.elementOf[std::size_t(v)]);
+        if (elementChanged_[e] >= frameStart_)
+            travel += elementTravel_[e];
+    }
+    return travel;
 }
 
 // Moves the free nodes under the point sum_i b_i s_i of a triangle so that the
@@ -155,49 +201,74 @@ void ProbeContact::movePoint(Eigen::VectorXd& x, const std::array<int, 3>& trian
     }
     if (!(denominator > 0.0))
         return; // held by fixed nodes only: the support wins
+    double largest = 0.0; // node move, over |delta|
     for (int k = 0; k < n; ++k) {
         const auto [node, c] = coefficient[std::size_t(k)];
-        if (!fixed_[std::size_t(node)])
-            x.segment<3>(3 * node) += (c / nodeMass_[std::size_t(node)] / denominator) * delta;
+        if (fixed_[std::size_t(node)])
+            continue;
+        const double share = c / nodeMass_[std::size_t(node)] / denominator;
+        x.segment<3>(3 * node) += share * delta;
+        largest = std::max(largest, std::abs(share));
+    }
+    // Every element with a moved node: its skin points have moved.
+    const std::uint64_t now = ++clock_;
+    const double travel = largest * delta.norm();
+    for (int k = 0; k < n; ++k) {
+        const int node = coefficient[std::size_t(k)].first;
+        if (fixed_[std::size_t(node)])
+            continue;
+        for (int i = nodeElementStart_[std::size_t(node)]; i < nodeElementStart_[std::size_t(node) + 1]; ++i) {
+            const auto e = std::size_t(nodeElements_[std::size_t(i)]);
+            if (elementChanged_[e] == now)
+                continue;
+            if (elementChanged_[e] < frameStart_)
+                elementTravel_[e] = 0.0;
+            elementChanged_[e] = now;
+            elementTravel_[e] += travel;
+        }
     }
 }
 
-// Triangle t against the sphere at `centre`, the tool moving by `stepMotion`
-// this substep: whether its closest point is inside, and the push that
-// resolves it.
-std::optional<ProbeContact::Push> ProbeContact::pushOf(const Eigen::VectorXd& x, int t,
-                                                       const Eigen::Vector3d& centre, double radius,
-                                                       const Eigen::Vector3d& stepMotion) const {
+// Candidate `slot` against the sphere at `centre`, the tool moving by
+// `stepMotion` this substep: whether its closest point is within the margin,
+// and the push that resolves it.
+void ProbeContact::probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre,
+                         double radius, const Eigen::Vector3d& stepMotion) {
+    Probe& p = probes_[std::size_t(slot)];
+    const int t = candidates_[std::size_t(slot)];
     const auto& tri = skin_.triangles[std::size_t(t)];
-    Push push;
-    for (int i = 0; i < 3; ++i)
-        push.corner[std::size_t(i)] = skinPoint(x, tri[std::size_t(i)]);
-    const auto& [a, b, c] = push.corner;
-    push.closest = closestPointOnTriangle(centre, a, b, c);
-    const Eigen::Vector3d offset = centre - push.closest.point;
-    const double distance = offset.norm();
+    const Eigen::Vector3d& a = skinVertex(x, tri[0]);
+    const Eigen::Vector3d& b = skinVertex(x, tri[1]);
+    const Eigen::Vector3d& c = skinVertex(x, tri[2]);
+    p.stamp = clock_;
+    p.travel = travelOf(tri);
+    p.touching = false;
+    p.closest = closestPointOnTriangle(centre, a, b, c);
+    const Eigen::Vector3d offset = centre - p.closest.point;
+    p.distance = offset.norm();
+    if (p.distance >= (1.0 + kContactMargin) * radius)
+        return;
     const Eigen::Vector3d area = outward_[std::size_t(t)] * (b - a).cross(c - a);
-    if (distance >= (1.0 + kContactMargin) * radius || !(area.norm() > 0.0))
-        return std::nullopt;
+    if (!(area.norm() > 0.0))
+        return;
     const Eigen::Vector3d n = area.normalized();
-    push.height = n.dot(offset); // of the tool's centre above the triangle's plane
-    push.normal = n;
-    if (distance < radius && push.height < 0.0 && (push.closest.barycentric.array() > 0.0).all()) {
+    p.height = n.dot(offset);
+    if (p.distance < radius && p.height < 0.0 && (p.closest.barycentric.array() > 0.0).all()) {
         // The centre is behind the triangle, over its interior: the tool has come
         // through it (or appeared inside), so the triangle goes back under the
         // sphere, never out through to its far side. Unless the tool is leaving
         // through it outwards: then the triangle is the object's far side.
         if (n.dot(stepMotion) > 0.0)
-            return std::nullopt;
-        push.direction = -n;
-        push.depth = radius - push.height;
+            return;
+        p.direction = -n;
+        p.depth = radius - p.height;
     } else {
         // In front, or touching an edge or a corner: straight away from the centre.
-        push.direction = distance > 1e-12 * radius ? Eigen::Vector3d(-offset / distance)
-                                                   : Eigen::Vector3d(-n);
-        push.depth = radius - distance; // <= 0 within the margin: touching, not pushed
+        p.direction = p.distance > 1e-12 * radius ? Eigen::Vector3d(-offset / p.distance)
+                                                  : Eigen::Vector3d(-n);
+        p.depth = radius - p.distance; // <= 0 within the margin: touching, not pushed
     }
-    return push;
+    p.touching = true;
 }
 
 // Orders the candidates deepest first, so that a press is resolved from its
@@ -211,55 +282,67 @@ std::optional<ProbeContact::Push> ProbeContact::pushOf(const Eigen::VectorXd& x,
 void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
                                 double radius, const Eigen::Vector3d& stepMotion, bool record) {
     byDepth_.clear();
+    probes_.resize(candidates_.size());
     double deepest = 0.0;
-    for (int t : candidates_) {
-        const auto push = pushOf(x, t, centre, radius, stepMotion);
-        if (!push) {
-            const auto& tri = skin_.triangles[std::size_t(t)];
-            const ClosestPoint q = closestPointOnTriangle(
-                centre, skinPoint(x, tri[0]), skinPoint(x, tri[1]), skinPoint(x, tri[2]));
-            byDepth_.emplace_back(std::max(0.0, (q.point - centre).norm() - radius), t);
+    for (int slot = 0; slot < int(candidates_.size()); ++slot) {
+        probe(x, slot, centre, radius, stepMotion);
+        const Probe& p = probes_[std::size_t(slot)];
+        const int t = candidates_[std::size_t(slot)];
+        if (!p.touching) {
+            byDepth_.push_back({std::max(0.0, p.distance - radius), t, slot});
             continue;
         }
-        byDepth_.emplace_back(-std::max(push->depth, 0.0), t);
-        deepest = std::max(deepest, push->depth);
+        byDepth_.push_back({-std::max(p.depth, 0.0), t, slot});
+        deepest = std::max(deepest, p.depth);
         if (!record)
             continue;
-        const double planeRadius = std::sqrt(std::max(0.0, radius * radius - push->height * push->height));
-        const auto& [a, b, c] = push->corner;
+        const double planeRadius = std::sqrt(std::max(0.0, radius * radius - p.height * p.height));
+        const auto& tri = skin_.triangles[std::size_t(t)];
+        const Eigen::Vector3d& a = skinVertex(x, tri[0]);
+        const Eigen::Vector3d& b = skinVertex(x, tri[1]);
+        const Eigen::Vector3d& c = skinVertex(x, tri[2]);
         const DiscCut cut = triangleDiscCut(a, b, c, centre, planeRadius);
-        touches_.push_back({t, push->closest.barycentric, barycentricOf(cut.centroid, a, b, c),
-                            push->depth, cut.area, 0.5 * (b - a).cross(c - a).norm()});
+        touches_.push_back({t, p.closest.barycentric, barycentricOf(cut.centroid, a, b, c),
+                            p.depth, cut.area, 0.5 * (b - a).cross(c - a).norm()});
     }
     std::sort(byDepth_.begin(), byDepth_.end());
     const double reach = kContactMargin * radius + 4.0 * deepest;
     nearby_.clear();
-    for (const auto& [key, t] : byDepth_)
-        if (key <= reach)
-            nearby_.push_back(t);
+    for (const Ordered& o : byDepth_)
+        if (o.key <= reach)
+            nearby_.push_back(o.slot);
 }
 
-// Pushes triangle t out of the sphere. `frameMotion` is given on the frame's
-// last substep, where friction acts on the motion relative to the tool since
-// the last frame (Macklin et al. 2014, Sec. 6.1).
-bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
+// Pushes candidate `slot` out of the sphere. `frameMotion` is given on the
+// frame's last substep, where friction acts on the motion relative to the tool
+// since the last frame (Macklin et al. 2014, Sec. 6.1). A candidate is
+// evaluated again only when a push has moved its elements since, and not even
+// then while it stays outside the sphere by more than they have moved.
+bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre,
                                 double radius, const Eigen::Vector3d& stepMotion,
                                 const Eigen::Vector3d* frameMotion) {
-    const auto push = pushOf(x, t, centre, radius, stepMotion);
+    const Probe& p = probes_[std::size_t(slot)];
+    const auto& tri = skin_.triangles[std::size_t(candidates_[std::size_t(slot)])];
+    if (!unchangedSince(tri, p.stamp)) {
+        // The 1e-9 covers the round-off of the bound.
+        const double moved = weightBound_ * (travelOf(tri) - p.travel);
+        if (p.distance - moved > (1.0 + 1e-9) * radius)
+            return false;
+        probe(x, slot, centre, radius, stepMotion);
+    }
     // Depths below a billionth of the radius are round-off of an earlier push.
-    if (!push || !(push->depth > 1e-9 * radius))
+    if (!p.touching || !(p.depth > 1e-9 * radius))
         return false;
-    const auto& tri = skin_.triangles[std::size_t(t)];
-    const Eigen::Vector3d& b = push->closest.barycentric;
-    Eigen::Vector3d delta = push->depth * push->direction;
+    const Eigen::Vector3d& b = p.closest.barycentric;
+    Eigen::Vector3d delta = p.depth * p.direction;
     if (frameMotion && havePrevious_ && settings_.friction > 0.0) {
         Eigen::Vector3d previous = Eigen::Vector3d::Zero();
         for (int i = 0; i < 3; ++i)
             previous += b[i] * skinPoint(previousX_, tri[std::size_t(i)]);
-        const Eigen::Vector3d relative = (push->closest.point + delta - previous) - *frameMotion;
-        const Eigen::Vector3d tangential = relative - relative.dot(push->direction) * push->direction;
+        const Eigen::Vector3d relative = (p.closest.point + delta - previous) - *frameMotion;
+        const Eigen::Vector3d tangential = relative - relative.dot(p.direction) * p.direction;
         const double slip = tangential.norm();
-        const double limit = settings_.friction * push->depth;
+        const double limit = settings_.friction * p.depth;
         delta -= slip <= limit ? tangential : Eigen::Vector3d(tangential * (limit / slip));
     }
     movePoint(x, tri, b, delta);
@@ -335,6 +418,7 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
     const double reach = tool.radius + 0.5 * moved;
     touches_.clear();
     ++mark_;
+    frameStart_ = ++clock_;
     if (mayTouch(x, middle, reach)) {
         before_ = x;
         candidates_.clear();
@@ -349,8 +433,8 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
             // Sweeps until one pushes nothing (deepest first, one or two do).
             for (int sweep = 0; sweep < settings_.iterations; ++sweep) {
                 bool pushed = false;
-                for (int t : nearby_)
-                    pushed = pushTriangle(x, t, centre, tool.radius, stepMotion, frameMotion) || pushed;
+                for (int slot : nearby_)
+                    pushed = pushTriangle(x, slot, centre, tool.radius, stepMotion, frameMotion) || pushed;
                 if (!pushed)
                     break;
             }

@@ -29,7 +29,7 @@
 #include <Eigen/Core>
 
 #include <array>
-#include <optional>
+#include <cstdint>
 #include <vector>
 
 namespace sf {
@@ -119,19 +119,36 @@ private:
         double area;         // deformed, inside the sphere
         double deformedArea; // of the whole triangle, deformed
     };
-    struct Push {
-        std::array<Eigen::Vector3d, 3> corner; // the triangle, deformed
+    // A candidate triangle against the sphere of the current substep, as last
+    // evaluated, and when: its elements' clock and travel then (see
+    // elementChanged_).
+    struct Probe {
         ClosestPoint closest;
-        Eigen::Vector3d normal, direction;     // outward; where its closest point goes
-        double height = 0.0, depth = 0.0;      // of the tool's centre; of the push
+        Eigen::Vector3d direction = Eigen::Vector3d::Zero(); // where its closest point goes
+        double distance = 0.0;  // of the tool's centre from the triangle
+        double height = 0.0;    // of the tool's centre above the triangle's plane
+        double depth = 0.0;     // of the push; <= 0 within the margin: touching, not pushed
+        bool touching = false;  // within the margin, and not a far side the tool is leaving by
+        std::uint64_t stamp = 0;
+        double travel = 0.0;
+    };
+    struct Ordered { // a candidate in the sweeps' order: (key, triangle), deepest first
+        double key;  // -depth, or the gap outside the sphere
+        int triangle, slot;
+        bool operator<(const Ordered& o) const {
+            return key < o.key || (key == o.key && triangle < o.triangle);
+        }
     };
     Eigen::Vector3d skinPoint(const Eigen::VectorXd& x, int v) const;
+    const Eigen::Vector3d& skinVertex(const Eigen::VectorXd& x, int v);
+    bool unchangedSince(const std::array<int, 3>& triangle, std::uint64_t stamp) const;
+    double travelOf(const std::array<int, 3>& triangle) const;
     bool mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
-    std::optional<Push> pushOf(const Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
-                               double radius, const Eigen::Vector3d& stepMotion) const;
+    void probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre, double radius,
+               const Eigen::Vector3d& stepMotion);
     void orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double radius,
                       const Eigen::Vector3d& stepMotion, bool record);
-    bool pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre, double radius,
+    bool pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre, double radius,
                       const Eigen::Vector3d& stepMotion, const Eigen::Vector3d* frameMotion);
     void movePoint(Eigen::VectorXd& x, const std::array<int, 3>& triangle,
                    const Eigen::Vector3d& barycentric, const Eigen::Vector3d& delta);
@@ -149,12 +166,25 @@ private:
     ContactSettings settings_;
     ContactState state_;
     std::vector<int> candidates_;   // triangles near the tool's swept sphere
-    std::vector<std::pair<double, int>> byDepth_; // (-depth or gap, triangle): the sort
+    std::vector<Probe> probes_;     // per candidate
+    std::vector<Ordered> byDepth_;  // the candidates, sorted
     std::vector<int> nearby_;       // the candidates a substep's pushes can reach, deepest first
     std::vector<Touch> touches_;    // per touched triangle, as found
     std::vector<int> vertexMark_;   // == mark_: seen in this search
     int mark_ = 0;
     std::vector<int> queue_;        // footprint's breadth-first search
+    // What a push changed, so that the sweeps recompute only what moved. The
+    // clock ticks at each frame and each push; an element's entry is the tick of
+    // the last push that moved one of its nodes, and its travel this frame the
+    // sum of those pushes' largest node moves, which bounds how far any skin
+    // point it carries has moved (its weights are convex).
+    std::uint64_t clock_ = 0, frameStart_ = 0;
+    std::vector<std::uint64_t> elementChanged_;
+    std::vector<double> elementTravel_;
+    std::vector<int> nodeElementStart_, nodeElements_; // CSR: node -> its elements
+    double weightBound_ = 1.0; // the largest sum of |weights| of a skin vertex
+    std::vector<Eigen::Vector3d> vertexPosition_; // deformed skin vertices, when computed
+    std::vector<std::uint64_t> vertexStamp_;      // ... at this tick
     Eigen::VectorXd before_;        // node positions before the correction
     Eigen::VectorXd previousX_;     // node positions after the last frame
     bool havePrevious_ = false;
