@@ -27,10 +27,12 @@ double squaredDistance(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p)
 SkinTriangleIndex::SkinTriangleIndex(const IndexedMesh& restSkin, const Embedding& embedding,
                                      const std::vector<std::array<int, 8>>& elements)
     : skin_(restSkin), embedding_(embedding), elements_(elements),
-      elementBoxes_(elements.size()) {
+      elementBoxes_(elements.size()), elementMaps_(elements.size()) {
     for (std::size_t e = 0; e < elements.size(); ++e)
         elementReach_.push_back({int(e), Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()});
     for (std::size_t v = 0; v < embedding.local.size(); ++v) {
+        localInUnitCube_ = localInUnitCube_ && (embedding.local[v].array() >= 0.0).all() &&
+                           (embedding.local[v].array() <= 1.0).all();
         Carrier& reach = elementReach_[std::size_t(embedding.elementOf[v])];
         reach.lo = reach.lo.cwiseMin(embedding.local[v]);
         reach.hi = reach.hi.cwiseMax(embedding.local[v]);
@@ -119,20 +121,22 @@ void SkinTriangleIndex::buildClusters() {
     }
 }
 
-// The box of the trilinear images of the corners of the carrier's local box:
-// the map restricted to that box is trilinear in the box's own coordinates,
-// so every point of it is a convex combination of those images.
-Eigen::AlignedBox3d SkinTriangleIndex::deformedBox(const Eigen::VectorXd& x,
-                                                   const Carrier& c) const {
+// The trilinear images of the corners of the carrier's local box, to `visit`
+// until it returns true (then true). Their box holds the carrier's skin: the
+// map restricted to that box is trilinear in the box's own coordinates, so
+// every point of it is a convex combination of those images.
+template <typename Visit>
+bool SkinTriangleIndex::visitCorners(const Eigen::VectorXd& x, const Carrier& c,
+                                     Visit&& visit) const {
     const auto& nodes = elements_[std::size_t(c.element)];
     auto node = [&](int dx, int dy, int dz) -> Eigen::Vector3d {
         return x.segment<3>(3 * nodes[std::size_t(cornerIndex(dx, dy, dz))]);
     };
-    Eigen::AlignedBox3d box;
     if (isUnitBox(c.lo, c.hi)) {
         for (int n : nodes)
-            box.extend(Eigen::Vector3d(x.segment<3>(3 * n)));
-        return box;
+            if (visit(Eigen::Vector3d(x.segment<3>(3 * n))))
+                return true;
+        return false;
     }
     for (int i = 0; i < 2; ++i) {
         const double u = i ? c.hi.x() : c.lo.x();
@@ -144,11 +148,47 @@ Eigen::AlignedBox3d SkinTriangleIndex::deformedBox(const Eigen::VectorXd& x,
             const double v = j ? c.hi.y() : c.lo.y();
             const Eigen::Vector3d z0 = (1 - v) * alongX[0][0] + v * alongX[1][0];
             const Eigen::Vector3d z1 = (1 - v) * alongX[0][1] + v * alongX[1][1];
-            box.extend(Eigen::Vector3d((1 - c.lo.z()) * z0 + c.lo.z() * z1));
-            box.extend(Eigen::Vector3d((1 - c.hi.z()) * z0 + c.hi.z() * z1));
+            if (visit(Eigen::Vector3d((1 - c.lo.z()) * z0 + c.lo.z() * z1)) ||
+                visit(Eigen::Vector3d((1 - c.hi.z()) * z0 + c.hi.z() * z1)))
+                return true;
         }
     }
+    return false;
+}
+
+Eigen::AlignedBox3d SkinTriangleIndex::deformedBox(const Eigen::VectorXd& x,
+                                                   const Carrier& c) const {
+    Eigen::AlignedBox3d box;
+    visitCorners(x, c, [&](const Eigen::Vector3d& p) {
+        box.extend(p);
+        return false;
+    });
     return box;
+}
+
+// Bounds on deformedBox(c) from the element's map, about `centre`. Along each
+// axis the affine part spans [middle - extent, middle + extent] over the
+// carrier's box and the rest adds [bendLo, bendHi]: the box lies within
+// [middle - extent + bendLo, middle + extent + bendHi], and reaches at least
+// below middle - extent + bendHi and above middle + extent + bendLo, so its
+// gap from the centre is at most the gap beyond those two. The map's bound
+// holds inside the unit cube only.
+SkinTriangleIndex::MapBounds SkinTriangleIndex::mapBounds(const Carrier& c,
+                                                          const Eigen::Vector3d& centre) const {
+    const ElementMap& map = elementMaps_[std::size_t(c.element)];
+    const Eigen::Vector3d mid = 0.5 * (c.lo + c.hi), half = 0.5 * (c.hi - c.lo);
+    MapBounds bounds;
+    for (int k = 0; k < 3; ++k) {
+        const double middle = map.origin[k] + map.axes(k, 0) * mid[0] + map.axes(k, 1) * mid[1] +
+                              map.axes(k, 2) * mid[2];
+        const double extent = std::abs(map.axes(k, 0)) * half[0] + std::abs(map.axes(k, 1)) * half[1] +
+                              std::abs(map.axes(k, 2)) * half[2];
+        bounds.lo[k] = middle - extent + map.bendLo[k];
+        bounds.hi[k] = middle + extent + map.bendHi[k];
+        const double below = middle - extent + map.bendHi[k], above = middle + extent + map.bendLo[k];
+        bounds.gapAtMost[k] = std::max(std::max(below - centre[k], centre[k] - above), 0.0);
+    }
+    return bounds;
 }
 
 // An element's carried skin lies in the image of its local-coordinate reach:
@@ -158,9 +198,79 @@ void SkinTriangleIndex::refreshElementBoxes(const Eigen::VectorXd& x) {
         elementBoxes_[e] = deformedBox(x, elementReach_[e]);
 }
 
+void SkinTriangleIndex::refreshElementMap(const Eigen::VectorXd& x, int e) {
+    const auto& nodes = elements_[std::size_t(e)];
+    auto node = [&](int dx, int dy, int dz) -> Eigen::Vector3d {
+        return x.segment<3>(3 * nodes[std::size_t(cornerIndex(dx, dy, dz))]);
+    };
+    const Eigen::Vector3d n000 = node(0, 0, 0), n100 = node(1, 0, 0), n010 = node(0, 1, 0),
+                          n001 = node(0, 0, 1), n110 = node(1, 1, 0), n101 = node(1, 0, 1),
+                          n011 = node(0, 1, 1), n111 = node(1, 1, 1);
+    ElementMap& map = elementMaps_[std::size_t(e)];
+    map.origin = n000;
+    map.axes << n100 - n000, n010 - n000, n001 - n000;
+    // Each of uv, uw, vw and uvw lies in [0, 1] inside the unit cube.
+    const Eigen::Vector3d bend[4] = {n110 - n100 - n010 + n000, n101 - n100 - n001 + n000,
+                                     n011 - n010 - n001 + n000,
+                                     n111 - n110 - n101 - n011 + n100 + n010 + n001 - n000};
+    // The round-off of either box is a few units in the last place of the coordinates.
+    const Eigen::AlignedBox3d& box = elementBoxes_[std::size_t(e)];
+    const double slack = 1e-12 * box.min().cwiseAbs().cwiseMax(box.max().cwiseAbs()).maxCoeff();
+    map.bendLo = map.bendHi = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& b : bend) {
+        map.bendLo += b.cwiseMin(0.0);
+        map.bendHi += b.cwiseMax(0.0);
+    }
+    map.bendLo.array() -= slack;
+    map.bendHi.array() += slack;
+    map.query = queries_;
+}
+
+// Whether the leaf's box reaches within sqrt(r2) of `centre`: from its
+// carriers' map bounds unless the distance lies between theirs, else as soon
+// as one of its corners does.
+bool SkinTriangleIndex::leafNear(const Eigen::VectorXd& x, int leaf, const Eigen::Vector3d& centre,
+                                 double r2) const {
+    const int begin = carrierStart_[std::size_t(leaf)], end = carrierStart_[std::size_t(leaf) + 1];
+    if (localInUnitCube_) {
+        // The leaf's box, as bounded by its carriers' map bounds.
+        constexpr double huge = std::numeric_limits<double>::max();
+        double lo[3] = {huge, huge, huge}, hi[3] = {-huge, -huge, -huge};
+        double gapAtMost[3] = {huge, huge, huge};
+        for (int c = begin; c < end; ++c) {
+            const MapBounds b = mapBounds(carriers_[std::size_t(c)], centre);
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], b.lo[k]);
+                hi[k] = std::max(hi[k], b.hi[k]);
+                gapAtMost[k] = std::min(gapAtMost[k], b.gapAtMost[k]);
+            }
+        }
+        double atLeast = 0.0, atMost = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const double gap = std::max(std::max(lo[k] - centre[k], centre[k] - hi[k]), 0.0);
+            atLeast += gap * gap;
+            atMost += gapAtMost[k] * gapAtMost[k];
+        }
+        // Clear of the round-off of summing the squares in another order.
+        if (atLeast > (1.0 + 1e-12) * r2)
+            return false;
+        if (atMost < (1.0 - 1e-12) * r2)
+            return true;
+    }
+    Eigen::AlignedBox3d box;
+    for (int c = begin; c < end; ++c)
+        if (visitCorners(x, carriers_[std::size_t(c)], [&](const Eigen::Vector3d& p) {
+                box.extend(p);
+                return (p - centre).squaredNorm() <= r2;
+            }))
+            return true;
+    return squaredDistance(box, centre) <= r2;
+}
+
 void SkinTriangleIndex::query(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
                               double radius, std::vector<int>& out) {
     refreshElementBoxes(x);
+    ++queries_;
     const double r2 = radius * radius;
     for (int cluster = 0; cluster < clusterCount(); ++cluster) {
         Eigen::AlignedBox3d box;
@@ -169,17 +279,18 @@ void SkinTriangleIndex::query(const Eigen::VectorXd& x, const Eigen::Vector3d& c
             box.extend(elementBoxes_[std::size_t(clusterElements_[std::size_t(k)])]);
         if (squaredDistance(box, centre) > r2)
             continue;
+        for (int k = clusterElementStart_[std::size_t(cluster)];
+             k < clusterElementStart_[std::size_t(cluster) + 1]; ++k) {
+            const int e = clusterElements_[std::size_t(k)];
+            if (elementMaps_[std::size_t(e)].query != queries_)
+                refreshElementMap(x, e);
+        }
         for (int k = clusterLeafStart_[std::size_t(cluster)];
              k < clusterLeafStart_[std::size_t(cluster) + 1]; ++k) {
             const int leaf = clusterLeaves_[std::size_t(k)];
-            Eigen::AlignedBox3d leafBox;
-            for (int c = carrierStart_[std::size_t(leaf)]; c < carrierStart_[std::size_t(leaf) + 1];
-                 ++c)
-                leafBox.extend(deformedBox(x, carriers_[std::size_t(c)]));
-            if (squaredDistance(leafBox, centre) > r2)
-                continue;
-            out.insert(out.end(), leafTriangles_.begin() + leafStart_[std::size_t(leaf)],
-                       leafTriangles_.begin() + leafStart_[std::size_t(leaf) + 1]);
+            if (leafNear(x, leaf, centre, r2))
+                out.insert(out.end(), leafTriangles_.begin() + leafStart_[std::size_t(leaf)],
+                           leafTriangles_.begin() + leafStart_[std::size_t(leaf) + 1]);
         }
     }
 }

@@ -14,7 +14,9 @@
 //
 // Per query, then: the node box of every element (cheap: the coarse grid is
 // small), a box test per cluster, and the leaves and triangles of the clusters
-// near the tool only.
+// near the tool only. A leaf's box is computed only when bounds on it from the
+// elements' affine parts and a bound on the rest leave open whether it
+// reaches the tool, and only until one of its corners does.
 
 #include "mesh/Embedding.h"
 #include "mesh/IndexedMesh.h"
@@ -22,6 +24,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace sf {
@@ -58,12 +61,30 @@ private:
         Eigen::AlignedBox3d box;
         int left = -1, right = -1, leaf = -1;
     };
+    // An element's trilinear map in query `query`, x(u) = origin + axes u + bend(u),
+    // where bend(u) (the terms in uv, uw, vw and uvw) lies in [bendLo, bendHi]
+    // over the unit cube, widened by the round-off of the two ways of computing
+    // a box.
+    struct ElementMap {
+        Eigen::Vector3d origin;
+        Eigen::Matrix3d axes;
+        Eigen::Vector3d bendLo, bendHi;
+        long query = -1;
+    };
 
     int build(std::vector<int>& triangles, int begin, int end, int depth);
     void addLeaf(const std::vector<int>& triangles, int begin, int end);
     void buildClusters();
+    template <typename Visit>
+    bool visitCorners(const Eigen::VectorXd& x, const Carrier& c, Visit&& visit) const;
     Eigen::AlignedBox3d deformedBox(const Eigen::VectorXd& x, const Carrier& c) const;
+    struct MapBounds { // see mapBounds
+        double lo[3], hi[3], gapAtMost[3];
+    };
+    MapBounds mapBounds(const Carrier& c, const Eigen::Vector3d& centre) const;
+    bool leafNear(const Eigen::VectorXd& x, int leaf, const Eigen::Vector3d& centre, double r2) const;
     void refreshElementBoxes(const Eigen::VectorXd& x);
+    void refreshElementMap(const Eigen::VectorXd& x, int e);
 
     const IndexedMesh& skin_;
     const Embedding& embedding_;
@@ -76,6 +97,9 @@ private:
     std::vector<int> clusterElementStart_{0}, clusterElements_;  // CSR: cluster -> elements
     std::vector<Carrier> elementReach_; // per element: [0,1]^3 and its vertices' local coordinates
     std::vector<Eigen::AlignedBox3d> elementBoxes_; // per query: their deformed boxes
+    std::vector<ElementMap> elementMaps_;           // ... and maps, of the elements near it
+    long queries_ = 0;
+    bool localInUnitCube_ = true; // as embedPoints leaves them: the maps' bound holds
 };
 
 } // namespace sf
