@@ -90,8 +90,15 @@ Cut sectorOrTriangle(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double 
         return sector(p, q); // the line misses the disc
     const double s = std::sqrt(disc);
     const double t0 = std::clamp((-b - s) / a, 0.0, 1.0), t1 = std::clamp((-b + s) / a, 0.0, 1.0);
-    const Eigen::Vector2d e0 = p + t0 * d, e1 = p + t1 * d;
-    return plus(plus(sector(p, e0), triangle(e0, e1)), sector(e1, q));
+    // An end inside the disc has no sector beyond it.
+    const Eigen::Vector2d e0 = t0 > 0.0 ? Eigen::Vector2d(p + t0 * d) : p;
+    const Eigen::Vector2d e1 = t1 < 1.0 ? Eigen::Vector2d(p + t1 * d) : q;
+    Cut cut = triangle(e0, e1);
+    if (t0 > 0.0)
+        cut = plus(sector(p, e0), cut);
+    if (t1 < 1.0)
+        cut = plus(cut, sector(e1, q));
+    return cut;
 }
 
 } // namespace

@@ -301,7 +301,9 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
         const Eigen::Vector3d& a = skinVertex(x, tri[0]);
         const Eigen::Vector3d& b = skinVertex(x, tri[1]);
         const Eigen::Vector3d& c = skinVertex(x, tri[2]);
-        const DiscCut cut = triangleDiscCut(a, b, c, centre, planeRadius);
+        // Touching within the margin only: the sphere's disc misses the triangle.
+        const DiscCut cut = p.distance < radius ? triangleDiscCut(a, b, c, centre, planeRadius)
+                                                : DiscCut{0.0, p.closest.point};
         touches_.push_back({t, p.closest.barycentric, barycentricOf(cut.centroid, a, b, c),
                             p.depth, cut.area, 0.5 * (b - a).cross(c - a).norm()});
     }
