@@ -131,34 +131,32 @@ Eigen::Vector3d ProbeContact::skinPoint(const Eigen::VectorXd& x, int v) const {
     return s;
 }
 
-// Skin vertex v for the frame's node positions x, computed once until a push
-// moves one of its element's nodes.
-const Eigen::Vector3d& ProbeContact::skinVertex(const Eigen::VectorXd& x, int v) {
+// Skin vertex v (of element e) for the frame's node positions x, computed once
+// until a push moves one of its element's nodes.
+inline const Eigen::Vector3d& ProbeContact::skinVertex(const Eigen::VectorXd& x, int v, int e) {
     const std::uint64_t stamp = vertexStamp_[std::size_t(v)];
-    if (stamp < frameStart_ || stamp < elementChanged_[std::size_t(embedding_.elementOf[std::size_t(v)])]) {
+    if (stamp < frameStart_ || stamp < elementChanged_[std::size_t(e)]) {
         vertexPosition_[std::size_t(v)] = skinPoint(x, v);
         vertexStamp_[std::size_t(v)] = clock_;
     }
     return vertexPosition_[std::size_t(v)];
 }
 
-// No push has moved a node of the triangle's elements since tick `stamp`.
-bool ProbeContact::unchangedSince(const std::array<int, 3>& triangle, std::uint64_t stamp) const {
-    for (int v : triangle)
-        if (elementChanged_[std::size_t(embedding_.elementOf[std::size_t(v)])] > stamp)
+// No push has moved a node of the probe's elements since it was made.
+inline bool ProbeContact::unchanged(const Probe& p) const {
+    for (int e : p.element)
+        if (elementChanged_[std::size_t(e)] > p.stamp)
             return false;
     return true;
 }
 
-// The sum of the travels of the triangle's vertices' elements this frame: none
-// of its points has moved farther (times weightBound_) since it was smaller.
-double ProbeContact::travelOf(const std::array<int, 3>& triangle) const {
+// The sum of the travels of the probe's elements this frame: none of the
+// triangle's points has moved farther (times weightBound_) since it was smaller.
+inline double ProbeContact::travelOf(const Probe& p) const {
     double travel = 0.0;
-    for (int v : triangle) {
-        const auto e = std::size_t(embedding_.elementOf[std::size_t(v)]);
-        if (elementChanged_[e] >= frameStart_)
-            travel += elementTravel_[e];
-    }
+    for (int e : p.element)
+        if (elementChanged_[std::size_t(e)] >= frameStart_)
+            travel += elementTravel_[std::size_t(e)];
     return travel;
 }
 
@@ -236,12 +234,11 @@ void ProbeContact::probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector
                          double radius, const Eigen::Vector3d& stepMotion) {
     Probe& p = probes_[std::size_t(slot)];
     const int t = candidates_[std::size_t(slot)];
-    const auto& tri = skin_.triangles[std::size_t(t)];
-    const Eigen::Vector3d& a = skinVertex(x, tri[0]);
-    const Eigen::Vector3d& b = skinVertex(x, tri[1]);
-    const Eigen::Vector3d& c = skinVertex(x, tri[2]);
+    const Eigen::Vector3d& a = skinVertex(x, p.vertex[0], p.element[0]);
+    const Eigen::Vector3d& b = skinVertex(x, p.vertex[1], p.element[1]);
+    const Eigen::Vector3d& c = skinVertex(x, p.vertex[2], p.element[2]);
     p.stamp = clock_;
-    p.travel = travelOf(tri);
+    p.travel = travelOf(p);
     p.touching = false;
     p.closest = closestPointOnTriangle(centre, a, b, c);
     const Eigen::Vector3d offset = centre - p.closest.point;
@@ -282,7 +279,6 @@ void ProbeContact::probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector
 void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
                                 double radius, const Eigen::Vector3d& stepMotion, bool record) {
     byDepth_.clear();
-    probes_.resize(candidates_.size());
     double deepest = 0.0;
     for (int slot = 0; slot < int(candidates_.size()); ++slot) {
         probe(x, slot, centre, radius, stepMotion);
@@ -297,10 +293,9 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
         if (!record)
             continue;
         const double planeRadius = std::sqrt(std::max(0.0, radius * radius - p.height * p.height));
-        const auto& tri = skin_.triangles[std::size_t(t)];
-        const Eigen::Vector3d& a = skinVertex(x, tri[0]);
-        const Eigen::Vector3d& b = skinVertex(x, tri[1]);
-        const Eigen::Vector3d& c = skinVertex(x, tri[2]);
+        const Eigen::Vector3d& a = skinVertex(x, p.vertex[0], p.element[0]);
+        const Eigen::Vector3d& b = skinVertex(x, p.vertex[1], p.element[1]);
+        const Eigen::Vector3d& c = skinVertex(x, p.vertex[2], p.element[2]);
         // Touching within the margin only: the sphere's disc misses the triangle.
         const DiscCut cut = p.distance < radius ? triangleDiscCut(a, b, c, centre, planeRadius)
                                                 : DiscCut{0.0, p.closest.point};
@@ -325,9 +320,9 @@ bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vecto
                                 const Eigen::Vector3d* frameMotion) {
     const Probe& p = probes_[std::size_t(slot)];
     const auto& tri = skin_.triangles[std::size_t(candidates_[std::size_t(slot)])];
-    if (!unchangedSince(tri, p.stamp)) {
+    if (!unchanged(p)) {
         // The 1e-9 covers the round-off of the bound.
-        const double moved = weightBound_ * (travelOf(tri) - p.travel);
+        const double moved = weightBound_ * (travelOf(p) - p.travel);
         if (p.distance - moved > (1.0 + 1e-9) * radius)
             return false;
         probe(x, slot, centre, radius, stepMotion);
@@ -425,6 +420,13 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
         before_ = x;
         candidates_.clear();
         index_.query(x, middle, reach, candidates_);
+        probes_.resize(candidates_.size());
+        for (std::size_t slot = 0; slot < candidates_.size(); ++slot) {
+            Probe& p = probes_[slot];
+            p.vertex = skin_.triangles[std::size_t(candidates_[slot])];
+            for (int i = 0; i < 3; ++i)
+                p.element[std::size_t(i)] = embedding_.elementOf[std::size_t(p.vertex[std::size_t(i)])];
+        }
         const int substeps =
             std::max(1, int(std::ceil(moved / (kSubstepFraction * tool.radius))));
         const Eigen::Vector3d stepMotion = move / substeps;

@@ -123,6 +123,7 @@ private:
     // evaluated, and when: its elements' clock and travel then (see
     // elementChanged_).
     struct Probe {
+        std::array<int, 3> vertex, element; // the triangle's skin vertices, and their elements
         ClosestPoint closest;
         Eigen::Vector3d direction = Eigen::Vector3d::Zero(); // where its closest point goes
         double distance = 0.0;  // of the tool's centre from the triangle
@@ -140,9 +141,9 @@ private:
         }
     };
     Eigen::Vector3d skinPoint(const Eigen::VectorXd& x, int v) const;
-    const Eigen::Vector3d& skinVertex(const Eigen::VectorXd& x, int v);
-    bool unchangedSince(const std::array<int, 3>& triangle, std::uint64_t stamp) const;
-    double travelOf(const std::array<int, 3>& triangle) const;
+    const Eigen::Vector3d& skinVertex(const Eigen::VectorXd& x, int v, int e);
+    bool unchanged(const Probe& p) const;
+    double travelOf(const Probe& p) const;
     bool mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
     void probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre, double radius,
                const Eigen::Vector3d& stepMotion);
