@@ -27,7 +27,8 @@ double squaredDistance(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p)
 SkinTriangleIndex::SkinTriangleIndex(const IndexedMesh& restSkin, const Embedding& embedding,
                                      const std::vector<std::array<int, 8>>& elements)
     : skin_(restSkin), embedding_(embedding), elements_(elements),
-      elementBoxes_(elements.size()), elementMaps_(elements.size()) {
+      elementBoxes_(elements.size()), elementBoxQuery_(elements.size(), -1),
+      elementMaps_(elements.size()), elementSides_(elements.size()) {
     for (std::size_t e = 0; e < elements.size(); ++e)
         elementReach_.push_back({int(e), Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()});
     for (std::size_t v = 0; v < embedding.local.size(); ++v) {
@@ -193,9 +194,37 @@ SkinTriangleIndex::MapBounds SkinTriangleIndex::mapBounds(const Carrier& c,
 
 // An element's carried skin lies in the image of its local-coordinate reach:
 // the unit cube (its node box) unless some vertex's coordinates lie outside.
-void SkinTriangleIndex::refreshElementBoxes(const Eigen::VectorXd& x) {
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        elementBoxes_[e] = deformedBox(x, elementReach_[e]);
+const Eigen::AlignedBox3d& SkinTriangleIndex::elementBox(const Eigen::VectorXd& x, int e) {
+    if (elementBoxQuery_[std::size_t(e)] != queries_) {
+        elementBoxes_[std::size_t(e)] = deformedBox(x, elementReach_[std::size_t(e)]);
+        elementBoxQuery_[std::size_t(e)] = queries_;
+    }
+    return elementBoxes_[std::size_t(e)];
+}
+
+// Per element, the sides of the slabs |x_k - centre_k| <= radius (k = x, y,
+// z) that all its nodes lie beyond: bit 2k below, bit 2k + 1 above. A cluster
+// whose elements all lie beyond the same side is farther than `radius`, its
+// box unneeded. None for an element whose skin reaches beyond its nodes.
+void SkinTriangleIndex::refreshElementSides(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
+                                            double radius) {
+    const double reach = (1.0 + 1e-12) * radius; // clear of the box test's round-off
+    nodeSides_.resize(std::size_t(x.size() / 3));
+    for (std::size_t i = 0; i < nodeSides_.size(); ++i) {
+        unsigned sides = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double d = x[Eigen::Index(3 * i) + k] - centre[k];
+            sides |= (d < -reach ? 1u : 0u) << (2 * k);
+            sides |= (d > reach ? 1u : 0u) << (2 * k + 1);
+        }
+        nodeSides_[i] = static_cast<unsigned char>(sides);
+    }
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        unsigned sides = isUnitBox(elementReach_[e].lo, elementReach_[e].hi) ? 0x3fu : 0u;
+        for (int n : elements_[e])
+            sides &= nodeSides_[std::size_t(n)];
+        elementSides_[e] = static_cast<unsigned char>(sides);
+    }
 }
 
 void SkinTriangleIndex::refreshElementMap(const Eigen::VectorXd& x, int e) {
@@ -214,7 +243,7 @@ void SkinTriangleIndex::refreshElementMap(const Eigen::VectorXd& x, int e) {
                                      n011 - n010 - n001 + n000,
                                      n111 - n110 - n101 - n011 + n100 + n010 + n001 - n000};
     // The round-off of either box is a few units in the last place of the coordinates.
-    const Eigen::AlignedBox3d& box = elementBoxes_[std::size_t(e)];
+    const Eigen::AlignedBox3d& box = elementBox(x, e);
     const double slack = 1e-12 * box.min().cwiseAbs().cwiseMax(box.max().cwiseAbs()).maxCoeff();
     map.bendLo = map.bendHi = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& b : bend) {
@@ -237,25 +266,27 @@ bool SkinTriangleIndex::leafNear(const Eigen::VectorXd& x, int leaf, const Eigen
         constexpr double huge = std::numeric_limits<double>::max();
         double lo[3] = {huge, huge, huge}, hi[3] = {-huge, -huge, -huge};
         double gapAtMost[3] = {huge, huge, huge};
+        // Clear of the round-off of summing the squares in another order.
+        const double near = (1.0 - 1e-12) * r2, far = (1.0 + 1e-12) * r2;
         for (int c = begin; c < end; ++c) {
             const MapBounds b = mapBounds(carriers_[std::size_t(c)], centre);
+            double atMost = 0.0;
             for (int k = 0; k < 3; ++k) {
                 lo[k] = std::min(lo[k], b.lo[k]);
                 hi[k] = std::max(hi[k], b.hi[k]);
                 gapAtMost[k] = std::min(gapAtMost[k], b.gapAtMost[k]);
+                atMost += gapAtMost[k] * gapAtMost[k];
             }
+            if (atMost < near) // each carrier's bound holds for the whole leaf
+                return true;
         }
-        double atLeast = 0.0, atMost = 0.0;
+        double atLeast = 0.0;
         for (int k = 0; k < 3; ++k) {
             const double gap = std::max(std::max(lo[k] - centre[k], centre[k] - hi[k]), 0.0);
             atLeast += gap * gap;
-            atMost += gapAtMost[k] * gapAtMost[k];
         }
-        // Clear of the round-off of summing the squares in another order.
-        if (atLeast > (1.0 + 1e-12) * r2)
+        if (atLeast > far)
             return false;
-        if (atMost < (1.0 - 1e-12) * r2)
-            return true;
     }
     Eigen::AlignedBox3d box;
     for (int c = begin; c < end; ++c)
@@ -269,14 +300,20 @@ bool SkinTriangleIndex::leafNear(const Eigen::VectorXd& x, int leaf, const Eigen
 
 void SkinTriangleIndex::query(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
                               double radius, std::vector<int>& out) {
-    refreshElementBoxes(x);
     ++queries_;
+    refreshElementSides(x, centre, radius);
     const double r2 = radius * radius;
     for (int cluster = 0; cluster < clusterCount(); ++cluster) {
+        const int begin = clusterElementStart_[std::size_t(cluster)],
+                  end = clusterElementStart_[std::size_t(cluster) + 1];
+        unsigned sides = 0x3fu;
+        for (int k = begin; k < end; ++k)
+            sides &= elementSides_[std::size_t(clusterElements_[std::size_t(k)])];
+        if (sides != 0)
+            continue;
         Eigen::AlignedBox3d box;
-        for (int k = clusterElementStart_[std::size_t(cluster)];
-             k < clusterElementStart_[std::size_t(cluster) + 1]; ++k)
-            box.extend(elementBoxes_[std::size_t(clusterElements_[std::size_t(k)])]);
+        for (int k = begin; k < end; ++k)
+            box.extend(elementBox(x, clusterElements_[std::size_t(k)]));
         if (squaredDistance(box, centre) > r2)
             continue;
         for (int k = clusterElementStart_[std::size_t(cluster)];

@@ -83,7 +83,8 @@ private:
     };
     MapBounds mapBounds(const Carrier& c, const Eigen::Vector3d& centre) const;
     bool leafNear(const Eigen::VectorXd& x, int leaf, const Eigen::Vector3d& centre, double r2) const;
-    void refreshElementBoxes(const Eigen::VectorXd& x);
+    const Eigen::AlignedBox3d& elementBox(const Eigen::VectorXd& x, int e);
+    void refreshElementSides(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double radius);
     void refreshElementMap(const Eigen::VectorXd& x, int e);
 
     const IndexedMesh& skin_;
@@ -96,9 +97,14 @@ private:
     std::vector<int> clusterLeafStart_{0}, clusterLeaves_;       // CSR: cluster -> leaves
     std::vector<int> clusterElementStart_{0}, clusterElements_;  // CSR: cluster -> elements
     std::vector<Carrier> elementReach_; // per element: [0,1]^3 and its vertices' local coordinates
-    std::vector<Eigen::AlignedBox3d> elementBoxes_; // per query: their deformed boxes
-    std::vector<ElementMap> elementMaps_;           // ... and maps, of the elements near it
+    // Per query, of the elements near the tool: their deformed boxes (when
+    // computed: elementBoxQuery_) and maps; and of all, the sides of the
+    // tool's slabs they lie beyond (see refreshElementSides).
     long queries_ = 0;
+    std::vector<Eigen::AlignedBox3d> elementBoxes_;
+    std::vector<long> elementBoxQuery_;
+    std::vector<ElementMap> elementMaps_;
+    std::vector<unsigned char> elementSides_, nodeSides_;
     bool localInUnitCube_ = true; // as embedPoints leaves them: the maps' bound holds
 };
 
