@@ -94,6 +94,15 @@ ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embeddi
       vertexPosition_(restSkin.positions.size()), vertexStamp_(restSkin.positions.size(), 0),
       before_(3 * nodeMass_.size()), previousX_(3 * nodeMass_.size()) {
     vertexNeighbours(restSkin, neighbourStart_, neighbours_);
+    restShape_.reserve(restSkin.triangles.size());
+    for (std::size_t t = 0; t < restSkin.triangles.size(); ++t) {
+        const auto& tri = restSkin.triangles[t];
+        const Eigen::Vector3d& a = restSkin.positions[tri[0]];
+        const Eigen::Vector3d& b = restSkin.positions[tri[1]];
+        const Eigen::Vector3d& c = restSkin.positions[tri[2]];
+        const Eigen::Vector3d area = 0.5 * outward_[t] * (b - a).cross(c - a);
+        restShape_.emplace_back(area.normalized(), area.norm());
+    }
     // The embedding's trilinear weights, in the element's corner order.
     cornerWeights_.resize(restSkin.positions.size());
     for (std::size_t v = 0; v < cornerWeights_.size(); ++v) {
@@ -246,9 +255,10 @@ void ProbeContact::probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector
     if (p.distance >= (1.0 + kContactMargin) * radius)
         return;
     const Eigen::Vector3d area = outward_[std::size_t(t)] * (b - a).cross(c - a);
-    if (!(area.norm() > 0.0))
+    p.twiceArea = area.norm();
+    if (!(p.twiceArea > 0.0))
         return;
-    const Eigen::Vector3d n = area.normalized();
+    const Eigen::Vector3d n = area / p.twiceArea;
     p.height = n.dot(offset);
     if (p.distance < radius && p.height < 0.0 && (p.closest.barycentric.array() > 0.0).all()) {
         // The centre is behind the triangle, over its interior: the tool has come
@@ -300,7 +310,7 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
         const DiscCut cut = p.distance < radius ? triangleDiscCut(a, b, c, centre, planeRadius)
                                                 : DiscCut{0.0, p.closest.point};
         touches_.push_back({t, p.closest.barycentric, barycentricOf(cut.centroid, a, b, c),
-                            p.depth, cut.area, 0.5 * (b - a).cross(c - a).norm()});
+                            p.depth, cut.area, 0.5 * p.twiceArea});
     }
     std::sort(byDepth_.begin(), byDepth_.end());
     const double reach = kContactMargin * radius + 4.0 * deepest;
@@ -374,16 +384,16 @@ void ProbeContact::summarise(const Eigen::VectorXd& x, double h) {
         const Eigen::Vector3d& a = skin_.positions[tri[0]];
         const Eigen::Vector3d& b = skin_.positions[tri[1]];
         const Eigen::Vector3d& c = skin_.positions[tri[2]];
-        const Eigen::Vector3d restArea = 0.5 * outward_[std::size_t(touch.triangle)] * (b - a).cross(c - a);
+        const auto [restNormal, restArea] = restShape_[std::size_t(touch.triangle)];
         // The touched part of the triangle, carried back to reference space.
-        const double area = touch.deformedArea > 0.0 ? touch.area * restArea.norm() / touch.deformedArea : 0.0;
+        const double area = touch.deformedArea > 0.0 ? touch.area * restArea / touch.deformedArea : 0.0;
         auto atWeights = [&](const Eigen::Vector3d& w) { return Eigen::Vector3d(w[0] * a + w[1] * b + w[2] * c); };
         centre += area * atWeights(touch.centroid);
         // Touches within the margin only weigh a hair (they have no depth).
         const double depth = std::max(touch.depth, 0.0) + 1e-12;
         byDepth += depth * atWeights(touch.barycentric);
         depthSum += depth;
-        state_.normal += (area > 0.0 ? area : depth) * restArea.normalized();
+        state_.normal += (area > 0.0 ? area : depth) * restNormal;
         state_.touchedArea += area;
         state_.maxPenetration = std::max(state_.maxPenetration, touch.depth);
     }

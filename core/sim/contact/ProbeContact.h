@@ -129,6 +129,7 @@ private:
         double distance = 0.0;  // of the tool's centre from the triangle
         double height = 0.0;    // of the tool's centre above the triangle's plane
         double depth = 0.0;     // of the push; <= 0 within the margin: touching, not pushed
+        double twiceArea = 0.0; // of the triangle, deformed
         bool touching = false;  // within the margin, and not a far side the tool is leaving by
         std::uint64_t stamp = 0;
         double travel = 0.0;
@@ -161,6 +162,7 @@ private:
     std::vector<std::array<double, 8>> cornerWeights_; // per skin vertex, in corner order
     SkinTriangleIndex index_;
     std::vector<double> outward_;   // +1 or -1 per triangle: its winding's normal points out
+    std::vector<std::pair<Eigen::Vector3d, double>> restShape_; // per triangle: outward normal, area
     std::vector<int> neighbourStart_, neighbours_; // CSR: skin vertex -> vertices over an edge
     std::vector<double> nodeMass_;
     std::vector<char> fixed_;
