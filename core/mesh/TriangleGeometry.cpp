@@ -108,8 +108,6 @@ DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, cons
     DiscCut result;
     const Eigen::Vector3d n = (b - a).cross(c - a);
     const double twiceArea = n.norm();
-    // An orthonormal frame of the plane, counter-clockwise for abc, the disc's centre at the origin.
-    const Eigen::Vector3d e1 = (b - a).normalized(), e2 = (n / twiceArea).cross(e1);
     const Eigen::Vector3d onPlane = centre - (centre - a).dot(n / twiceArea) * (n / twiceArea);
     result.centroid = onPlane;
     if (!(radius > 0.0) || !(twiceArea > 0.0))
@@ -122,6 +120,8 @@ DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, cons
         result.centroid = (a + b + c) / 3.0;
         return result;
     }
+    // An orthonormal frame of the plane, counter-clockwise for abc, the disc's centre at the origin.
+    const Eigen::Vector3d e1 = (b - a).normalized(), e2 = (n / twiceArea).cross(e1);
     auto planar = [&](const Eigen::Vector3d& v) {
         const Eigen::Vector3d d = v - onPlane;
         return Eigen::Vector2d(d.dot(e1), d.dot(e2));
