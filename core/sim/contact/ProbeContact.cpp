@@ -91,6 +91,7 @@ ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embeddi
       settings_(settings),
       vertexMark_(restSkin.positions.size(), 0),
       elementChanged_(elements.size(), 0), elementTravel_(elements.size(), 0.0),
+      pushTravel_(elements.size(), 0.0),
       vertexPosition_(restSkin.positions.size()), vertexStamp_(restSkin.positions.size(), 0),
       before_(3 * nodeMass_.size()), previousX_(3 * nodeMass_.size()) {
     vertexNeighbours(restSkin, neighbourStart_, neighbours_);
@@ -159,14 +160,19 @@ inline bool ProbeContact::unchanged(const Probe& p) const {
     return true;
 }
 
-// The sum of the travels of the probe's elements this frame: none of the
-// triangle's points has moved farther (times weightBound_) since it was smaller.
-inline double ProbeContact::travelOf(const Probe& p) const {
-    double travel = 0.0;
-    for (int e : p.element)
-        if (elementChanged_[std::size_t(e)] >= frameStart_)
-            travel += elementTravel_[std::size_t(e)];
-    return travel;
+// Element e's travel this frame.
+inline double ProbeContact::travelOf(int e) const {
+    return elementChanged_[std::size_t(e)] >= frameStart_ ? elementTravel_[std::size_t(e)] : 0.0;
+}
+
+// How far the probe's triangle can have moved since it was made: a point of
+// it moves by a combination of its vertices' moves, each at most its
+// element's travel since (times weightBound_).
+inline double ProbeContact::movedSince(const Probe& p) const {
+    double moved = 0.0;
+    for (std::size_t i = 0; i < 3; ++i)
+        moved = std::max(moved, travelOf(p.element[i]) - p.travel[i]);
+    return weightBound_ * moved;
 }
 
 // Moves the free nodes under the point sum_i b_i s_i of a triangle so that the
@@ -208,30 +214,31 @@ void ProbeContact::movePoint(Eigen::VectorXd& x, const std::array<int, 3>& trian
     }
     if (!(denominator > 0.0))
         return; // held by fixed nodes only: the support wins
-    double largest = 0.0; // node move, over |delta|
+    // Every element with a moved node: its skin points have moved, by at most
+    // its nodes' largest move (times weightBound_); its travel adds that.
+    const std::uint64_t now = ++clock_;
+    const double size = delta.norm();
     for (int k = 0; k < n; ++k) {
         const auto [node, c] = coefficient[std::size_t(k)];
         if (fixed_[std::size_t(node)])
             continue;
         const double share = c / nodeMass_[std::size_t(node)] / denominator;
         x.segment<3>(3 * node) += share * delta;
-        largest = std::max(largest, std::abs(share));
-    }
-    // Every element with a moved node: its skin points have moved.
-    const std::uint64_t now = ++clock_;
-    const double travel = largest * delta.norm();
-    for (int k = 0; k < n; ++k) {
-        const int node = coefficient[std::size_t(k)].first;
-        if (fixed_[std::size_t(node)])
+        if (share == 0.0) // a corner the point does not weigh: unmoved
             continue;
+        const double move = std::abs(share) * size;
         for (int i = nodeElementStart_[std::size_t(node)]; i < nodeElementStart_[std::size_t(node) + 1]; ++i) {
             const auto e = std::size_t(nodeElements_[std::size_t(i)]);
-            if (elementChanged_[e] == now)
-                continue;
-            if (elementChanged_[e] < frameStart_)
-                elementTravel_[e] = 0.0;
-            elementChanged_[e] = now;
-            elementTravel_[e] += travel;
+            if (elementChanged_[e] != now) {
+                if (elementChanged_[e] < frameStart_)
+                    elementTravel_[e] = 0.0;
+                elementChanged_[e] = now;
+                pushTravel_[e] = 0.0;
+            }
+            if (move > pushTravel_[e]) {
+                elementTravel_[e] += move - pushTravel_[e];
+                pushTravel_[e] = move;
+            }
         }
     }
 }
@@ -247,7 +254,8 @@ void ProbeContact::probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector
     const Eigen::Vector3d& b = skinVertex(x, p.vertex[1], p.element[1]);
     const Eigen::Vector3d& c = skinVertex(x, p.vertex[2], p.element[2]);
     p.stamp = clock_;
-    p.travel = travelOf(p);
+    for (std::size_t i = 0; i < 3; ++i)
+        p.travel[i] = travelOf(p.element[i]);
     p.touching = false;
     p.closest = closestPointOnTriangle(centre, a, b, c);
     const Eigen::Vector3d offset = centre - p.closest.point;
@@ -332,8 +340,7 @@ bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vecto
     const auto& tri = skin_.triangles[std::size_t(candidates_[std::size_t(slot)])];
     if (!unchanged(p)) {
         // The 1e-9 covers the round-off of the bound.
-        const double moved = weightBound_ * (travelOf(p) - p.travel);
-        if (p.distance - moved > (1.0 + 1e-9) * radius)
+        if (p.distance - movedSince(p) > (1.0 + 1e-9) * radius)
             return false;
         probe(x, slot, centre, radius, stepMotion);
     }

@@ -132,7 +132,7 @@ private:
         double twiceArea = 0.0; // of the triangle, deformed
         bool touching = false;  // within the margin, and not a far side the tool is leaving by
         std::uint64_t stamp = 0;
-        double travel = 0.0;
+        std::array<double, 3> travel{}; // of its vertices' elements then
     };
     struct Ordered { // a candidate in the sweeps' order: (key, triangle), deepest first
         double key;  // -depth, or the gap outside the sphere
@@ -144,7 +144,8 @@ private:
     Eigen::Vector3d skinPoint(const Eigen::VectorXd& x, int v) const;
     const Eigen::Vector3d& skinVertex(const Eigen::VectorXd& x, int v, int e);
     bool unchanged(const Probe& p) const;
-    double travelOf(const Probe& p) const;
+    double travelOf(int e) const;
+    double movedSince(const Probe& p) const;
     bool mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
     void probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre, double radius,
                const Eigen::Vector3d& stepMotion);
@@ -179,11 +180,12 @@ private:
     // What a push changed, so that the sweeps recompute only what moved. The
     // clock ticks at each frame and each push; an element's entry is the tick of
     // the last push that moved one of its nodes, and its travel this frame the
-    // sum of those pushes' largest node moves, which bounds how far any skin
-    // point it carries has moved (its weights are convex).
+    // sum of those pushes' largest moves of its nodes (pushTravel_: the push
+    // being applied), which bounds how far any skin point it carries has moved
+    // (its weights are convex).
     std::uint64_t clock_ = 0, frameStart_ = 0;
     std::vector<std::uint64_t> elementChanged_;
-    std::vector<double> elementTravel_;
+    std::vector<double> elementTravel_, pushTravel_;
     std::vector<int> nodeElementStart_, nodeElements_; // CSR: node -> its elements
     double weightBound_ = 1.0; // the largest sum of |weights| of a skin vertex
     std::vector<Eigen::Vector3d> vertexPosition_; // deformed skin vertices, when computed
