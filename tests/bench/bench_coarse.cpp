@@ -218,6 +218,49 @@ public:
                     contact_.index().clusterCount(), 1e3 * radius, touched, pressUs, awayUs);
     }
 
+    // The contact's cost in a simulation: the tool enters the top's centre,
+    // 3/8 of its radius deep after 0.3 s (3 cm/s for the 2 cm tool), holds
+    // 0.3 s and leaves, the coarse model stepping and taking the contact's
+    // corrections at every frame (as ProbeSimulation does), `presses` times
+    // from rest. Prints the median cost of a resolve in contact, with the
+    // median number of vertices touched then, and of a step for comparison.
+    void printPress(const char* label, double radius, int presses) {
+        const double h = settings_.timeStep, depth = 0.375 * radius;
+        const int in = int(std::lround(0.3 / h));
+        std::vector<double> contactUs, stepUs;
+        std::vector<double> touched;
+        for (int press = 0; press < presses; ++press) {
+            model_.reset();
+            contact_.reset();
+            SphereTool tool = pressed(radius);
+            const double top = tool.pose.position.z() + depth; // touching, not in
+            ToolPose previous = tool.pose;
+            previous.position.z() = top;
+            for (int f = 1; f <= 3 * in; ++f) {
+                const double into = f <= in ? depth * f / in : f <= 2 * in ? depth : depth * (3 * in - f) / in;
+                tool.pose.position.z() = top - into;
+                auto start = std::chrono::steady_clock::now();
+                model_.step();
+                stepUs.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+                Eigen::VectorXd& x = x_;
+                x = model_.positions();
+                start = std::chrono::steady_clock::now();
+                const ContactState& state = contact_.resolve(x, tool, previous, h);
+                const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+                if (state.inContact()) {
+                    contactUs.push_back(us);
+                    touched.push_back(double(state.vertices.size()));
+                    model_.correctPositions(x);
+                }
+                previous = tool.pose;
+            }
+        }
+        std::printf("%-12s %6d %7zu %9zu %8d %7.2f %8.0f %10.2f %10.2f\n", label,
+                    grid_.elementCount(), skin_.positions.size(), skin_.triangles.size(),
+                    contact_.index().clusterCount(), 1e3 * radius, median(touched), median(contactUs),
+                    median(stepUs));
+    }
+
 private:
     static constexpr double kCell = 0.01;
     static CoarseSettings fixedBottom(const HexGrid& grid) {
@@ -252,7 +295,7 @@ private:
     CoarseModel model_;
     Embedding embedding_;
     ProbeContact contact_;
-    Eigen::VectorXd rest_;
+    Eigen::VectorXd rest_, x_;
 };
 
 // The contact table: a 2 cm tool at every skin size (its contact grows with
@@ -269,6 +312,16 @@ void runContact(int frames) {
     for (int quads : {23, 40, 70}) {
         ContactBench bench(quads);
         bench.print("~100 touched", bench.radiusTouching(100), frames);
+    }
+    const int presses = std::max(1, frames / 200);
+    std::printf("\nContact in a simulation (ProbeContact::resolve after each coarse step, h = 0.01 "
+                "s), median us of the frames in contact over %d presses: in to 3/8 of the radius "
+                "in 0.3 s, held 0.3 s, out in 0.3 s\n", presses);
+    std::printf("%-12s %6s %7s %9s %8s %7s %8s %10s %10s\n", "tool", "elems", "skin v",
+                "triangles", "clusters", "r mm", "touched", "contact us", "step us");
+    for (int quads : {23, 40, 70}) {
+        ContactBench bench(quads);
+        bench.printPress("~100 touched", bench.radiusTouching(100), presses);
     }
 }
 
