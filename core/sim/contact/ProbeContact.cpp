@@ -16,6 +16,12 @@ namespace {
 // side the push restores.
 constexpr double kSubstepFraction = 0.5;
 
+// The candidates are found for the tool's reach plus this fraction of its
+// radius, and kept for the frames after while the tool and the skin move less
+// than that margin (candidatesHold): a slow tool and a skin at rest query the
+// index once in several frames.
+constexpr double kQuerySlack = 0.1;
+
 // Skin within this fraction of the tool's radius outside its surface is in
 // contact too, though not pushed (a contact offset): a soft skin that the tool
 // stops pushing runs ahead of it by a hair for a frame (0.17% of the radius on
@@ -257,10 +263,20 @@ void ProbeContact::probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector
     for (std::size_t i = 0; i < 3; ++i)
         p.travel[i] = travelOf(p.element[i]);
     p.touching = false;
+    // The triangle's box first: most candidates away from the contact miss
+    // the sphere by more than their size, and their box's distance is a bound
+    // on theirs that serves as well as it (a lower bound, see pushTriangle).
+    const double touch = (1.0 + kContactMargin) * radius;
+    const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+    const double boxGap2 = (centre.cwiseMax(lo).cwiseMin(hi) - centre).squaredNorm();
+    if (boxGap2 >= touch * touch) {
+        p.distance = std::sqrt(boxGap2);
+        return;
+    }
     p.closest = closestPointOnTriangle(centre, a, b, c);
     const Eigen::Vector3d offset = centre - p.closest.point;
     p.distance = offset.norm();
-    if (p.distance >= (1.0 + kContactMargin) * radius)
+    if (p.distance >= touch)
         return;
     const Eigen::Vector3d area = outward_[std::size_t(t)] * (b - a).cross(c - a);
     p.twiceArea = area.norm();
@@ -423,6 +439,38 @@ bool ProbeContact::mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& cen
     return (centre.cwiseMax(lo).cwiseMin(hi) - centre).squaredNorm() < reach * reach;
 }
 
+// The last query's candidates are every triangle that could come within its
+// radius of its centre for its node positions; a triangle within `reach` of
+// `centre` now was within reach + |centre - then| + weightBound_ d of the old
+// centre then, d the largest node move since (a skin point moves by at most
+// weightBound_ times that).
+bool ProbeContact::candidatesHold(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
+                                  double reach) const {
+    if (!(queryRadius_ > 0.0) || queryX_.size() != x.size())
+        return false;
+    const double room = queryRadius_ - reach - (centre - queryCentre_).norm();
+    if (!(room > 0.0))
+        return false;
+    const double d2 = (x - queryX_).reshaped(3, x.size() / 3).colwise().squaredNorm().maxCoeff();
+    return weightBound_ * std::sqrt(d2) <= room;
+}
+
+void ProbeContact::findCandidates(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
+                                  double radius) {
+    queryX_ = x;
+    queryCentre_ = centre;
+    queryRadius_ = radius;
+    candidates_.clear();
+    index_.query(x, centre, radius, candidates_);
+    probes_.resize(candidates_.size());
+    for (std::size_t slot = 0; slot < candidates_.size(); ++slot) {
+        Probe& p = probes_[slot];
+        p.vertex = skin_.triangles[std::size_t(candidates_[slot])];
+        for (int i = 0; i < 3; ++i)
+            p.element[std::size_t(i)] = embedding_.elementOf[std::size_t(p.vertex[std::size_t(i)])];
+    }
+}
+
 const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& tool,
                                           const ToolPose& previous, double h) {
     const Eigen::Vector3d end = tool.pose.position, move = end - previous.position;
@@ -435,15 +483,8 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
     frameStart_ = ++clock_;
     if (mayTouch(x, middle, reach)) {
         before_ = x;
-        candidates_.clear();
-        index_.query(x, middle, reach, candidates_);
-        probes_.resize(candidates_.size());
-        for (std::size_t slot = 0; slot < candidates_.size(); ++slot) {
-            Probe& p = probes_[slot];
-            p.vertex = skin_.triangles[std::size_t(candidates_[slot])];
-            for (int i = 0; i < 3; ++i)
-                p.element[std::size_t(i)] = embedding_.elementOf[std::size_t(p.vertex[std::size_t(i)])];
-        }
+        if (!candidatesHold(x, middle, reach))
+            findCandidates(x, middle, reach + kQuerySlack * tool.radius);
         const int substeps =
             std::max(1, int(std::ceil(moved / (kSubstepFraction * tool.radius))));
         const Eigen::Vector3d stepMotion = move / substeps;

@@ -106,7 +106,10 @@ public:
     void footprint(double margin, std::vector<int>& out);
 
     // Forget the skin's previous positions (after a reset or a teleport).
-    void reset() { havePrevious_ = false; }
+    void reset() {
+        havePrevious_ = false;
+        queryRadius_ = 0.0;
+    }
     const ContactSettings& settings() const { return settings_; }
     const SkinTriangleIndex& index() const { return index_; }
 
@@ -146,6 +149,8 @@ private:
     bool unchanged(const Probe& p) const;
     double travelOf(int e) const;
     double movedSince(const Probe& p) const;
+    bool candidatesHold(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
+    void findCandidates(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double radius);
     bool mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
     void probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre, double radius,
                const Eigen::Vector3d& stepMotion);
@@ -170,6 +175,9 @@ private:
     ContactSettings settings_;
     ContactState state_;
     std::vector<int> candidates_;   // triangles near the tool's swept sphere
+    Eigen::VectorXd queryX_;        // the node positions, centre and radius they were found for
+    Eigen::Vector3d queryCentre_ = Eigen::Vector3d::Zero();
+    double queryRadius_ = 0.0;      // 0: none yet
     std::vector<Probe> probes_;     // per candidate
     std::vector<Ordered> byDepth_;  // the candidates, sorted
     std::vector<int> nearby_;       // the candidates a substep's pushes can reach, deepest first
