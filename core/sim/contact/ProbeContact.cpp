@@ -99,7 +99,7 @@ ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embeddi
       elementChanged_(elements.size(), 0), elementTravel_(elements.size(), 0.0),
       pushTravel_(elements.size(), 0.0),
       vertexPosition_(restSkin.positions.size()), vertexStamp_(restSkin.positions.size(), 0),
-      before_(3 * nodeMass_.size()), previousX_(3 * nodeMass_.size()) {
+      previousX_(3 * nodeMass_.size()) {
     vertexNeighbours(restSkin, neighbourStart_, neighbours_);
     restShape_.reserve(restSkin.triangles.size());
     for (std::size_t t = 0; t < restSkin.triangles.size(); ++t) {
@@ -230,6 +230,7 @@ void ProbeContact::movePoint(Eigen::VectorXd& x, const std::array<int, 3>& trian
             continue;
         const double share = c / nodeMass_[std::size_t(node)] / denominator;
         x.segment<3>(3 * node) += share * delta;
+        impulse_ += nodeMass_[std::size_t(node)] * share * delta;
         if (share == 0.0) // a corner the point does not weigh: unmoved
             continue;
         const double move = std::abs(share) * size;
@@ -379,7 +380,7 @@ bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vecto
     return true;
 }
 
-void ProbeContact::summarise(const Eigen::VectorXd& x, double h) {
+void ProbeContact::summarise(double h) {
     state_.vertices.clear();
     state_.triangles.clear();
     state_.maxPenetration = 0.0;
@@ -391,8 +392,7 @@ void ProbeContact::summarise(const Eigen::VectorXd& x, double h) {
     if (touches_.empty())
         return;
     // The object's reaction on the tool: minus the impulse of the corrections.
-    for (int i = 0; i < static_cast<int>(nodeMass_.size()); ++i)
-        state_.toolForce -= nodeMass_[std::size_t(i)] * (x.segment<3>(3 * i) - before_.segment<3>(3 * i)) / (h * h);
+    state_.toolForce = -impulse_ / (h * h);
     ++mark_;
     Eigen::Vector3d centre = Eigen::Vector3d::Zero(), byDepth = Eigen::Vector3d::Zero();
     double depthSum = 0.0;
@@ -443,10 +443,11 @@ bool ProbeContact::mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& cen
 // radius of its centre for its node positions; a triangle within `reach` of
 // `centre` now was within reach + |centre - then| + weightBound_ d of the old
 // centre then, d the largest node move since (a skin point moves by at most
-// weightBound_ times that).
+// weightBound_ times that). A set found for a much larger reach (a fast move,
+// a larger tool) is not kept: its extra triangles would cost every frame.
 bool ProbeContact::candidatesHold(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
-                                  double reach) const {
-    if (!(queryRadius_ > 0.0) || queryX_.size() != x.size())
+                                  double reach, double slack) const {
+    if (!(queryRadius_ > 0.0) || queryRadius_ > reach + 2.0 * slack || queryX_.size() != x.size())
         return false;
     const double room = queryRadius_ - reach - (centre - queryCentre_).norm();
     if (!(room > 0.0))
@@ -481,10 +482,15 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
     touches_.clear();
     ++mark_;
     frameStart_ = ++clock_;
-    if (mayTouch(x, middle, reach)) {
-        before_ = x;
-        if (!candidatesHold(x, middle, reach))
-            findCandidates(x, middle, reach + kQuerySlack * tool.radius);
+    impulse_.setZero();
+    // The candidates kept, or the tool near the grid's box: a query.
+    const double slack = kQuerySlack * tool.radius;
+    bool near = candidatesHold(x, middle, reach, slack);
+    if (!near && mayTouch(x, middle, reach)) {
+        findCandidates(x, middle, reach + slack);
+        near = true;
+    }
+    if (near) {
         const int substeps =
             std::max(1, int(std::ceil(moved / (kSubstepFraction * tool.radius))));
         const Eigen::Vector3d stepMotion = move / substeps;
@@ -502,7 +508,7 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
             }
         }
     }
-    summarise(x, h);
+    summarise(h);
     previousX_ = x;
     havePrevious_ = true;
     return state_;

@@ -149,7 +149,8 @@ private:
     bool unchanged(const Probe& p) const;
     double travelOf(int e) const;
     double movedSince(const Probe& p) const;
-    bool candidatesHold(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
+    bool candidatesHold(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach,
+                        double slack) const;
     void findCandidates(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double radius);
     bool mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
     void probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre, double radius,
@@ -160,7 +161,7 @@ private:
                       const Eigen::Vector3d& stepMotion, const Eigen::Vector3d* frameMotion);
     void movePoint(Eigen::VectorXd& x, const std::array<int, 3>& triangle,
                    const Eigen::Vector3d& barycentric, const Eigen::Vector3d& delta);
-    void summarise(const Eigen::VectorXd& x, double h);
+    void summarise(double h);
 
     const IndexedMesh& skin_;
     const Embedding& embedding_;
@@ -198,7 +199,7 @@ private:
     double weightBound_ = 1.0; // the largest sum of |weights| of a skin vertex
     std::vector<Eigen::Vector3d> vertexPosition_; // deformed skin vertices, when computed
     std::vector<std::uint64_t> vertexStamp_;      // ... at this tick
-    Eigen::VectorXd before_;        // node positions before the correction
+    Eigen::Vector3d impulse_ = Eigen::Vector3d::Zero(); // sum of mass times correction, this frame
     Eigen::VectorXd previousX_;     // node positions after the last frame
     bool havePrevious_ = false;
 };
