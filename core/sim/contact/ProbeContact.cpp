@@ -98,7 +98,7 @@ ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embeddi
       vertexMark_(restSkin.positions.size(), 0),
       elementChanged_(elements.size(), 0), elementTravel_(elements.size(), 0.0),
       pushTravel_(elements.size(), 0.0),
-      vertexPosition_(restSkin.positions.size()), vertexStamp_(restSkin.positions.size(), 0),
+      elementNodes_(elements.size()), vertexPosition_(restSkin.positions.size()), vertexStamp_(restSkin.positions.size(), 0),
       previousX_(3 * nodeMass_.size()) {
     vertexNeighbours(restSkin, neighbourStart_, neighbours_);
     restShape_.reserve(restSkin.triangles.size());
@@ -151,8 +151,18 @@ Eigen::Vector3d ProbeContact::skinPoint(const Eigen::VectorXd& x, int v) const {
 // until a push moves one of its element's nodes.
 inline const Eigen::Vector3d& ProbeContact::skinVertex(const Eigen::VectorXd& x, int v, int e) {
     const std::uint64_t stamp = vertexStamp_[std::size_t(v)];
-    if (stamp < frameStart_ || stamp < elementChanged_[std::size_t(e)]) {
-        vertexPosition_[std::size_t(v)] = skinPoint(x, v);
+    const std::uint64_t changed = elementChanged_[std::size_t(e)];
+    if (stamp < frameStart_ || stamp < changed) {
+        // The element's nodes side by side, copied once until a push moves one.
+        ElementNodes& nodes = elementNodes_[std::size_t(e)];
+        if (nodes.stamp < frameStart_ || nodes.stamp < changed) {
+            const auto& corner = elements_[std::size_t(e)];
+            for (int a = 0; a < 8; ++a)
+                nodes.x.col(a) = x.segment<3>(3 * corner[std::size_t(a)]);
+            nodes.stamp = clock_;
+        }
+        vertexPosition_[std::size_t(v)] =
+            nodes.x * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(cornerWeights_[std::size_t(v)].data());
         vertexStamp_[std::size_t(v)] = clock_;
     }
     return vertexPosition_[std::size_t(v)];

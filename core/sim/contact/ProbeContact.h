@@ -197,6 +197,11 @@ private:
     std::vector<double> elementTravel_, pushTravel_;
     std::vector<int> nodeElementStart_, nodeElements_; // CSR: node -> its elements
     double weightBound_ = 1.0; // the largest sum of |weights| of a skin vertex
+    struct ElementNodes {
+        Eigen::Matrix<double, 3, 8> x;
+        std::uint64_t stamp = 0;
+    };
+    std::vector<ElementNodes> elementNodes_;      // per element, when copied
     std::vector<Eigen::Vector3d> vertexPosition_; // deformed skin vertices, when computed
     std::vector<std::uint64_t> vertexStamp_;      // ... at this tick
     Eigen::Vector3d impulse_ = Eigen::Vector3d::Zero(); // sum of mass times correction, this frame
