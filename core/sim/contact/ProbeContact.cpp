@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <optional>
 
 namespace sf {
 namespace {
@@ -16,6 +15,12 @@ namespace {
 // triangle it crosses is then at most half a radius behind its centre, on the
 // side the push restores.
 constexpr double kSubstepFraction = 0.5;
+
+// The candidates are found for the tool's reach plus this fraction of its
+// radius, and kept for the frames after while the tool and the skin move less
+// than that margin (candidatesHold): a slow tool and a skin at rest query the
+// index once in several frames.
+constexpr double kQuerySlack = 0.1;
 
 // Skin within this fraction of the tool's radius outside its surface is in
 // contact too, though not pushed (a contact offset): a soft skin that the tool
@@ -90,18 +95,44 @@ ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embeddi
       index_(restSkin, embedding, elements),
       outward_(outwardSigns(restSkin)), nodeMass_(std::move(nodeMass)), fixed_(std::move(fixed)),
       settings_(settings),
-      vertexMark_(restSkin.positions.size(), 0), before_(3 * nodeMass_.size()),
+      vertexMark_(restSkin.positions.size(), 0),
+      elementChanged_(elements.size(), 0), elementTravel_(elements.size(), 0.0),
+      pushTravel_(elements.size(), 0.0),
+      elementNodes_(elements.size()), vertexPosition_(restSkin.positions.size()), vertexStamp_(restSkin.positions.size(), 0),
       previousX_(3 * nodeMass_.size()) {
     vertexNeighbours(restSkin, neighbourStart_, neighbours_);
+    restShape_.reserve(restSkin.triangles.size());
+    for (std::size_t t = 0; t < restSkin.triangles.size(); ++t) {
+        const auto& tri = restSkin.triangles[t];
+        const Eigen::Vector3d& a = restSkin.positions[tri[0]];
+        const Eigen::Vector3d& b = restSkin.positions[tri[1]];
+        const Eigen::Vector3d& c = restSkin.positions[tri[2]];
+        const Eigen::Vector3d area = 0.5 * outward_[t] * (b - a).cross(c - a);
+        restShape_.emplace_back(area.normalized(), area.norm());
+    }
     // The embedding's trilinear weights, in the element's corner order.
     cornerWeights_.resize(restSkin.positions.size());
-    for (std::size_t v = 0; v < cornerWeights_.size(); ++v)
+    for (std::size_t v = 0; v < cornerWeights_.size(); ++v) {
+        double sum = 0.0;
         for (std::size_t a = 0; a < 8; ++a) {
             double w = 1.0;
             for (std::size_t axis = 0; axis < 3; ++axis)
                 w *= kHexCorners[a][axis] ? embedding.local[v][int(axis)] : 1.0 - embedding.local[v][int(axis)];
             cornerWeights_[v][a] = w;
+            sum += std::abs(w);
         }
+        weightBound_ = std::max(weightBound_, sum);
+    }
+    nodeElementStart_.assign(nodeMass_.size() + 1, 0);
+    for (const auto& element : elements)
+        for (int node : element)
+            ++nodeElementStart_[std::size_t(node) + 1];
+    std::partial_sum(nodeElementStart_.begin(), nodeElementStart_.end(), nodeElementStart_.begin());
+    nodeElements_.resize(std::size_t(nodeElementStart_.back()));
+    std::vector<int> fill(nodeElementStart_.begin(), nodeElementStart_.end() - 1);
+    for (std::size_t e = 0; e < elements.size(); ++e)
+        for (int node : elements[e])
+            nodeElements_[std::size_t(fill[std::size_t(node)]++)] = int(e);
 }
 
 // Skin vertex v from node positions x: the trilinear weights of its element's
@@ -114,6 +145,50 @@ Eigen::Vector3d ProbeContact::skinPoint(const Eigen::VectorXd& x, int v) const {
     for (std::size_t a = 0; a < 8; ++a)
         s += w[a] * x.segment<3>(3 * nodes[a]);
     return s;
+}
+
+// Skin vertex v (of element e) for the frame's node positions x, computed once
+// until a push moves one of its element's nodes.
+inline const Eigen::Vector3d& ProbeContact::skinVertex(const Eigen::VectorXd& x, int v, int e) {
+    const std::uint64_t stamp = vertexStamp_[std::size_t(v)];
+    const std::uint64_t changed = elementChanged_[std::size_t(e)];
+    if (stamp < frameStart_ || stamp < changed) {
+        // The element's nodes side by side, copied once until a push moves one.
+        ElementNodes& nodes = elementNodes_[std::size_t(e)];
+        if (nodes.stamp < frameStart_ || nodes.stamp < changed) {
+            const auto& corner = elements_[std::size_t(e)];
+            for (int a = 0; a < 8; ++a)
+                nodes.x.col(a) = x.segment<3>(3 * corner[std::size_t(a)]);
+            nodes.stamp = clock_;
+        }
+        vertexPosition_[std::size_t(v)] =
+            nodes.x * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(cornerWeights_[std::size_t(v)].data());
+        vertexStamp_[std::size_t(v)] = clock_;
+    }
+    return vertexPosition_[std::size_t(v)];
+}
+
+// No push has moved a node of the probe's elements since it was made.
+inline bool ProbeContact::unchanged(const Probe& p) const {
+    for (int e : p.element)
+        if (elementChanged_[std::size_t(e)] > p.stamp)
+            return false;
+    return true;
+}
+
+// Element e's travel this frame.
+inline double ProbeContact::travelOf(int e) const {
+    return elementChanged_[std::size_t(e)] >= frameStart_ ? elementTravel_[std::size_t(e)] : 0.0;
+}
+
+// How far the probe's triangle can have moved since it was made: a point of
+// it moves by a combination of its vertices' moves, each at most its
+// element's travel since (times weightBound_).
+inline double ProbeContact::movedSince(const Probe& p) const {
+    double moved = 0.0;
+    for (std::size_t i = 0; i < 3; ++i)
+        moved = std::max(moved, travelOf(p.element[i]) - p.travel[i]);
+    return weightBound_ * moved;
 }
 
 // Moves the free nodes under the point sum_i b_i s_i of a triangle so that the
@@ -155,49 +230,87 @@ void ProbeContact::movePoint(Eigen::VectorXd& x, const std::array<int, 3>& trian
     }
     if (!(denominator > 0.0))
         return; // held by fixed nodes only: the support wins
+    // Every element with a moved node: its skin points have moved, by at most
+    // its nodes' largest move (times weightBound_); its travel adds that.
+    const std::uint64_t now = ++clock_;
+    const double size = delta.norm();
     for (int k = 0; k < n; ++k) {
         const auto [node, c] = coefficient[std::size_t(k)];
-        if (!fixed_[std::size_t(node)])
-            x.segment<3>(3 * node) += (c / nodeMass_[std::size_t(node)] / denominator) * delta;
+        if (fixed_[std::size_t(node)])
+            continue;
+        const double share = c / nodeMass_[std::size_t(node)] / denominator;
+        x.segment<3>(3 * node) += share * delta;
+        impulse_ += nodeMass_[std::size_t(node)] * share * delta;
+        if (share == 0.0) // a corner the point does not weigh: unmoved
+            continue;
+        const double move = std::abs(share) * size;
+        for (int i = nodeElementStart_[std::size_t(node)]; i < nodeElementStart_[std::size_t(node) + 1]; ++i) {
+            const auto e = std::size_t(nodeElements_[std::size_t(i)]);
+            if (elementChanged_[e] != now) {
+                if (elementChanged_[e] < frameStart_)
+                    elementTravel_[e] = 0.0;
+                elementChanged_[e] = now;
+                pushTravel_[e] = 0.0;
+            }
+            if (move > pushTravel_[e]) {
+                elementTravel_[e] += move - pushTravel_[e];
+                pushTravel_[e] = move;
+            }
+        }
     }
 }
 
-// Triangle t against the sphere at `centre`, the tool moving by `stepMotion`
-// this substep: whether its closest point is inside, and the push that
-// resolves it.
-std::optional<ProbeContact::Push> ProbeContact::pushOf(const Eigen::VectorXd& x, int t,
-                                                       const Eigen::Vector3d& centre, double radius,
-                                                       const Eigen::Vector3d& stepMotion) const {
-    const auto& tri = skin_.triangles[std::size_t(t)];
-    Push push;
-    for (int i = 0; i < 3; ++i)
-        push.corner[std::size_t(i)] = skinPoint(x, tri[std::size_t(i)]);
-    const auto& [a, b, c] = push.corner;
-    push.closest = closestPointOnTriangle(centre, a, b, c);
-    const Eigen::Vector3d offset = centre - push.closest.point;
-    const double distance = offset.norm();
+// Candidate `slot` against the sphere at `centre`, the tool moving by
+// `stepMotion` this substep: whether its closest point is within the margin,
+// and the push that resolves it.
+void ProbeContact::probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre,
+                         double radius, const Eigen::Vector3d& stepMotion) {
+    Probe& p = probes_[std::size_t(slot)];
+    const int t = candidates_[std::size_t(slot)];
+    const Eigen::Vector3d& a = skinVertex(x, p.vertex[0], p.element[0]);
+    const Eigen::Vector3d& b = skinVertex(x, p.vertex[1], p.element[1]);
+    const Eigen::Vector3d& c = skinVertex(x, p.vertex[2], p.element[2]);
+    p.stamp = clock_;
+    for (std::size_t i = 0; i < 3; ++i)
+        p.travel[i] = travelOf(p.element[i]);
+    p.touching = false;
+    // The triangle's box first: most candidates away from the contact miss
+    // the sphere by more than their size, and their box's distance is a bound
+    // on theirs that serves as well as it (a lower bound, see pushTriangle).
+    const double touch = (1.0 + kContactMargin) * radius;
+    const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+    const double boxGap2 = (centre.cwiseMax(lo).cwiseMin(hi) - centre).squaredNorm();
+    if (boxGap2 >= touch * touch) {
+        p.distance = std::sqrt(boxGap2);
+        return;
+    }
+    p.closest = closestPointOnTriangle(centre, a, b, c);
+    const Eigen::Vector3d offset = centre - p.closest.point;
+    p.distance = offset.norm();
+    if (p.distance >= touch)
+        return;
     const Eigen::Vector3d area = outward_[std::size_t(t)] * (b - a).cross(c - a);
-    if (distance >= (1.0 + kContactMargin) * radius || !(area.norm() > 0.0))
-        return std::nullopt;
-    const Eigen::Vector3d n = area.normalized();
-    push.height = n.dot(offset); // of the tool's centre above the triangle's plane
-    push.normal = n;
-    if (distance < radius && push.height < 0.0 && (push.closest.barycentric.array() > 0.0).all()) {
+    p.twiceArea = area.norm();
+    if (!(p.twiceArea > 0.0))
+        return;
+    const Eigen::Vector3d n = area / p.twiceArea;
+    p.height = n.dot(offset);
+    if (p.distance < radius && p.height < 0.0 && (p.closest.barycentric.array() > 0.0).all()) {
         // The centre is behind the triangle, over its interior: the tool has come
         // through it (or appeared inside), so the triangle goes back under the
         // sphere, never out through to its far side. Unless the tool is leaving
         // through it outwards: then the triangle is the object's far side.
         if (n.dot(stepMotion) > 0.0)
-            return std::nullopt;
-        push.direction = -n;
-        push.depth = radius - push.height;
+            return;
+        p.direction = -n;
+        p.depth = radius - p.height;
     } else {
         // In front, or touching an edge or a corner: straight away from the centre.
-        push.direction = distance > 1e-12 * radius ? Eigen::Vector3d(-offset / distance)
-                                                   : Eigen::Vector3d(-n);
-        push.depth = radius - distance; // <= 0 within the margin: touching, not pushed
+        p.direction = p.distance > 1e-12 * radius ? Eigen::Vector3d(-offset / p.distance)
+                                                  : Eigen::Vector3d(-n);
+        p.depth = radius - p.distance; // <= 0 within the margin: touching, not pushed
     }
-    return push;
+    p.touching = true;
 }
 
 // Orders the candidates deepest first, so that a press is resolved from its
@@ -212,61 +325,72 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
                                 double radius, const Eigen::Vector3d& stepMotion, bool record) {
     byDepth_.clear();
     double deepest = 0.0;
-    for (int t : candidates_) {
-        const auto push = pushOf(x, t, centre, radius, stepMotion);
-        if (!push) {
-            const auto& tri = skin_.triangles[std::size_t(t)];
-            const ClosestPoint q = closestPointOnTriangle(
-                centre, skinPoint(x, tri[0]), skinPoint(x, tri[1]), skinPoint(x, tri[2]));
-            byDepth_.emplace_back(std::max(0.0, (q.point - centre).norm() - radius), t);
+    for (int slot = 0; slot < int(candidates_.size()); ++slot) {
+        probe(x, slot, centre, radius, stepMotion);
+        const Probe& p = probes_[std::size_t(slot)];
+        const int t = candidates_[std::size_t(slot)];
+        if (!p.touching) {
+            byDepth_.push_back({std::max(0.0, p.distance - radius), t, slot});
             continue;
         }
-        byDepth_.emplace_back(-std::max(push->depth, 0.0), t);
-        deepest = std::max(deepest, push->depth);
+        byDepth_.push_back({-std::max(p.depth, 0.0), t, slot});
+        deepest = std::max(deepest, p.depth);
         if (!record)
             continue;
-        const double planeRadius = std::sqrt(std::max(0.0, radius * radius - push->height * push->height));
-        const auto& [a, b, c] = push->corner;
-        const DiscCut cut = triangleDiscCut(a, b, c, centre, planeRadius);
-        touches_.push_back({t, push->closest.barycentric, barycentricOf(cut.centroid, a, b, c),
-                            push->depth, cut.area, 0.5 * (b - a).cross(c - a).norm()});
+        const double planeRadius = std::sqrt(std::max(0.0, radius * radius - p.height * p.height));
+        const Eigen::Vector3d& a = skinVertex(x, p.vertex[0], p.element[0]);
+        const Eigen::Vector3d& b = skinVertex(x, p.vertex[1], p.element[1]);
+        const Eigen::Vector3d& c = skinVertex(x, p.vertex[2], p.element[2]);
+        // Touching within the margin only: the sphere's disc misses the triangle.
+        const DiscCut cut = p.distance < radius ? triangleDiscCut(a, b, c, centre, planeRadius)
+                                                : DiscCut{0.0, p.closest.point};
+        touches_.push_back({t, p.closest.barycentric, barycentricOf(cut.centroid, a, b, c),
+                            p.depth, cut.area, 0.5 * p.twiceArea});
     }
     std::sort(byDepth_.begin(), byDepth_.end());
     const double reach = kContactMargin * radius + 4.0 * deepest;
     nearby_.clear();
-    for (const auto& [key, t] : byDepth_)
-        if (key <= reach)
-            nearby_.push_back(t);
+    for (const Ordered& o : byDepth_)
+        if (o.key <= reach)
+            nearby_.push_back(o.slot);
 }
 
-// Pushes triangle t out of the sphere. `frameMotion` is given on the frame's
-// last substep, where friction acts on the motion relative to the tool since
-// the last frame (Macklin et al. 2014, Sec. 6.1).
-bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
+// Pushes candidate `slot` out of the sphere. `frameMotion` is given on the
+// frame's last substep, where friction acts on the motion relative to the tool
+// since the last frame (Macklin et al. 2014, Sec. 6.1). A candidate is
+// evaluated again only when a push has moved its elements since, and not even
+// then while it stays outside the sphere by more than they have moved.
+bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre,
                                 double radius, const Eigen::Vector3d& stepMotion,
                                 const Eigen::Vector3d* frameMotion) {
-    const auto push = pushOf(x, t, centre, radius, stepMotion);
+    const Probe& p = probes_[std::size_t(slot)];
+    const auto& tri = skin_.triangles[std::size_t(candidates_[std::size_t(slot)])];
+    if (!unchanged(p)) {
+        // The 1e-9 covers the round-off of the bound.
+        if (p.distance - movedSince(p) > (1.0 + 1e-9) * radius)
+            return false;
+        probe(x, slot, centre, radius, stepMotion);
+    }
     // Depths below a billionth of the radius are round-off of an earlier push.
-    if (!push || !(push->depth > 1e-9 * radius))
+    if (!p.touching || !(p.depth > 1e-9 * radius))
         return false;
-    const auto& tri = skin_.triangles[std::size_t(t)];
-    const Eigen::Vector3d& b = push->closest.barycentric;
-    Eigen::Vector3d delta = push->depth * push->direction;
+    const Eigen::Vector3d& b = p.closest.barycentric;
+    Eigen::Vector3d delta = p.depth * p.direction;
     if (frameMotion && havePrevious_ && settings_.friction > 0.0) {
         Eigen::Vector3d previous = Eigen::Vector3d::Zero();
         for (int i = 0; i < 3; ++i)
             previous += b[i] * skinPoint(previousX_, tri[std::size_t(i)]);
-        const Eigen::Vector3d relative = (push->closest.point + delta - previous) - *frameMotion;
-        const Eigen::Vector3d tangential = relative - relative.dot(push->direction) * push->direction;
+        const Eigen::Vector3d relative = (p.closest.point + delta - previous) - *frameMotion;
+        const Eigen::Vector3d tangential = relative - relative.dot(p.direction) * p.direction;
         const double slip = tangential.norm();
-        const double limit = settings_.friction * push->depth;
+        const double limit = settings_.friction * p.depth;
         delta -= slip <= limit ? tangential : Eigen::Vector3d(tangential * (limit / slip));
     }
     movePoint(x, tri, b, delta);
     return true;
 }
 
-void ProbeContact::summarise(const Eigen::VectorXd& x, double h) {
+void ProbeContact::summarise(double h) {
     state_.vertices.clear();
     state_.triangles.clear();
     state_.maxPenetration = 0.0;
@@ -278,8 +402,7 @@ void ProbeContact::summarise(const Eigen::VectorXd& x, double h) {
     if (touches_.empty())
         return;
     // The object's reaction on the tool: minus the impulse of the corrections.
-    for (int i = 0; i < static_cast<int>(nodeMass_.size()); ++i)
-        state_.toolForce -= nodeMass_[std::size_t(i)] * (x.segment<3>(3 * i) - before_.segment<3>(3 * i)) / (h * h);
+    state_.toolForce = -impulse_ / (h * h);
     ++mark_;
     Eigen::Vector3d centre = Eigen::Vector3d::Zero(), byDepth = Eigen::Vector3d::Zero();
     double depthSum = 0.0;
@@ -294,16 +417,16 @@ void ProbeContact::summarise(const Eigen::VectorXd& x, double h) {
         const Eigen::Vector3d& a = skin_.positions[tri[0]];
         const Eigen::Vector3d& b = skin_.positions[tri[1]];
         const Eigen::Vector3d& c = skin_.positions[tri[2]];
-        const Eigen::Vector3d restArea = 0.5 * outward_[std::size_t(touch.triangle)] * (b - a).cross(c - a);
+        const auto [restNormal, restArea] = restShape_[std::size_t(touch.triangle)];
         // The touched part of the triangle, carried back to reference space.
-        const double area = touch.deformedArea > 0.0 ? touch.area * restArea.norm() / touch.deformedArea : 0.0;
+        const double area = touch.deformedArea > 0.0 ? touch.area * restArea / touch.deformedArea : 0.0;
         auto atWeights = [&](const Eigen::Vector3d& w) { return Eigen::Vector3d(w[0] * a + w[1] * b + w[2] * c); };
         centre += area * atWeights(touch.centroid);
         // Touches within the margin only weigh a hair (they have no depth).
         const double depth = std::max(touch.depth, 0.0) + 1e-12;
         byDepth += depth * atWeights(touch.barycentric);
         depthSum += depth;
-        state_.normal += (area > 0.0 ? area : depth) * restArea.normalized();
+        state_.normal += (area > 0.0 ? area : depth) * restNormal;
         state_.touchedArea += area;
         state_.maxPenetration = std::max(state_.maxPenetration, touch.depth);
     }
@@ -326,6 +449,39 @@ bool ProbeContact::mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& cen
     return (centre.cwiseMax(lo).cwiseMin(hi) - centre).squaredNorm() < reach * reach;
 }
 
+// The last query's candidates are every triangle that could come within its
+// radius of its centre for its node positions; a triangle within `reach` of
+// `centre` now was within reach + |centre - then| + weightBound_ d of the old
+// centre then, d the largest node move since (a skin point moves by at most
+// weightBound_ times that). A set found for a much larger reach (a fast move,
+// a larger tool) is not kept: its extra triangles would cost every frame.
+bool ProbeContact::candidatesHold(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
+                                  double reach, double slack) const {
+    if (!(queryRadius_ > 0.0) || queryRadius_ > reach + 2.0 * slack || queryX_.size() != x.size())
+        return false;
+    const double room = queryRadius_ - reach - (centre - queryCentre_).norm();
+    if (!(room > 0.0))
+        return false;
+    const double d2 = (x - queryX_).reshaped(3, x.size() / 3).colwise().squaredNorm().maxCoeff();
+    return weightBound_ * std::sqrt(d2) <= room;
+}
+
+void ProbeContact::findCandidates(const Eigen::VectorXd& x, const Eigen::Vector3d& centre,
+                                  double radius) {
+    queryX_ = x;
+    queryCentre_ = centre;
+    queryRadius_ = radius;
+    candidates_.clear();
+    index_.query(x, centre, radius, candidates_);
+    probes_.resize(candidates_.size());
+    for (std::size_t slot = 0; slot < candidates_.size(); ++slot) {
+        Probe& p = probes_[slot];
+        p.vertex = skin_.triangles[std::size_t(candidates_[slot])];
+        for (int i = 0; i < 3; ++i)
+            p.element[std::size_t(i)] = embedding_.elementOf[std::size_t(p.vertex[std::size_t(i)])];
+    }
+}
+
 const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& tool,
                                           const ToolPose& previous, double h) {
     const Eigen::Vector3d end = tool.pose.position, move = end - previous.position;
@@ -335,10 +491,16 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
     const double reach = tool.radius + 0.5 * moved;
     touches_.clear();
     ++mark_;
-    if (mayTouch(x, middle, reach)) {
-        before_ = x;
-        candidates_.clear();
-        index_.query(x, middle, reach, candidates_);
+    frameStart_ = ++clock_;
+    impulse_.setZero();
+    // The candidates kept, or the tool near the grid's box: a query.
+    const double slack = kQuerySlack * tool.radius;
+    bool near = candidatesHold(x, middle, reach, slack);
+    if (!near && mayTouch(x, middle, reach)) {
+        findCandidates(x, middle, reach + slack);
+        near = true;
+    }
+    if (near) {
         const int substeps =
             std::max(1, int(std::ceil(moved / (kSubstepFraction * tool.radius))));
         const Eigen::Vector3d stepMotion = move / substeps;
@@ -349,14 +511,14 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
             // Sweeps until one pushes nothing (deepest first, one or two do).
             for (int sweep = 0; sweep < settings_.iterations; ++sweep) {
                 bool pushed = false;
-                for (int t : nearby_)
-                    pushed = pushTriangle(x, t, centre, tool.radius, stepMotion, frameMotion) || pushed;
+                for (int slot : nearby_)
+                    pushed = pushTriangle(x, slot, centre, tool.radius, stepMotion, frameMotion) || pushed;
                 if (!pushed)
                     break;
             }
         }
     }
-    summarise(x, h);
+    summarise(h);
     previousX_ = x;
     havePrevious_ = true;
     return state_;

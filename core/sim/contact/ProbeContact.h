@@ -29,7 +29,7 @@
 #include <Eigen/Core>
 
 #include <array>
-#include <optional>
+#include <cstdint>
 #include <vector>
 
 namespace sf {
@@ -106,7 +106,10 @@ public:
     void footprint(double margin, std::vector<int>& out);
 
     // Forget the skin's previous positions (after a reset or a teleport).
-    void reset() { havePrevious_ = false; }
+    void reset() {
+        havePrevious_ = false;
+        queryRadius_ = 0.0;
+    }
     const ContactSettings& settings() const { return settings_; }
     const SkinTriangleIndex& index() const { return index_; }
 
@@ -119,23 +122,46 @@ private:
         double area;         // deformed, inside the sphere
         double deformedArea; // of the whole triangle, deformed
     };
-    struct Push {
-        std::array<Eigen::Vector3d, 3> corner; // the triangle, deformed
+    // A candidate triangle against the sphere of the current substep, as last
+    // evaluated, and when: its elements' clock and travel then (see
+    // elementChanged_).
+    struct Probe {
+        std::array<int, 3> vertex, element; // the triangle's skin vertices, and their elements
         ClosestPoint closest;
-        Eigen::Vector3d normal, direction;     // outward; where its closest point goes
-        double height = 0.0, depth = 0.0;      // of the tool's centre; of the push
+        Eigen::Vector3d direction = Eigen::Vector3d::Zero(); // where its closest point goes
+        double distance = 0.0;  // of the tool's centre from the triangle
+        double height = 0.0;    // of the tool's centre above the triangle's plane
+        double depth = 0.0;     // of the push; <= 0 within the margin: touching, not pushed
+        double twiceArea = 0.0; // of the triangle, deformed
+        bool touching = false;  // within the margin, and not a far side the tool is leaving by
+        std::uint64_t stamp = 0;
+        std::array<double, 3> travel{}; // of its vertices' elements then
+    };
+    struct Ordered { // a candidate in the sweeps' order: (key, triangle), deepest first
+        double key;  // -depth, or the gap outside the sphere
+        int triangle, slot;
+        bool operator<(const Ordered& o) const {
+            return key < o.key || (key == o.key && triangle < o.triangle);
+        }
     };
     Eigen::Vector3d skinPoint(const Eigen::VectorXd& x, int v) const;
+    const Eigen::Vector3d& skinVertex(const Eigen::VectorXd& x, int v, int e);
+    bool unchanged(const Probe& p) const;
+    double travelOf(int e) const;
+    double movedSince(const Probe& p) const;
+    bool candidatesHold(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach,
+                        double slack) const;
+    void findCandidates(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double radius);
     bool mayTouch(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double reach) const;
-    std::optional<Push> pushOf(const Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre,
-                               double radius, const Eigen::Vector3d& stepMotion) const;
+    void probe(const Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre, double radius,
+               const Eigen::Vector3d& stepMotion);
     void orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d& centre, double radius,
                       const Eigen::Vector3d& stepMotion, bool record);
-    bool pushTriangle(Eigen::VectorXd& x, int t, const Eigen::Vector3d& centre, double radius,
+    bool pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vector3d& centre, double radius,
                       const Eigen::Vector3d& stepMotion, const Eigen::Vector3d* frameMotion);
     void movePoint(Eigen::VectorXd& x, const std::array<int, 3>& triangle,
                    const Eigen::Vector3d& barycentric, const Eigen::Vector3d& delta);
-    void summarise(const Eigen::VectorXd& x, double h);
+    void summarise(double h);
 
     const IndexedMesh& skin_;
     const Embedding& embedding_;
@@ -143,19 +169,42 @@ private:
     std::vector<std::array<double, 8>> cornerWeights_; // per skin vertex, in corner order
     SkinTriangleIndex index_;
     std::vector<double> outward_;   // +1 or -1 per triangle: its winding's normal points out
+    std::vector<std::pair<Eigen::Vector3d, double>> restShape_; // per triangle: outward normal, area
     std::vector<int> neighbourStart_, neighbours_; // CSR: skin vertex -> vertices over an edge
     std::vector<double> nodeMass_;
     std::vector<char> fixed_;
     ContactSettings settings_;
     ContactState state_;
     std::vector<int> candidates_;   // triangles near the tool's swept sphere
-    std::vector<std::pair<double, int>> byDepth_; // (-depth or gap, triangle): the sort
+    Eigen::VectorXd queryX_;        // the node positions, centre and radius they were found for
+    Eigen::Vector3d queryCentre_ = Eigen::Vector3d::Zero();
+    double queryRadius_ = 0.0;      // 0: none yet
+    std::vector<Probe> probes_;     // per candidate
+    std::vector<Ordered> byDepth_;  // the candidates, sorted
     std::vector<int> nearby_;       // the candidates a substep's pushes can reach, deepest first
     std::vector<Touch> touches_;    // per touched triangle, as found
     std::vector<int> vertexMark_;   // == mark_: seen in this search
     int mark_ = 0;
     std::vector<int> queue_;        // footprint's breadth-first search
-    Eigen::VectorXd before_;        // node positions before the correction
+    // What a push changed, so that the sweeps recompute only what moved. The
+    // clock ticks at each frame and each push; an element's entry is the tick of
+    // the last push that moved one of its nodes, and its travel this frame the
+    // sum of those pushes' largest moves of its nodes (pushTravel_: the push
+    // being applied), which bounds how far any skin point it carries has moved
+    // (its weights are convex).
+    std::uint64_t clock_ = 0, frameStart_ = 0;
+    std::vector<std::uint64_t> elementChanged_;
+    std::vector<double> elementTravel_, pushTravel_;
+    std::vector<int> nodeElementStart_, nodeElements_; // CSR: node -> its elements
+    double weightBound_ = 1.0; // the largest sum of |weights| of a skin vertex
+    struct ElementNodes {
+        Eigen::Matrix<double, 3, 8> x;
+        std::uint64_t stamp = 0;
+    };
+    std::vector<ElementNodes> elementNodes_;      // per element, when copied
+    std::vector<Eigen::Vector3d> vertexPosition_; // deformed skin vertices, when computed
+    std::vector<std::uint64_t> vertexStamp_;      // ... at this tick
+    Eigen::Vector3d impulse_ = Eigen::Vector3d::Zero(); // sum of mass times correction, this frame
     Eigen::VectorXd previousX_;     // node positions after the last frame
     bool havePrevious_ = false;
 };
