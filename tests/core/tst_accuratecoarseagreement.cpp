@@ -1,7 +1,8 @@
 // The accurate model against the coarse model (the CoarseModel class itself,
 // run to rest) on the same cantilever under the same load: as the load goes to
-// zero both are linear elasticity on the same hexahedra, so their displacement
-// fields meet, up to how each integrates the hexahedra.
+// zero both are linear elasticity on the same hexahedra with the same
+// integration rule (the accurate element at rest is the coarse one,
+// tst_neohookean), so their displacement fields meet, for either rule.
 #include "BoxGrid.h"
 #include "sim/accurate/AccurateModel.h"
 #include "sim/coarse/CoarseModel.h"
@@ -18,13 +19,10 @@ Q_DECLARE_METATYPE(sf::VolumeIntegration)
 
 namespace {
 
-// 0.4 m x 0.1 m x 0.1 m in 24 x 6 x 6 cubes, clamped at x = 0, E = 1 MPa,
+// 0.4 m x 0.1 m x 0.1 m in 12 x 3 x 3 cubes, clamped at x = 0, E = 1 MPa,
 // nu = 0.3, water's density. At the reference load (earth's gravity, or 15 N
 // on the end face) the tip sags about a tenth of the length: well non-linear.
-// Six cells through the thickness: on coarser grids the full integration of
-// the coarse model's hexahedra is stiffer in bending than the accurate
-// model's selective reduced one by more than 2% (below).
-constexpr int kCells = 6;
+constexpr int kCells = 3;
 constexpr double kWidth = 0.1, kLength = 4 * kWidth, kCell = kWidth / kCells;
 constexpr double kTipLoad = 15.0; // N
 
@@ -59,9 +57,11 @@ Eigen::VectorXd tipLoad(const HexGrid& grid, double total) {
 // their displacement (at the smallest load, about where rounding of the
 // positions stops it; the comparison needs 1e-7). Never sleeping: at the
 // smallest loads every node is slower than the sleep speed from the start.
-Eigen::VectorXd coarseDisplacement(const Cantilever& c, bool gravity, double scale) {
+Eigen::VectorXd coarseDisplacement(const Cantilever& c, bool gravity, double scale,
+                                   VolumeIntegration integration) {
     CoarseSettings s;
     s.material = c.material;
+    s.volumeIntegration = integration;
     s.fixedNodes = c.clamp;
     s.gravityEnabled = gravity;
     s.gravity *= scale;
@@ -109,44 +109,36 @@ private slots:
     void smallLoadsAgree();
 };
 
-// At a small enough load both models are linear elasticity: the coarse one
-// with fully integrated hexahedra (HexElement.h), the accurate one with the
-// volumetric term at the centre by default. Their difference (ua - uc) / |uc|
-// is then the load's part (geometric and material non-linearity, proportional
-// to the load) plus the discretisations' (not). Measured, at 1e-2, 1e-3, 1e-4
-// of the reference load, its norm over the whole field and [its change from
-// one load to the next]:
-//   tip load, selective reduced: 1.7799641e-2, 1.7799637e-2, 1.7799637e-2 [8.4e-6, 8.4e-7]
-//   gravity,  selective reduced: 1.8660387e-2, 1.8660365e-2, 1.8660364e-2 [8.5e-6, 8.5e-7]
-//   tip load, full:              1.475e-5, 1.476e-6, 1.476e-7 [1.33e-5, 1.33e-6]
-//   gravity,  full:              1.574e-5, 1.576e-6, 1.576e-7 [1.42e-5, 1.42e-6]
-// The selective reduced integration's 1.8% is the grid's, not the load's:
-// 15.7% on 8 x 2 x 2 cells, 3.9% on 16 x 4 x 4, 1.8% here (the accurate tip
-// sag 1.0174 x the coarse one; the accurate sag changes by 0.3% over those
-// grids, the coarse one by 13%: full integration locks in bending). With the
-// same discretisation (full) the models agree to 1e-7 at 1e-4 of the load.
+// At a small enough load both models are linear elasticity on one
+// discretisation, so their difference (ua - uc) / |uc| is the load's part
+// alone (geometric and material non-linearity, and how the co-rotation
+// approximates the former), proportional to the load: the strains at the
+// reference load reach about 4%, so at 1e-4 of it 4e-6, and the load's part
+// of the difference is of that order or below. 1e-5 is asked, and that each
+// decade of load takes at least 4/5 of it away. (With the coarse model fully
+// integrated and the accurate one selective, the tip sags differ by 3.8% on
+// this grid at any load: the grid's part, which no load takes away.)
 void TestAccurateCoarseAgreement::smallLoadsAgree_data() {
     QTest::addColumn<bool>("gravity");
     QTest::addColumn<VolumeIntegration>("integration");
-    QTest::addColumn<double>("limit"); // at the smallest load
     QTest::newRow("tip load, selective reduced (default)")
-        << false << VolumeIntegration::SelectiveReduced << 0.02;
+        << false << VolumeIntegration::SelectiveReduced;
     QTest::newRow("gravity, selective reduced (default)")
-        << true << VolumeIntegration::SelectiveReduced << 0.02;
-    QTest::newRow("tip load, full") << false << VolumeIntegration::Full << 1e-5;
-    QTest::newRow("gravity, full") << true << VolumeIntegration::Full << 1e-5;
+        << true << VolumeIntegration::SelectiveReduced;
+    QTest::newRow("tip load, full") << false << VolumeIntegration::Full;
+    QTest::newRow("gravity, full") << true << VolumeIntegration::Full;
 }
 
 void TestAccurateCoarseAgreement::smallLoadsAgree() {
     QFETCH(bool, gravity);
     QFETCH(VolumeIntegration, integration);
-    QFETCH(double, limit);
     QCOMPARE(AccurateSettings{}.volumeIntegration, VolumeIntegration::SelectiveReduced);
+    QCOMPARE(CoarseSettings{}.volumeIntegration, VolumeIntegration::SelectiveReduced);
     const Cantilever c;
     std::vector<Eigen::VectorXd> gaps; // (ua - uc) / |uc|
     QString figures;
     for (double scale : {1e-2, 1e-3, 1e-4}) {
-        const Eigen::VectorXd uc = coarseDisplacement(c, gravity, scale);
+        const Eigen::VectorXd uc = coarseDisplacement(c, gravity, scale, integration);
         const Eigen::VectorXd ua = accurateDisplacement(c, gravity, scale, integration);
         QVERIFY2(uc.size() > 0, "the coarse model did not come to rest");
         QVERIFY2(ua.size() > 0, "the accurate solve did not converge");
@@ -160,17 +152,10 @@ void TestAccurateCoarseAgreement::smallLoadsAgree() {
               scale, -ua[tip], -uc[tip], ua[tip] / uc[tip], gaps.back().norm());
         figures += QStringLiteral(" %1").arg(gaps.back().norm());
     }
-    // The difference converges as the load shrinks, its change a tenth per
-    // decade (at most a fifth asked): the load's part goes with the load.
-    const double firstChange = (gaps[0] - gaps[1]).norm();
-    const double secondChange = (gaps[1] - gaps[2]).norm();
-    qInfo("change of the difference: %.3e, then %.3e", firstChange, secondChange);
-    QVERIFY2(firstChange > 0.0 && secondChange < 0.2 * firstChange,
-             qPrintable(QStringLiteral("%1, %2").arg(firstChange).arg(secondChange)));
-    if (integration == VolumeIntegration::Full) // the same discretisation: all of it the load's
-        for (std::size_t k = 1; k < gaps.size(); ++k)
-            QVERIFY2(gaps[k].norm() < 0.2 * gaps[k - 1].norm(), qPrintable(figures));
-    QVERIFY2(gaps.back().norm() < limit, qPrintable(figures));
+    // The difference goes with the load: all of it is the load's.
+    for (std::size_t k = 1; k < gaps.size(); ++k)
+        QVERIFY2(gaps[k].norm() < 0.2 * gaps[k - 1].norm(), qPrintable(figures));
+    QVERIFY2(gaps.back().norm() < 1e-5, qPrintable(figures));
 }
 
 QTEST_APPLESS_MAIN(TestAccurateCoarseAgreement)

@@ -2,8 +2,11 @@
 // compressed between two plates keeps its volume, bulges and carries the same
 // force on a grid twice as fine; Cook's membrane (a mapped, non-cube mesh)
 // reaches the reference tip displacement and, at nu = 0.4999, does not
-// collapse the way fully integrated hexahedra do.
+// collapse the way fully integrated hexahedra do. A cantilever bent by a
+// third of its length meets Euler's elastica on 4 and 2 cells through the
+// thickness, and one cell thick is not softer than Euler-Bernoulli.
 #include "BoxGrid.h"
+#include "Elastica.h"
 #include "sim/accurate/AccurateModel.h"
 
 #include <QtTest>
@@ -11,6 +14,7 @@
 
 using namespace sf;
 using sf::test::boxGrid;
+using sf::test::elasticaTip;
 using sf::test::nodesAt;
 
 Q_DECLARE_METATYPE(sf::VolumeIntegration)
@@ -112,6 +116,44 @@ double cookTip(int n, double youngs, double nu, VolumeIntegration integration) {
     return (model.positions()[3 * tip + 1] - model.restPositions()[3 * tip + 1]) / epsilon;
 }
 
+// A cantilever b x b x 10 b (b = 0.1 m, E = 1 MPa) in n x n x 10 n cubes,
+// clamped at x = 0, under a dead tip load along -z of alpha E I / L^2, spread
+// over the end face as a bilinear face integrates a uniform traction (corner
+// 1, edge 2, inside 4). Returns the tip's mean displacement along -z and along
+// x over the length; NAN if the solve fails.
+struct Tip {
+    double across = NAN, along = NAN;
+};
+Tip cantileverTip(int n, double nu, double alpha) {
+    const double b = 0.1, L = 10 * b, E = 1e6, I = b * b * b * b / 12.0;
+    const HexGrid grid = boxGrid(10 * n, n, n, b / n);
+    AccurateSettings s;
+    s.material.youngsModulus = E;
+    s.material.poissonRatio = nu;
+    s.fixedNodes = nodesAt(grid, 0, 0.0);
+    AccurateModel model(grid, s);
+    const std::vector<int> tip = nodesAt(grid, 0, L);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * grid.nodeCount());
+    double weights = 0.0;
+    for (int node : tip) {
+        const Eigen::Vector3d& p = grid.nodes[std::size_t(node)];
+        const double w = (p.y() > 1e-9 && p.y() < b - 1e-9 ? 2.0 : 1.0) *
+                         (p.z() > 1e-9 && p.z() < b - 1e-9 ? 2.0 : 1.0);
+        f[3 * node + 2] = -w;
+        weights += w;
+    }
+    model.setExternalForces(f * (alpha * E * I / (L * L) / weights));
+    if (!model.solve({}).converged)
+        return {};
+    Tip t{0.0, 0.0};
+    for (int node : tip) {
+        const Eigen::Vector3d u = (model.positions() - model.restPositions()).segment<3>(3 * node);
+        t.across -= u.z() / (L * double(tip.size()));
+        t.along += u.x() / (L * double(tip.size()));
+    }
+    return t;
+}
+
 // Plane stress (E, nu) is plane strain (E (1 + 2 nu) / (1 + nu)^2, nu / (1 + nu))
 // for linear elasticity: the in-plane equations are the same.
 Eigen::Vector2d planeStressAsPlaneStrain(double E, double nu) {
@@ -128,6 +170,11 @@ private slots:
     void cookMembraneReachesReference_data();
     void cookMembraneReachesReference();
     void cookMembraneDoesNotLock();
+    void elasticaMatchesTheLiterature();
+    void cantileverMeetsTheElastica_data();
+    void cantileverMeetsTheElastica();
+    void oneCellThickIsNotSofterThanTheBeam_data();
+    void oneCellThickIsNotSofterThanTheBeam();
 };
 
 void TestAccurateLocking::compressedBlockKeepsVolumeAndBulges() {
@@ -181,6 +228,71 @@ void TestAccurateLocking::cookMembraneDoesNotLock() {
     QVERIFY(fine > 10.0);
     QVERIFY2(std::abs(sri / fine - 1.0) < 0.03, qPrintable(QString::number(sri / fine)));
     QVERIFY2(full < 0.5 * fine, qPrintable(QString::number(full / fine)));
+}
+
+// The reference itself (Elastica.h): Euler-Bernoulli for a small load, and
+// Bisshopp & Drucker's (1945) large deflection at P L^2 / EI = 1: the tip
+// 0.3017 L down and 0.0564 L back.
+void TestAccurateLocking::elasticaMatchesTheLiterature() {
+    const double alpha = 1e-4;
+    QVERIFY(std::abs(elasticaTip(alpha).across / (alpha / 3.0) - 1.0) < 1e-6);
+    const sf::test::ElasticaTip large = elasticaTip(1.0);
+    QVERIFY2(std::abs(large.across - 0.3017) < 1e-4, qPrintable(QString::number(large.across)));
+    QVERIFY2(std::abs(large.along + 0.0564) < 1e-4, qPrintable(QString::number(large.along)));
+}
+
+void TestAccurateLocking::cantileverMeetsTheElastica_data() {
+    QTest::addColumn<int>("cells"); // through the thickness
+    QTest::addColumn<double>("nu");
+    QTest::addColumn<double>("limit");
+    for (double nu : {0.3, 0.45}) {
+        QTest::addRow("4 cells thick, nu=%g", nu) << 4 << nu << 0.03;
+        QTest::addRow("2 cells thick, nu=%g", nu) << 2 << nu << 0.10;
+    }
+}
+
+// A cantilever ten times longer than thick under P L^2 / EI = 1: the
+// elastica's tip moves 0.302 L down, where Euler-Bernoulli's linear theory
+// says 0.333 L (10% more, so a linear answer fails at 4 cells) and 0.056 L
+// back. The beam is slender enough for the elastica: shear adds 0.9% of the
+// deflection at L / b = 10, and the strains stay below 5% (the material's own
+// non-linearity, first order in the strain, cancels between the stretched
+// and the compressed side; what is left is second order). The tip within 3%
+// of the elastica on 4 cells through the
+// thickness, within 10% on 2; and the tip has moved back along the axis,
+// which no linear model does, by at least half the elastica's.
+void TestAccurateLocking::cantileverMeetsTheElastica() {
+    QFETCH(int, cells);
+    QFETCH(double, nu);
+    QFETCH(double, limit);
+    const sf::test::ElasticaTip reference = elasticaTip(1.0);
+    const Tip tip = cantileverTip(cells, nu, 1.0);
+    qInfo("tip %.4f L down (elastica %.4f, ratio %.4f), %.4f L back (%.4f)", tip.across,
+          reference.across, tip.across / reference.across, -tip.along, -reference.along);
+    QVERIFY2(std::isfinite(tip.across), "the solve did not converge");
+    QVERIFY2(std::abs(tip.across / reference.across - 1.0) < limit,
+             qPrintable(QString::number(tip.across / reference.across)));
+    QVERIFY(tip.along < 0.5 * reference.along);
+}
+
+void TestAccurateLocking::oneCellThickIsNotSofterThanTheBeam_data() {
+    QTest::addColumn<double>("nu");
+    QTest::newRow("nu=0.3") << 0.3;
+    QTest::newRow("nu=0.45") << 0.45;
+}
+
+// One cell through the thickness, in the linear regime (P L^2 / EI = 1e-3):
+// the trilinear element cannot bend without parasitic shear at its Gauss
+// points, so it is stiffer than the beam, never softer (with a Lame lambda of
+// -mu at the 8 points it deflected 1.67 x Euler-Bernoulli at nu = 0.3).
+void TestAccurateLocking::oneCellThickIsNotSofterThanTheBeam() {
+    QFETCH(double, nu);
+    const double alpha = 1e-3;
+    const Tip tip = cantileverTip(1, nu, alpha);
+    qInfo("one cell thick: tip %.4f x Euler-Bernoulli", tip.across / (alpha / 3.0));
+    QVERIFY2(std::isfinite(tip.across), "the solve did not converge");
+    QVERIFY(tip.across > 0.0);
+    QVERIFY2(tip.across < alpha / 3.0, qPrintable(QString::number(tip.across / (alpha / 3.0))));
 }
 
 QTEST_APPLESS_MAIN(TestAccurateLocking)

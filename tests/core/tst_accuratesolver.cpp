@@ -7,6 +7,7 @@
 // for moved supports.
 #include "AllocationCounter.h"
 #include "BoxGrid.h"
+#include "Elastica.h"
 #include "FiniteDifference.h"
 #include "common/Error.h"
 #include "mesh/Embedding.h"
@@ -376,16 +377,15 @@ void TestAccurateSolver::smallLoadsAgreeWithCoarseStiffness_data() {
     QTest::addColumn<int>("integration");
     QTest::addColumn<double>("nu");
     QTest::addColumn<double>("tolerance");
-    QTest::newRow("full, nu=0.3") << 1 << 0.3 << 1e-3;
-    QTest::newRow("full, nu=0.45") << 1 << 0.45 << 1e-3;
-    QTest::newRow("full, nu=0.49") << 1 << 0.49 << 1e-3;
+    for (int integration : {0, 1})
+        for (double nu : {0.3, 0.45, 0.49})
+            QTest::addRow("%s, nu=%g", integration ? "full" : "selective", nu)
+                << integration << nu << 1e-3;
 }
 
 // As the load goes to zero the accurate model's answer is the coarse model's
-// static one, K0 u = f with the coarse element stiffness (HexElement.h), with
-// full integration (the same discretisation, so the same linearisation).
-// Selective reduced integration is another discretisation (softer in bending,
-// the point of it), so it is compared with the continuum elsewhere.
+// static one, K0 u = f with the coarse element stiffness (HexElement.h) of the
+// same integration rule (the same discretisation, so the same linearisation).
 void TestAccurateSolver::smallLoadsAgreeWithCoarseStiffness() {
     QFETCH(int, integration);
     QFETCH(double, nu);
@@ -409,7 +409,7 @@ void TestAccurateSolver::smallLoadsAgreeWithCoarseStiffness() {
     for (int a = 0; a < 8; ++a)
         for (int i = 0; i < 3; ++i)
             cube(i, a) = h * kHexCorners[std::size_t(a)][std::size_t(i)];
-    const HexStiffness Ke = hexStiffness(cube, s.material);
+    const HexStiffness Ke = hexStiffness(cube, s.material, s.volumeIntegration);
     for (const auto& element : grid.elements)
         for (int a = 0; a < 8; ++a)
             for (int b = 0; b < 8; ++b)
@@ -439,8 +439,11 @@ void TestAccurateSolver::smallLoadsAgreeWithCoarseStiffness() {
 }
 
 // A cantilever (8:1:1) under a tip load that bends it by about a quarter of
-// its length: the tip deflection converges as the grid is refined (each
-// change at most half the previous), and is far from the linear answer.
+// its length (P L^2 / EI = 0.98): the tip deflection converges from below
+// as the grid is refined (the trilinear element is stiffer than the beam in
+// bending; each change smaller than the one before), to within 3% of Euler's
+// elastica (Elastica.h; shear adds 1.2% at this slenderness) at 4 cells
+// through the thickness, which is 9% below the linear answer.
 void TestAccurateSolver::cantileverConvergesUnderRefinement() {
     const double length = 1.0, E = 1e5, load = 2.0;
     std::vector<double> deflections;
@@ -457,11 +460,12 @@ void TestAccurateSolver::cantileverConvergesUnderRefinement() {
               model.elementCount(), deflections.back(), stats.newtonIterations, stats.loadSteps);
     }
     const double second = deflections[2] - deflections[1], first = deflections[1] - deflections[0];
-    QVERIFY2(std::abs(second) < 0.5 * std::abs(first), qPrintable(QString::number(second / first)));
-    // Euler-Bernoulli's F L^3 / (3 E I): the large deflection is well below it.
-    const double linear = load * std::pow(length, 3) / (3.0 * E * std::pow(0.125, 4) / 12.0);
-    QVERIFY2(-deflections[2] < 0.97 * linear && -deflections[2] > 0.5 * linear,
-             qPrintable(QStringLiteral("%1 vs linear %2").arg(deflections[2]).arg(linear)));
+    QVERIFY(first < 0.0 && second < 0.0);
+    QVERIFY2(std::abs(second) < std::abs(first), qPrintable(QString::number(second / first)));
+    const double alpha = load * length * length / (E * std::pow(0.125, 4) / 12.0);
+    const double elastica = sf::test::elasticaTip(alpha).across * length;
+    QVERIFY2(std::abs(-deflections[2] / elastica - 1.0) < 0.03,
+             qPrintable(QStringLiteral("%1 vs elastica %2").arg(deflections[2]).arg(elastica)));
 }
 
 // Points on the top face pulled down by a fifth of a cell: the penalty holds

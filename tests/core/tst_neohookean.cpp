@@ -1,8 +1,12 @@
 // Stable Neo-Hookean hexahedra: the material point (stress, Hessian, the
 // analytic PSD projection) and the element (energy, gradient and Hessian
 // against central finite differences, on cubes and distorted hexahedra, for
-// random and inverted deformations; rigid motions; the small-strain limit).
+// random and inverted deformations; rigid motions; the small-strain limit:
+// at rest the element is the linear selective reduced or fully integrated
+// hexahedron, assembled independently, its 8-point part positive
+// semi-definite, and the PSD projection exact there).
 #include "FiniteDifference.h"
+#include "LinearHex.h"
 #include "mesh/HexGrid.h"
 #include "sim/fem/HexElement.h"
 #include "sim/accurate/NeoHookeanHex.h"
@@ -16,7 +20,9 @@
 using namespace sf;
 using sf::test::finiteDifferenceGradient;
 using sf::test::finiteDifferenceJacobian;
+using sf::test::linearHexStiffness;
 using sf::test::relativeError;
+using sf::test::rigidModes;
 
 namespace {
 
@@ -28,8 +34,11 @@ HexNodes cubeCorners(double size) {
     return X;
 }
 
+// 0: a cube; 1: a general hexahedron; 2: a brick (a parallelepiped, not a cube).
 HexNodes restShape(int shape) {
     HexNodes X = cubeCorners(0.1);
+    if (shape == 2)
+        X = Eigen::Vector3d(0.1, 0.2, 0.05).asDiagonal() * cubeCorners(1.0);
     if (shape == 1) { // a general hexahedron: corners moved, faces not planar
         std::mt19937 rng(7);
         std::uniform_real_distribution<double> jitter(-0.02, 0.02);
@@ -58,8 +67,15 @@ HexNodes deformed(const HexNodes& X, int kind, std::mt19937& rng) {
 }
 
 HexMaterialPoint material(double E, double nu) {
-    const Eigen::Vector2d lame = snhLame(E, nu);
+    ElasticMaterial m;
+    m.youngsModulus = E;
+    m.poissonRatio = nu;
+    const Eigen::Vector2d lame = m.lame();
     return {lame[0], lame[1]};
+}
+
+const char* shapeName(int shape) {
+    return shape == 0 ? "cube" : shape == 1 ? "distorted" : "brick";
 }
 
 Eigen::Matrix3d randomF(std::mt19937& rng, bool inverted) {
@@ -92,8 +108,14 @@ private slots:
     void projectedElementHessianIsPsd();
     void structuredHessianIsTheGeneralProduct();
     void rigidMotionsHaveNoEnergyOrForce();
-    void smallStrainIsLinearElasticity_data();
-    void smallStrainIsLinearElasticity();
+    void restHessianIsTheLinearElement_data();
+    void restHessianIsTheLinearElement();
+    void pointPartIsSemiDefiniteAtRest_data();
+    void pointPartIsSemiDefiniteAtRest();
+    void projectionIsExactAtRest_data();
+    void projectionIsExactAtRest();
+    void restHessianIsTheCoarseStiffness_data();
+    void restHessianIsTheCoarseStiffness();
 };
 
 // In H = F - I the energy keeps its relative precision as the strain goes
@@ -104,12 +126,14 @@ void TestNeoHookean::energyIsAccurateForSmallStrains() {
     for (double scale : {1e-3, 1e-6, 1e-9}) {
         const Eigen::Matrix3d H = scale * eps;
         const double mu = 2.0, lambda = 30.0;
-        // Linear elasticity with Lame (lambda - mu, mu): mu |eps|^2 + (lambda - mu)/2 tr^2.
-        const double linear = mu * H.squaredNorm() + 0.5 * (lambda - mu) * H.trace() * H.trace();
-        const double energy = isochoricEnergy(H, mu) + volumetricEnergy(H, lambda);
-        QVERIFY(linear > 0.0);
-        QVERIFY2(std::abs(energy / linear - 1.0) < 10.0 * scale,
-                 qPrintable(QString::number(energy / linear - 1.0)));
+        // Each part is its part of linear elasticity: mu |eps|^2 and lambda/2 tr^2.
+        const double shear = mu * H.squaredNorm();
+        const double dilatation = 0.5 * lambda * H.trace() * H.trace();
+        QVERIFY(shear > 0.0 && dilatation > 0.0);
+        QVERIFY2(std::abs(muEnergy(H, mu) / shear - 1.0) < 10.0 * scale,
+                 qPrintable(QString::number(muEnergy(H, mu) / shear - 1.0)));
+        QVERIFY2(std::abs(lambdaEnergy(H, lambda) / dilatation - 1.0) < 10.0 * scale,
+                 qPrintable(QString::number(lambdaEnergy(H, lambda) / dilatation - 1.0)));
     }
 }
 
@@ -129,18 +153,17 @@ void TestNeoHookean::materialPointDerivatives() {
         const Eigen::VectorXd f = vec(F);
         const auto psi = [&](const Eigen::VectorXd& y) {
             const Eigen::Matrix3d H = asMatrix(y) - Eigen::Matrix3d::Identity();
-            return isochoricEnergy(H, mu) + volumetricEnergy(H, lambda);
+            return muEnergy(H, mu) + lambdaEnergy(H, lambda);
         };
         const auto stress = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd {
             const Eigen::Matrix3d H = asMatrix(y) - Eigen::Matrix3d::Identity();
-            return vec(isochoricStress(H, mu) + volumetricStress(H, lambda));
+            return vec(muStress(H, mu) + lambdaStress(H, lambda));
         };
         const Eigen::VectorXd P = stress(f);
         QVERIFY(P.norm() > 1e-3);
         QVERIFY2(relativeError(P, finiteDifferenceGradient(psi, f, 1e-6)) < 1e-7,
                  qPrintable(QString::number(relativeError(P, finiteDifferenceGradient(psi, f, 1e-6)))));
-        const FHessianForm iso = isochoricHessianForm(mu), vol = volumetricHessianForm(F, lambda);
-        const Matrix9d H = fHessian(F, {iso.a + vol.a, iso.b + vol.b, iso.c + vol.c});
+        const Matrix9d H = fHessian(F, muHessianForm(F, mu) + lambdaHessianForm(F, lambda));
         const double error = relativeError(H, finiteDifferenceJacobian(stress, f, 1e-6));
         QVERIFY2(error < 1e-7, qPrintable(QString::number(error)));
     }
@@ -158,9 +181,8 @@ void TestNeoHookean::projectionIsNearestPsd() {
     int clamped = 0;
     for (int trial = 0; trial < 50; ++trial) {
         const Eigen::Matrix3d F = randomF(rng, inverted);
-        const FHessianForm iso = isochoricHessianForm(1.0), vol = volumetricHessianForm(F, 30.0);
-        for (const FHessianForm& form :
-             {iso, vol, FHessianForm{iso.a + vol.a, iso.b + vol.b, iso.c + vol.c}}) {
+        const FHessianForm shear = muHessianForm(F, 1.0), dilatation = lambdaHessianForm(F, 30.0);
+        for (const FHessianForm& form : {shear, dilatation, shear + dilatation}) {
             const Matrix9d H = fHessian(F, form);
             const Eigen::SelfAdjointEigenSolver<Matrix9d> eigen(H);
             const Matrix9d expected = eigen.eigenvectors() *
@@ -271,10 +293,10 @@ void TestNeoHookean::structuredHessianIsTheGeneralProduct() {
             HexStiffness K = HexStiffness::Zero();
             for (std::size_t p = 0; p < 8; ++p) {
                 const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + u * q.gradients[p].transpose();
-                K += product(F, isochoricHessianForm(m.mu), q.gradients[p], q.weights[p]);
+                K += product(F, muHessianForm(F, m.mu), q.gradients[p], q.weights[p]);
             }
             const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + u * q.centreGradients.transpose();
-            K += product(F, volumetricHessianForm(F, m.lambda), q.centreGradients, q.centreWeight);
+            K += product(F, lambdaHessianForm(F, m.lambda), q.centreGradients, q.centreWeight);
             QVERIFY((d.hessian - K).norm() < 1e-12 * K.norm());
         }
 }
@@ -305,29 +327,121 @@ void TestNeoHookean::rigidMotionsHaveNoEnergyOrForce() {
     }
 }
 
-void TestNeoHookean::smallStrainIsLinearElasticity_data() {
+void TestNeoHookean::restHessianIsTheLinearElement_data() {
     QTest::addColumn<int>("shape");
     QTest::addColumn<double>("nu");
-    for (double nu : {0.0, 0.3, 0.45, 0.49}) {
-        QTest::addRow("cube nu=%g", nu) << 0 << nu;
-        QTest::addRow("distorted nu=%g", nu) << 1 << nu;
-    }
+    QTest::addColumn<int>("integration");
+    for (int integration : {0, 1})
+        for (double nu : {0.0, 0.3, 0.45, 0.49})
+            for (int shape : {0, 1, 2})
+                QTest::addRow("%s, nu=%g, %s", shapeName(shape), nu,
+                              integration ? "full" : "selective")
+                    << shape << nu << integration;
 }
 
-// At rest the fully integrated element's Hessian is the coarse model's linear
-// stiffness (HexElement.h): snhLame's lambda = Lame lambda + mu is right.
-void TestNeoHookean::smallStrainIsLinearElasticity() {
+// At rest (u = 0) the element is stress free and its Hessian is the linear
+// element of the same Lame parameters (LinearHex.h, assembled independently
+// from B matrices and the elasticity matrix): mu |eps|^2 at the 8 points and
+// lambda/2 tr^2 eps with the mean dilatation, or both at the points (full).
+void TestNeoHookean::restHessianIsTheLinearElement() {
     QFETCH(int, shape);
     QFETCH(double, nu);
+    QFETCH(int, integration);
+    const HexNodes X = restShape(shape);
+    const HexMaterialPoint m = material(2e4, nu);
+    HexDerivatives d;
+    hexDerivatives(HexNodes::Zero(), hexQuadrature(X), m, VolumeIntegration(integration), false, d);
+    QCOMPARE(d.energy, 0.0);
+    QCOMPARE(d.gradient.cwiseAbs().maxCoeff(), 0.0);
+    const HexStiffness K = linearHexStiffness(X, m.lambda, m.mu, VolumeIntegration(integration));
+    const double error = relativeError(d.hessian, K);
+    QVERIFY2(error < 1e-12, qPrintable(QString::number(error)));
+}
+
+void TestNeoHookean::pointPartIsSemiDefiniteAtRest_data() {
+    QTest::addColumn<int>("shape");
+    for (int shape : {0, 1, 2})
+        QTest::addRow("%s", shapeName(shape)) << shape;
+}
+
+// The part integrated at the 8 Gauss points, Psi_mu (the element with lambda
+// = 0: then the centre adds nothing), is positive semi-definite at rest, at
+// each point (its 9 x 9 d^2 Psi_mu / dF^2 at F = I) and for the element, whose
+// null space is the 6 rigid motions alone: no volumetric softness (such as
+// the Lame lambda of -mu that mu/2 (I_C - 3) - mu (J - 1) alone would carry,
+// which makes the points indefinite) and no hourglass mode.
+void TestNeoHookean::pointPartIsSemiDefiniteAtRest() {
+    QFETCH(int, shape);
+    const double mu = 7e3;
+    const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+    const Eigen::SelfAdjointEigenSolver<Matrix9d> point(fHessian(I, muHessianForm(I, mu)));
+    QVERIFY2(point.eigenvalues()[0] > -1e-12 * mu,
+             qPrintable(QString::number(point.eigenvalues()[0])));
+    // Its eigenvalues at rest: 0 for the 3 rotations, 2 mu for the 6 strains.
+    for (int i = 0; i < 9; ++i)
+        QVERIFY(std::abs(point.eigenvalues()[i] - (i < 3 ? 0.0 : 2.0 * mu)) < 1e-12 * mu);
+    const HexNodes X = restShape(shape);
+    HexDerivatives d, full;
+    hexDerivatives(HexNodes::Zero(), hexQuadrature(X), HexMaterialPoint{0.0, mu},
+                   VolumeIntegration::SelectiveReduced, false, d);
+    // With lambda = 0 the centre carries nothing: the selective element is the
+    // full one, its 8 points all of it.
+    hexDerivatives(HexNodes::Zero(), hexQuadrature(X), HexMaterialPoint{0.0, mu},
+                   VolumeIntegration::Full, false, full);
+    QVERIFY2(relativeError(d.hessian, full.hessian) < 1e-12,
+             qPrintable(QString::number(relativeError(d.hessian, full.hessian))));
+    const Eigen::SelfAdjointEigenSolver<HexStiffness> element(d.hessian);
+    const Eigen::Matrix<double, 24, 1> lambda = element.eigenvalues(); // ascending
+    const double largest = lambda[23];
+    QVERIFY2(lambda[0] > -1e-12 * largest, qPrintable(QString::number(lambda[0] / largest)));
+    // Numerical rank 18 (round-off is some 1e-15 of the largest, the smallest
+    // deformation of these shapes 6e-3 to 0.2 of it)...
+    QCOMPARE((lambda.array() < 1e-9 * largest).count(), 6);
+    // ... and those 6 are the rigid motions.
+    const Eigen::Matrix<double, 24, 6> R = rigidModes(X);
+    QVERIFY((d.hessian * R).norm() < 1e-12 * largest * R.norm());
+}
+
+void TestNeoHookean::projectionIsExactAtRest_data() {
+    restHessianIsTheLinearElement_data();
+}
+
+// Every quadrature point's d^2 Psi / dF^2 is positive semi-definite at rest,
+// so the PSD-projected Hessian is the exact one there (not 13% off, as when
+// the 8 points carried a Lame lambda of -mu).
+void TestNeoHookean::projectionIsExactAtRest() {
+    QFETCH(int, shape);
+    QFETCH(double, nu);
+    QFETCH(int, integration);
+    const HexNodes X = restShape(shape);
+    HexDerivatives exact, projected;
+    hexDerivatives(HexNodes::Zero(), hexQuadrature(X), material(2e4, nu),
+                   VolumeIntegration(integration), false, exact);
+    hexDerivatives(HexNodes::Zero(), hexQuadrature(X), material(2e4, nu),
+                   VolumeIntegration(integration), true, projected);
+    const double error = relativeError(projected.hessian, exact.hessian);
+    QVERIFY2(error < 1e-12, qPrintable(QString::number(error)));
+}
+
+void TestNeoHookean::restHessianIsTheCoarseStiffness_data() {
+    restHessianIsTheLinearElement_data();
+}
+
+// The accurate element at rest is the coarse model's element (hexStiffness)
+// with either rule: in the linear limit the two models are one discretisation.
+void TestNeoHookean::restHessianIsTheCoarseStiffness() {
+    QFETCH(int, shape);
+    QFETCH(double, nu);
+    QFETCH(int, integration);
     const HexNodes X = restShape(shape);
     ElasticMaterial linear;
     linear.youngsModulus = 2e4;
     linear.poissonRatio = nu;
-    const HexStiffness K = hexStiffness(X, linear);
     HexDerivatives d;
-    hexDerivatives(HexNodes::Zero(), hexQuadrature(X), material(2e4, nu), VolumeIntegration::Full, false, d);
-    QVERIFY(std::abs(d.energy) < 1e-12 * material(2e4, nu).mu * hexVolume(X));
-    const double error = relativeError(d.hessian, K);
+    hexDerivatives(HexNodes::Zero(), hexQuadrature(X), material(2e4, nu),
+                   VolumeIntegration(integration), false, d);
+    const double error =
+        relativeError(d.hessian, hexStiffness(X, linear, VolumeIntegration(integration)));
     QVERIFY2(error < 1e-12, qPrintable(QString::number(error)));
 }
 

@@ -7,7 +7,6 @@
 #include "sim/solve/HexSparsity.h"
 #include "sim/solve/LocalCorrection.h"
 #include "sim/solve/PreconditionedCg.h"
-#include "sim/accurate/StableNeoHookean.h"
 #include "sim/solve/WorkerPool.h"
 
 #include <algorithm>
@@ -35,7 +34,7 @@ AccurateModel::AccurateModel(const HexGrid& grid, const AccurateSettings& settin
         });
         const double E = settings_.youngsModuli.empty() ? settings_.material.youngsModulus
                                                          : settings_.youngsModuli[std::size_t(e)];
-        const Eigen::Vector2d lame = snhLame(E, nu);
+        const Eigen::Vector2d lame = ElasticMaterial{E, nu, 0.0}.lame();
         materials_.push_back({lame[0], lame[1]});
         const Eigen::Matrix<double, 8, 1> m = hexLumpedMass(X, settings_.material.density);
         for (int a = 0; a < 8; ++a)

@@ -86,27 +86,6 @@ void addPointHessian(const Eigen::Matrix3d& F, const FHessianForm& form, bool pr
 
 } // namespace
 
-HexQuadrature hexQuadrature(const HexNodes& rest) {
-    HexQuadrature q;
-    const std::array<Eigen::Vector3d, 8> points = hexGaussPoints();
-    for (int p = 0; p < 8; ++p) {
-        double detJ = 0.0;
-        q.gradients[std::size_t(p)] = hexShapeGradients(rest, points[std::size_t(p)], &detJ);
-        q.weights[std::size_t(p)] = detJ; // Gauss weight 1
-    }
-    // The mean dilatation rule: the volume and the volume-averaged gradient,
-    // which equal the one-point rule on parallelepipeds and, unlike it, pass
-    // the patch test on distorted hexahedra (Flanagan & Belytschko 1981).
-    q.centreWeight = 0.0;
-    q.centreGradients.setZero();
-    for (std::size_t p = 0; p < 8; ++p) {
-        q.centreWeight += q.weights[p];
-        q.centreGradients += q.weights[p] * q.gradients[p];
-    }
-    q.centreGradients /= q.centreWeight;
-    return q;
-}
-
 double hexEnergy(const HexNodes& u, const HexQuadrature& q, const HexMaterialPoint& m,
                  VolumeIntegration integration, double* minDetF) {
     const bool full = integration == VolumeIntegration::Full;
@@ -114,14 +93,14 @@ double hexEnergy(const HexNodes& u, const HexQuadrature& q, const HexMaterialPoi
     double minJ = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < 8; ++p) {
         const Eigen::Matrix3d H = u * q.gradients[p].transpose();
-        energy += q.weights[p] * isochoricEnergy(H, m.mu);
+        energy += q.weights[p] * muEnergy(H, m.mu);
         if (full)
-            energy += q.weights[p] * volumetricEnergy(H, m.lambda);
+            energy += q.weights[p] * lambdaEnergy(H, m.lambda);
         minJ = std::min(minJ, 1.0 + jacobianMinusOne(H));
     }
     if (!full) {
         const Eigen::Matrix3d H = u * q.centreGradients.transpose();
-        energy += q.centreWeight * volumetricEnergy(H, m.lambda);
+        energy += q.centreWeight * lambdaEnergy(H, m.lambda);
         minJ = std::min(minJ, 1.0 + jacobianMinusOne(H));
     }
     if (minDetF)
@@ -139,12 +118,11 @@ void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterial
     for (std::size_t p = 0; p < 8; ++p) {
         const Eigen::Matrix3d H = u * q.gradients[p].transpose();
         const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + H;
-        Eigen::Matrix3d P = isochoricStress(H, m.mu);
-        FHessianForm form = isochoricHessianForm(m.mu);
+        Eigen::Matrix3d P = muStress(H, m.mu);
+        FHessianForm form = muHessianForm(F, m.mu);
         if (full) {
-            P += volumetricStress(H, m.lambda);
-            const FHessianForm vol = volumetricHessianForm(F, m.lambda);
-            form = {form.a + vol.a, form.b + vol.b, form.c + vol.c};
+            P += lambdaStress(H, m.lambda);
+            form = form + lambdaHessianForm(F, m.lambda);
         }
         addGradient(P, q.gradients[p], q.weights[p], out.gradient);
         addPointHessian(F, form, projectHessian, q.gradients[p], q.weights[p], terms, out.hessian);
@@ -152,9 +130,8 @@ void hexDerivatives(const HexNodes& u, const HexQuadrature& q, const HexMaterial
     if (!full) {
         const Eigen::Matrix3d H = u * q.centreGradients.transpose();
         const Eigen::Matrix3d F = Eigen::Matrix3d::Identity() + H;
-        addGradient(volumetricStress(H, m.lambda), q.centreGradients, q.centreWeight,
-                    out.gradient);
-        addPointHessian(F, volumetricHessianForm(F, m.lambda), projectHessian, q.centreGradients,
+        addGradient(lambdaStress(H, m.lambda), q.centreGradients, q.centreWeight, out.gradient);
+        addPointHessian(F, lambdaHessianForm(F, m.lambda), projectHessian, q.centreGradients,
                         q.centreWeight, terms, out.hessian);
     }
     if (!projectHessian)

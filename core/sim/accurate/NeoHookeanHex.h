@@ -2,39 +2,30 @@
 // One trilinear hexahedron of stable Neo-Hookean material (StableNeoHookean.h):
 // its energy, gradient and Hessian with respect to its 24 nodal coordinates.
 //
-// Locking: trilinear hexahedra cannot deform at constant volume in bending, so
-// with lambda >> mu the volumetric term, integrated at the 2x2x2 Gauss points,
-// stiffens the element by orders of magnitude. Selective reduced integration
-// (Hughes, The Finite Element Method, 4.4; Malkus & Hughes 1978) evaluates the
-// volumetric term lambda/2 (J - 1)^2 once per element, with the element's mean
-// deformation gradient (one constraint per element instead of eight), and the
-// isochoric terms with the full rule, which also keeps the hourglass modes
-// stiff. Full integration stays available for
-// comparison (it locks) and for agreement with the coarse model's stiffness.
+// Selective reduced integration (the default) is that of the linear element
+// (HexElement.h; Malkus & Hughes 1978) carried over to the non-linear energy
+// by its split Psi = Psi_mu + Psi_lambda (StableNeoHookean.h):
+//
+//   E(u) = sum_gauss w_p Psi_mu(F_p) + V Psi_lambda(Fm),
+//   F_p = I + u G_p^T,  Fm = I + u Gm^T,  Gm = (1/V) integral dN/dX dV,
+//
+// Psi_mu at the 8 Gauss points, Psi_lambda = lambda/2 (J - 1)^2 once with the
+// element's mean deformation gradient (for small strains, its mean
+// dilatation). At rest (u = 0) the Hessian is the linear selective reduced
+// element of the same Lame parameters (hexStiffness): the 8-point part
+// sum_p w_p B_p^T (2 mu sym) B_p carries no Lame-lambda term and is positive
+// semi-definite (its null space the rigid motions), the centre part
+// V lambda gm gm^T all of lambda. So the per-point PSD projection changes
+// nothing at rest. Full integration evaluates Psi_mu + Psi_lambda, the
+// unsplit energy, at the 8 points: it locks, and is kept for comparison.
 
 #include "sim/fem/HexElement.h"
 #include "sim/accurate/StableNeoHookean.h"
 
-#include <array>
-
 namespace sf {
 
-enum class VolumeIntegration { SelectiveReduced, Full };
-
-// The quadrature of one element at rest: shape-function gradients dN/dX and
-// weights (det J times the Gauss weight) at the 2x2x2 points, and the mean
-// gradient (1/V) integral dN/dX dV with the volume V for the volumetric term.
-// For a voxel grid every element is the same cube, so one table serves all.
-struct HexQuadrature {
-    std::array<HexGradients, 8> gradients;
-    std::array<double, 8> weights{};
-    HexGradients centreGradients;
-    double centreWeight = 0.0; // V
-};
-HexQuadrature hexQuadrature(const HexNodes& rest);
-
 struct HexMaterialPoint {
-    double lambda = 0.0; // snhLame: Lame lambda + mu
+    double lambda = 0.0; // Lame
     double mu = 0.0;
 };
 

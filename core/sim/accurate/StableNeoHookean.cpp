@@ -66,35 +66,30 @@ Matrix9d jacobianHessian(const Eigen::Matrix3d& F) {
     return H;
 }
 
-Eigen::Vector2d snhLame(double youngsModulus, double poissonRatio) {
-    const double E = youngsModulus;
-    const double nu = poissonRatio;
-    const double mu = E / (2.0 * (1.0 + nu));
-    return {E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)) + mu, mu};
-}
-
 double jacobianMinusOne(const Eigen::Matrix3d& H) {
     const double t = H.trace();
     return t + 0.5 * (t * t - (H * H).trace()) + H.determinant();
 }
 
-double isochoricEnergy(const Eigen::Matrix3d& H, double mu) {
+double muEnergy(const Eigen::Matrix3d& H, double mu) {
     const double t = H.trace();
-    return 0.5 * mu * (H.squaredNorm() - t * t + (H * H).trace()) - mu * H.determinant();
+    const double strain = jacobianMinusOne(H);
+    return 0.5 * mu * (H.squaredNorm() - t * t + (H * H).trace() + strain * strain) -
+           mu * H.determinant();
 }
 
-Eigen::Matrix3d isochoricStress(const Eigen::Matrix3d& H, double mu) {
+Eigen::Matrix3d muStress(const Eigen::Matrix3d& H, double mu) {
     Eigen::Matrix3d P = H + H.transpose() - cofactor(H);
     P.diagonal().array() -= H.trace();
-    return mu * P;
+    return mu * P + lambdaStress(H, mu);
 }
 
-double volumetricEnergy(const Eigen::Matrix3d& H, double lambda) {
+double lambdaEnergy(const Eigen::Matrix3d& H, double lambda) {
     const double strain = jacobianMinusOne(H);
     return 0.5 * lambda * strain * strain;
 }
 
-Eigen::Matrix3d volumetricStress(const Eigen::Matrix3d& H, double lambda) {
+Eigen::Matrix3d lambdaStress(const Eigen::Matrix3d& H, double lambda) {
     return lambda * jacobianMinusOne(H) * cofactor(Eigen::Matrix3d::Identity() + H);
 }
 

@@ -61,7 +61,8 @@ void CoarseSettings::validate(const HexGrid& grid) const {
 CoarseModel::CoarseModel(const HexGrid& grid, const CoarseSettings& settings)
     : settings_(settings), nodeCount_(grid.nodeCount()) {
     settings_.validate(grid);
-    hexes_ = std::make_unique<CorotationalHexes>(grid, settings_.material, settings_.youngsModuli);
+    hexes_ = std::make_unique<CorotationalHexes>(
+        grid, settings_.material, settings_.volumeIntegration, settings_.youngsModuli);
     preconditioner_ = std::make_unique<RestPreconditioner>();
     x0_ = flatten(grid.nodes);
     size_ = boundingDiagonal(grid.nodes);

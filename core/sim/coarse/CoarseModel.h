@@ -18,6 +18,7 @@
 
 #include "common/Parameter.h"
 #include "mesh/HexGrid.h"
+#include "sim/fem/HexElement.h"
 #include "sim/fem/Material.h"
 
 #include <Eigen/Core>
@@ -87,6 +88,8 @@ inline constexpr ParameterInfo kSleepFrames{
 
 struct CoarseSettings {
     ElasticMaterial material;
+    // The elements' stiffness (HexElement.h): selective reduced does not lock.
+    VolumeIntegration volumeIntegration = VolumeIntegration::SelectiveReduced;
     RayleighDamping damping;
     double timeStep = kTimeStep.defaultValue;
     bool gravityEnabled = false;

@@ -26,6 +26,7 @@ void checkYoungsModuli(const std::vector<double>& moduli, std::size_t elementCou
 } // namespace
 
 CorotationalHexes::CorotationalHexes(const HexGrid& grid, const ElasticMaterial& material,
+                                     VolumeIntegration integration,
                                      const std::vector<double>& youngsModuli)
     : elements_(grid.elements), restNodes_(grid.nodes) {
     ElasticMaterial unit = material;
@@ -35,7 +36,7 @@ CorotationalHexes::CorotationalHexes(const HexGrid& grid, const ElasticMaterial&
         for (int a = 0; a < 8; ++a)
             offsets.col(a) = restNodes_[element(e)[a]] - restNodes_[element(e)[0]];
         shapes_.add(offsets, [&](const HexNodes& rest) {
-            return Shape{rest, hexStiffness(rest, unit),
+            return Shape{rest, hexStiffness(rest, unit, integration),
                          hexShapeGradients(rest, Eigen::Vector3d::Zero())};
         });
     }

@@ -4,8 +4,11 @@
 // decomposition of F at the centre, the elastic force f_e = -R_e K_e (R_e^T x_e -
 // x0_e) and the warped stiffness R_e K_e R_e^T, applied matrix-free.
 //
-// K_e is linear in Young's modulus, so congruent elements (all cells of a HexGrid)
-// share one K for E = 1 and keep only their own E: the 4.6 KB matrix stays in L1.
+// K_e (hexStiffness; by default selective reduced, so that the few large
+// elements do not lock) is built once at rest and used in the co-rotated
+// frame, so the integration rule costs nothing per step. K_e is linear in
+// Young's modulus, so congruent elements (all cells of a HexGrid) share one K
+// for E = 1 and keep only their own E: the 4.6 KB matrix stays in L1.
 
 #include "mesh/HexGrid.h"
 #include "sim/fem/HexElement.h"
@@ -24,7 +27,7 @@ class CorotationalHexes {
 public:
     // `youngsModuli` per element; empty means the material's everywhere.
     CorotationalHexes(const HexGrid& grid, const ElasticMaterial& material,
-                      const std::vector<double>& youngsModuli);
+                      VolumeIntegration integration, const std::vector<double>& youngsModuli);
 
     int elementCount() const { return static_cast<int>(elements_.size()); }
     const std::array<int, 8>& element(int e) const { return elements_[e]; }

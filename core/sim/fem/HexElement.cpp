@@ -44,23 +44,48 @@ HexGradients hexShapeGradients(const HexNodes& rest, const Eigen::Vector3d& xi, 
     return J.transpose().inverse() * dNdxi;
 }
 
-HexStiffness hexStiffness(const HexNodes& rest, const ElasticMaterial& material) {
+HexQuadrature hexQuadrature(const HexNodes& rest) {
+    HexQuadrature q;
+    const std::array<Eigen::Vector3d, 8> points = hexGaussPoints();
+    for (std::size_t p = 0; p < 8; ++p) {
+        double detJ = 0.0;
+        q.gradients[p] = hexShapeGradients(rest, points[p], &detJ);
+        q.weights[p] = detJ; // Gauss weight 1
+    }
+    q.centreWeight = 0.0;
+    q.centreGradients.setZero();
+    for (std::size_t p = 0; p < 8; ++p) {
+        q.centreWeight += q.weights[p];
+        q.centreGradients += q.weights[p] * q.gradients[p];
+    }
+    q.centreGradients /= q.centreWeight;
+    return q;
+}
+
+HexStiffness hexStiffness(const HexNodes& rest, const ElasticMaterial& material,
+                          VolumeIntegration integration) {
     const Eigen::Vector2d lame = material.lame();
     const double lambda = lame[0];
     const double mu = lame[1];
+    const bool full = integration == VolumeIntegration::Full;
+    const double pointLambda = full ? lambda : 0.0; // selective: lambda at the mean
+    const HexQuadrature q = hexQuadrature(rest);
     HexStiffness K = HexStiffness::Zero();
-    for (const Eigen::Vector3d& xi : hexGaussPoints()) {
-        double detJ = 0.0;
-        const HexGradients g = hexShapeGradients(rest, xi, &detJ);
+    for (std::size_t p = 0; p < 8; ++p) {
+        const HexGradients& g = q.gradients[p];
         for (int a = 0; a < 8; ++a) {
             for (int b = 0; b < 8; ++b) {
                 const Eigen::Matrix3d block =
-                    lambda * g.col(a) * g.col(b).transpose() +
+                    pointLambda * g.col(a) * g.col(b).transpose() +
                     mu * (g.col(a).dot(g.col(b)) * Eigen::Matrix3d::Identity() +
                           g.col(b) * g.col(a).transpose());
-                K.block<3, 3>(3 * a, 3 * b) += detJ * block;
+                K.block<3, 3>(3 * a, 3 * b) += q.weights[p] * block;
             }
         }
+    }
+    if (!full) {
+        const auto gm = Eigen::Map<const HexVector>(q.centreGradients.data());
+        K.noalias() += (q.centreWeight * lambda) * gm * gm.transpose();
     }
     return K;
 }

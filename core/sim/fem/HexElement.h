@@ -1,9 +1,36 @@
 #pragma once
-// The trilinear 8-node hexahedron: shape-function gradients, rest stiffness by
-// 2x2x2 Gauss quadrature (isotropic linear elasticity), row-sum lumped mass and
-// the deformation gradient at the element centre. Written for a general element
-// given its rest corners; the coarse grid's cubes are the special case.
-
+// The trilinear 8-node hexahedron: shape-function gradients, its quadrature,
+// the rest stiffness of isotropic linear elasticity (selective reduced or full
+// integration), row-sum lumped mass and the deformation gradient at the
+// element centre. Written for a general element given its rest corners; the
+// coarse grid's cubes are the special case.
+//
+// Locking: a trilinear hexahedron cannot bend at constant volume, so with the
+// volumetric energy sampled at the 2x2x2 Gauss points (full integration) a
+// nearly incompressible element bends far too stiffly (at nu = 0.45 a
+// cantilever 2 cells thick deflects 0.76 of Euler-Bernoulli). Selective
+// reduced integration (Malkus & Hughes 1978; Hughes, The Finite Element
+// Method, 4.4) splits the energy density of isotropic linear elasticity,
+//
+//   W(eps) = mu |eps|^2 + lambda/2 tr^2 eps,
+//
+// and integrates the mu part at the 8 Gauss points and the lambda part, the
+// one that grows without bound as nu -> 1/2, once per element with its mean
+// dilatation (1/V) integral tr eps dV (the mean B of Hughes 1980's B-bar
+// method): one volume constraint per element instead of eight. Malkus and
+// Hughes show it equivalent to a mixed method with one constant pressure per
+// element. The mu part alone is positive definite but for the rigid motions,
+// so the element has no spurious zero-energy (hourglass) mode: its null space
+// is the 6 rigid motions, as with full integration.
+//
+// Not the deviatoric/volumetric split, mu |dev eps|^2 at the points and the
+// bulk modulus lambda + 2 mu / 3 with the mean dilatation (B-bar for
+// isotropic material), although it is locking-free too and a little closer
+// on beams 2 or more cells thick: with one cell through the thickness nothing
+// but the parasitic shear then holds the dilatation that bending makes,
+// linear through the thickness and zero on average, and a cantilever 10 x 1 x
+// 1 cells deflects 1.21 x Euler-Bernoulli at nu = 0.3, 1.35 x at nu = 0.45
+// (with mu |eps|^2 at the points: 0.87 x and 0.97 x).
 #include "sim/fem/Material.h"
 
 #include <Eigen/Core>
@@ -25,9 +52,32 @@ std::array<Eigen::Vector3d, 8> hexGaussPoints();
 HexGradients hexShapeGradients(const HexNodes& rest, const Eigen::Vector3d& xi,
                                double* detJ = nullptr);
 
-// K_ab = sum_gauss [lambda g_a g_b^T + mu (g_a . g_b I + g_b g_a^T)] det J, the
-// Galerkin stiffness of linear elasticity (Hughes, The Finite Element Method, 2.8).
-HexStiffness hexStiffness(const HexNodes& rest, const ElasticMaterial& material);
+// How an element integrates its lambda (volumetric) energy (see above): once,
+// with the mean dilatation, or at the 8 Gauss points with the rest (locks).
+enum class VolumeIntegration { SelectiveReduced, Full };
+
+// The quadrature of one element at rest: shape-function gradients dN/dX and
+// weights (det J times the Gauss weight) at the 2x2x2 points, and the mean
+// gradient (1/V) integral dN/dX dV with the volume V for the volumetric term.
+// The mean dilatation rule equals the one-point rule on parallelepipeds and,
+// unlike it, passes the patch test on distorted hexahedra (Flanagan &
+// Belytschko 1981). For a voxel grid every element is the same cube, so one
+// table serves all.
+struct HexQuadrature {
+    std::array<HexGradients, 8> gradients;
+    std::array<double, 8> weights{};
+    HexGradients centreGradients;
+    double centreWeight = 0.0; // V
+};
+HexQuadrature hexQuadrature(const HexNodes& rest);
+
+// The Galerkin stiffness of linear elasticity (Hughes, The Finite Element
+// Method, 2.8), node pair (a, b)'s 3 x 3 block with g = dN/dX:
+//   full:              sum_gauss w [lambda g_a g_b^T + mu (g_a . g_b I + g_b g_a^T)],
+//   selective reduced: sum_gauss w mu (g_a . g_b I + g_b g_a^T) + V lambda gm_a gm_b^T,
+// gm the mean gradient. Selective reduced is the coarse model's default.
+HexStiffness hexStiffness(const HexNodes& rest, const ElasticMaterial& material,
+                          VolumeIntegration integration = VolumeIntegration::SelectiveReduced);
 
 double hexVolume(const HexNodes& rest);
 
