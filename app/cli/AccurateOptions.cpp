@@ -23,7 +23,7 @@ int wholeNumber(const CliArgs& args, const ParameterInfo& info, int current) {
 
 std::set<std::string> accurateGridOptions() {
     std::set<std::string> names = {optionName(kAccurateCells), optionName(kShellThickness),
-                                   optionName(kShellStiffness), "volume-integration"};
+                                   optionName(kShellStiffness), optionName(kVolumeIntegration)};
     for (const ParameterInfo* p : kMaterialParameters)
         names.insert(optionName(*p, "accurate"));
     names.merge(accurateSolverOptions());
@@ -51,13 +51,8 @@ AccurateRequest accurateRequestFrom(const CliArgs& args, const Project& project,
     m.youngsModulus = args.parameter(kYoungsModulus, m.youngsModulus, "accurate");
     m.poissonRatio = args.parameter(kPoissonRatio, m.poissonRatio, "accurate");
     m.density = args.parameter(kDensity, m.density, "accurate");
-    if (const auto v = args.value("volume-integration")) {
-        if (*v != "selective-reduced" && *v != "full")
-            throw InvalidParameter("--volume-integration",
-                                   "'" + *v + "' is neither selective-reduced nor full");
-        r.settings.volumeIntegration =
-            *v == "full" ? VolumeIntegration::Full : VolumeIntegration::SelectiveReduced;
-    }
+    r.settings.volumeIntegration =
+        VolumeIntegration(args.choice(kVolumeIntegration, int(r.settings.volumeIntegration)));
     r.settings = solverSettingsFrom(args, r.settings);
     r.constraint = constraintFrom(args, r.constraint);
     return r;

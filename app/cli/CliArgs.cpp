@@ -59,10 +59,33 @@ std::vector<std::string> CliArgs::values(const std::string& name) const {
     return out;
 }
 
-std::string optionName(const ParameterInfo& info, const std::string& prefix) {
-    std::string name = info.key;
+namespace {
+
+std::string dashedName(const char* key, const std::string& prefix) {
+    std::string name = key;
     std::replace(name.begin(), name.end(), '_', '-');
     return prefix.empty() ? name : prefix + "-" + name;
+}
+
+} // namespace
+
+std::string optionName(const ParameterInfo& info, const std::string& prefix) {
+    return dashedName(info.key, prefix);
+}
+
+std::string optionName(const ChoiceInfo& info, const std::string& prefix) {
+    return dashedName(info.key, prefix);
+}
+
+int CliArgs::choice(const ChoiceInfo& info, int current, const std::string& prefix) const {
+    const std::string name = optionName(info, prefix);
+    const auto text = value(name);
+    if (!text)
+        return current;
+    const int v = info.find(*text, '-');
+    if (v < 0)
+        throw InvalidParameter("--" + name, "'" + *text + "' is not " + info.alternatives('-'));
+    return v;
 }
 
 double CliArgs::parameter(const ParameterInfo& info, double current,

@@ -29,6 +29,10 @@ public:
     // against its range; `current` when absent. With a prefix: --PREFIX-KEY (a
     // parameter that two stages have, such as the accurate model's Poisson ratio).
     double parameter(const ParameterInfo& info, double current, const std::string& prefix = {}) const;
+    // The option --KEY (or --PREFIX-KEY) of a declared choice, its value a
+    // name with dashes for underscores ("selective-reduced"); `current` when
+    // absent. Throws InvalidParameter naming the option for any other text.
+    int choice(const ChoiceInfo& info, int current, const std::string& prefix = {}) const;
 
 private:
     std::vector<std::string> positional_;
@@ -39,6 +43,7 @@ private:
 // The option name of a declared parameter: its key with dashes ("time-step"),
 // after "PREFIX-" if given.
 std::string optionName(const ParameterInfo& info, const std::string& prefix = {});
+std::string optionName(const ChoiceInfo& info, const std::string& prefix = {});
 
 // Bad usage: exit status 2, message "error: WHAT: WHY".
 struct UsageError {

@@ -42,7 +42,8 @@ SupportRegion parseSupport(const std::string& text, const HexGrid& grid, UpAxis 
 } // namespace
 
 std::set<std::string> coarseValueOptions() {
-    std::set<std::string> names = {"cells", "cell-size", "support", "gravity"};
+    std::set<std::string> names = {"cells", "cell-size", "support", "gravity",
+                                   optionName(kVolumeIntegration, "coarse")};
     for (const ParameterInfo* p : kSettingParameters)
         names.insert(optionName(*p));
     return names;
@@ -98,6 +99,9 @@ CoarseSettings settingsFrom(const CliArgs& args, const CoarseSettings& base) {
     c.damping.alpha = args.parameter(kMassDamping, c.damping.alpha);
     c.damping.beta = args.parameter(kStiffnessDamping, c.damping.beta);
     c.timeStep = args.parameter(kTimeStep, c.timeStep);
+    // "coarse-": --volume-integration is the accurate model's (AccurateOptions).
+    c.volumeIntegration =
+        VolumeIntegration(args.choice(kVolumeIntegration, int(c.volumeIntegration), "coarse"));
     if (const auto g = args.value("gravity")) {
         if (*g != "on" && *g != "off")
             throw InvalidParameter("--gravity", "'" + *g + "' is neither on nor off");

@@ -33,6 +33,7 @@ const std::vector<Command>& commands() {
          "                   [--support bottom|box:X0,Y0,Z0,X1,Y1,Z1|plane:PX,PY,PZ,NX,NY,NZ]...\n"
          "                   [--youngs-modulus PA] [--poisson-ratio NU] [--density KG_M3]\n"
          "                   [--mass-damping A] [--stiffness-damping B] [--time-step S]\n"
+         "                   [--coarse-volume-integration selective-reduced|full]\n"
          "                   [--gravity on|off] (bottom and gravity follow the project's up axis)\n"
          "                   [--accurate-cells M] [--shell-thickness M] [--shell-stiffness F]\n"
          "                   [--accurate-youngs-modulus PA] [--accurate-poisson-ratio NU]\n"

@@ -10,16 +10,13 @@
 namespace sf::io {
 namespace {
 
-const char* integrationName(VolumeIntegration v) {
-    return v == VolumeIntegration::SelectiveReduced ? "selective_reduced" : "full";
-}
-
 QCborMap settingsMap(const AccurateSettings& a) {
     return QCborMap{
         {"youngs_modulus", a.material.youngsModulus},
         {"poisson_ratio", a.material.poissonRatio},
         {"density", a.material.density},
-        {"volume_integration", integrationName(a.volumeIntegration)},
+        {kVolumeIntegration.key,
+         QString::fromStdString(kVolumeIntegration.name(int(a.volumeIntegration)))},
         {"element_youngs_moduli_count", qint64(a.youngsModuli.size())},
         {"element_youngs_moduli", packDoubles(a.youngsModuli.data(), a.youngsModuli.size())},
         {"gravity_enabled", a.gravityEnabled},
@@ -40,11 +37,7 @@ AccurateSettings readSettings(const FieldReader& s, const HexGrid& grid) {
     a.material.youngsModulus = s.number("youngs_modulus");
     a.material.poissonRatio = s.number("poisson_ratio");
     a.material.density = s.number("density");
-    const std::string integration = s.text("volume_integration");
-    if (integration != "selective_reduced" && integration != "full")
-        s.fail("the volume integration '" + integration + "' is neither 'selective_reduced' nor 'full'");
-    a.volumeIntegration =
-        integration == "full" ? VolumeIntegration::Full : VolumeIntegration::SelectiveReduced;
+    a.volumeIntegration = VolumeIntegration(s.choice(kVolumeIntegration, -1));
     a.youngsModuli = readDoubles(s, "element_youngs_moduli",
                                  s.count("element_youngs_moduli_count", INT_MAX / 8));
     a.gravityEnabled = s.flag("gravity_enabled", false);

@@ -6,6 +6,7 @@
 #include <QCborStreamReader>
 #include <QCborValue>
 #include <QSet>
+#include <cctype>
 #include <cmath>
 
 namespace sf::io {
@@ -120,6 +121,19 @@ bool FieldReader::flag(QAnyStringView key, bool absent) const {
     if (!value.isBool())
         wrongType(key, "true or false");
     return value.toBool();
+}
+
+int FieldReader::choice(const ChoiceInfo& info, int absent) const {
+    if (absent >= 0 && !has(info.key))
+        return absent;
+    const std::string name = text(info.key);
+    const int value = info.find(name);
+    if (value < 0) {
+        std::string what = info.label;
+        what[0] = char(std::tolower(static_cast<unsigned char>(what[0])));
+        fail("the " + what + " '" + name + "' is not " + info.alternatives());
+    }
+    return value;
 }
 
 double FieldReader::number(QAnyStringView key) const {

@@ -3,6 +3,8 @@
 // bytes well formed before QCborValue allocates anything for them, then typed
 // access to the fields of each map with errors that name the map and the field.
 
+#include "common/Parameter.h"
+
 #include <QAnyStringView>
 #include <QByteArray>
 #include <QCborMap>
@@ -32,6 +34,9 @@ public:
     QByteArray bytes(QAnyStringView key, std::uint64_t expectedSize) const;
     FieldReader map(QAnyStringView key, const std::string& where) const;
     bool flag(QAnyStringView key, bool absent) const; // a boolean, `absent` when missing
+    // The value of a declared choice (field info.key, a text naming the value);
+    // `absent` when missing, which is an error if `absent` < 0.
+    int choice(const ChoiceInfo& info, int absent) const;
     double number(QAnyStringView key) const;          // a finite float or integer
     // An array of maps, each named "`where` [i]" in errors.
     std::vector<FieldReader> list(QAnyStringView key, const std::string& where) const;

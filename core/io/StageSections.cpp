@@ -41,6 +41,8 @@ QCborMap settingsMap(const CoarseSettings& c) {
     return QCborMap{{"youngs_modulus", c.material.youngsModulus},
                     {"poisson_ratio", c.material.poissonRatio},
                     {"density", c.material.density},
+                    {kVolumeIntegration.key,
+                     QString::fromStdString(kVolumeIntegration.name(int(c.volumeIntegration)))},
                     {"mass_damping", c.damping.alpha},
                     {"stiffness_damping", c.damping.beta},
                     {"time_step", c.timeStep},
@@ -61,6 +63,10 @@ CoarseSettings readSettings(const FieldReader& s, const HexGrid& grid) {
     c.material.youngsModulus = s.number("youngs_modulus");
     c.material.poissonRatio = s.number("poisson_ratio");
     c.material.density = s.number("density");
+    // Files before the coarse element had a choice were fully integrated; they
+    // now load as the default, which does not lock.
+    c.volumeIntegration =
+        VolumeIntegration(s.choice(kVolumeIntegration, kVolumeIntegration.defaultValue));
     c.damping.alpha = s.number("mass_damping");
     c.damping.beta = s.number("stiffness_damping");
     c.timeStep = s.number("time_step");

@@ -11,6 +11,7 @@ add_dependencies(tst_mainwindow stampforge-cli)
 
 stampforge_add_test(tst_cli_coarse
   SOURCES tst_cli_coarse.cpp ../core/MeshFixtures.cpp
+  LIBS stampforge_io
   LABEL app)
 add_dependencies(tst_cli_coarse stampforge-cli)
 

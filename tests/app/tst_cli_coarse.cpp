@@ -4,6 +4,8 @@
 
 #include "CliRunner.h"
 
+#include "io/ProjectFile.h"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -32,6 +34,7 @@ private slots:
     void gridReportsTheContractFields();
     void gridIsStoredAndShown();
     void gridBuildsTheAccurateStage();
+    void gridSetsTheCoarseIntegration();
     void simulatePressAndSlide_data();
     void simulatePressAndSlide();
     void simulateStoresTheTrajectory();
@@ -105,6 +108,27 @@ void TestCliCoarse::gridBuildsTheAccurateStage() {
     QCOMPARE(rounded.json["accurate_cells"].toInt(), 18);
     QVERIFY2(rounded.err.contains("18 accurate cells, 3 per coarse cell, rather than 20"),
              rounded.err.constData());
+}
+
+// --coarse-volume-integration is stored in the project, kept by a rebuild
+// that does not name it, and leaves the accurate model's rule alone.
+void TestCliCoarse::gridSetsTheCoarseIntegration() {
+    using sf::VolumeIntegration;
+    const QString project = freshProject("integration");
+    const auto stored = [&] { return sf::loadProject(project.toStdString()); };
+    QCOMPARE(run({"grid", project, "--cells", "5", "--json"}).exitCode, 0);
+    QCOMPARE(stored().coarse->settings.volumeIntegration, VolumeIntegration::SelectiveReduced);
+    QCOMPARE(run({"grid", project, "--cells", "5", "--coarse-volume-integration", "full", "--json"})
+                 .exitCode,
+             0);
+    QCOMPARE(stored().coarse->settings.volumeIntegration, VolumeIntegration::Full);
+    QCOMPARE(stored().accurate->settings.volumeIntegration, VolumeIntegration::SelectiveReduced);
+    QCOMPARE(run({"grid", project, "--cells", "6", "--json"}).exitCode, 0);
+    QCOMPARE(stored().coarse->settings.volumeIntegration, VolumeIntegration::Full);
+    QCOMPARE(run({"grid", project, "--coarse-volume-integration", "selective-reduced", "--json"})
+                 .exitCode,
+             0);
+    QCOMPARE(stored().coarse->settings.volumeIntegration, VolumeIntegration::SelectiveReduced);
 }
 
 void TestCliCoarse::simulatePressAndSlide_data() {
@@ -207,6 +231,9 @@ void TestCliCoarse::badSetupsExitTwoAndKeepTheProject_data() {
                                     << "--shell-thickness";
     QTest::newRow("volume integration") << QStringList{"--volume-integration", "mixed"}
                                         << "--volume-integration";
+    QTest::newRow("coarse volume integration")
+        << QStringList{"--coarse-volume-integration", "selective_reduced"}
+        << "--coarse-volume-integration";
     QTest::newRow("newton tolerance") << QStringList{"--newton-tolerance", "0"}
                                       << "--newton-tolerance";
 }

@@ -17,6 +17,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -93,6 +94,7 @@ private slots:
     void stiffnessInBoxIsUndoable();
     void rebuildKeepsTheSupports();
     void resolutionChangeIsPreviewedNotApplied();
+    void volumeIntegrationIsBuiltAndShown();
 };
 
 void TestCoarseTools::init() {
@@ -280,6 +282,25 @@ void TestCoarseTools::resolutionChangeIsPreviewedNotApplied() {
     cells->setValue(before.coarse->gridOptions.cellsAlongLongestAxis);
     QTRY_VERIFY_WITH_TIMEOUT(!window_->gridPreview()->showing(), 5000);
     QVERIFY(panel->preview().isEmpty());
+}
+
+// The panel's volume integration reaches the built model (an undoable edit),
+// and the panel shows the project's.
+void TestCoarseTools::volumeIntegrationIsBuiltAndShown() {
+    auto* panel = window_->findChild<widgets::CoarsePanel*>();
+    auto* rule = panel->findChild<QComboBox*>("coarseVolumeIntegration");
+    QVERIFY(rule);
+    QCOMPARE(coarse().settings.volumeIntegration, VolumeIntegration::SelectiveReduced);
+    QCOMPARE(rule->currentIndex(), int(VolumeIntegration::SelectiveReduced));
+    rule->setCurrentIndex(int(VolumeIntegration::Full));
+    QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
+    window_->buildCoarse();
+    QVERIFY(built.wait(30000));
+    QVERIFY(built.first().first().toBool());
+    QCOMPARE(coarse().settings.volumeIntegration, VolumeIntegration::Full);
+    window_->document()->undoStack()->undo();
+    QCOMPARE(coarse().settings.volumeIntegration, VolumeIntegration::SelectiveReduced);
+    QCOMPARE(rule->currentIndex(), int(VolumeIntegration::SelectiveReduced));
 }
 
 int main(int argc, char** argv) {

@@ -45,6 +45,7 @@ Project coarseProject() {
     c.supports = {halfSpaceSupport({0, 0, 0.1}, {0, 0, 1}), boxSupport({1.9, -1, -1}, {3, 2, 2})};
     c.settings.fixedNodes = fixedNodes(c.grid.nodes, c.supports, 1e-9);
     c.settings.material = {12345.678, 0.4321, 987.6};
+    c.settings.volumeIntegration = VolumeIntegration::Full; // not the default
     c.settings.damping = {0.25, 0.003};
     c.settings.timeStep = 1.0 / 240.0;
     c.settings.gravityEnabled = true;
@@ -116,6 +117,7 @@ private slots:
     void roundTripIsExact();
     void projectWithoutStagesRoundTrips();
     void olderFileWithoutSectionsOpens();
+    void coarseFileWithoutIntegrationOpens();
     void malformedCoarseIsRefused_data();
     void malformedCoarseIsRefused();
     void malformedAccurateIsRefused_data();
@@ -180,6 +182,25 @@ void TestStageSections::olderFileWithoutSectionsOpens() {
     QCOMPARE(old.skin, coarseProject().skin);
 }
 
+// Coarse sections written before the coarse element had a choice (always
+// fully integrated) load with the default rule, selective reduced.
+void TestStageSections::coarseFileWithoutIntegrationOpens() {
+    saveProject(coarseProject(), path("new.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("new.sfproj")));
+    QCborMap coarse = payload.value("coarse").toMap();
+    QCborMap settings = coarse.value("settings").toMap();
+    QVERIFY(settings.contains(QStringLiteral("volume_integration")));
+    settings.remove(QStringLiteral("volume_integration"));
+    coarse.insert(QStringLiteral("settings"), settings);
+    payload.insert(QStringLiteral("coarse"), coarse);
+    writeAll(path("old.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    const Project old = loadProject(path("old.sfproj").toStdString());
+    QCOMPARE(old.coarse->settings.volumeIntegration, VolumeIntegration::SelectiveReduced);
+    Project expected = coarseProject();
+    expected.coarse->settings.volumeIntegration = VolumeIntegration::SelectiveReduced;
+    QVERIFY(old == expected);
+}
+
 void TestStageSections::malformedCoarseIsRefused_data() {
     QTest::addColumn<QString>("map");
     QTest::addColumn<QString>("key");
@@ -189,6 +210,10 @@ void TestStageSections::malformedCoarseIsRefused_data() {
     QTest::newRow("E negative") << "settings" << "youngs_modulus" << QCborValue(-1.0) << "youngs";
     QTest::newRow("E not a number") << "settings" << "youngs_modulus" << QCborValue("soft")
                                     << "must be a number";
+    QTest::newRow("integration") << "settings" << "volume_integration" << QCborValue("mixed")
+                                 << "volume integration";
+    QTest::newRow("integration not text") << "settings" << "volume_integration" << QCborValue(1)
+                                          << "must be a text string";
     QTest::newRow("fixed node count") << "settings" << "fixed_node_count" << QCborValue(99999)
                                       << "fixed_nodes";
     QTest::newRow("node count") << "grid" << "node_count" << QCborValue(3) << "elements";

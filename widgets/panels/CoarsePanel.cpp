@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -87,6 +88,12 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
         parameters_.push_back(box);
         form->addRow(tr(p->label), box);
     }
+    volumeIntegration_ = new QComboBox(this);
+    volumeIntegration_->setObjectName("coarseVolumeIntegration");
+    for (const char* label : kVolumeIntegration.labels)
+        volumeIntegration_->addItem(tr(label));
+    volumeIntegration_->setToolTip(tr(kVolumeIntegration.tooltip));
+    form->addRow(tr(kVolumeIntegration.label), volumeIntegration_);
     gravity_ = checkBox(tr("Gravity"), tr("9.81 m/s² against the project's up axis"), false, this);
     form->addRow(gravity_);
     build_ = new QPushButton(tr("Build Coarse Grid"), this);
@@ -190,6 +197,7 @@ void CoarsePanel::showSetup(const CoarseSetup* setup) {
                              s.settings.damping.beta,           s.settings.timeStep};
     for (std::size_t i = 0; i < parameters_.size(); ++i)
         parameters_[i]->setValue(values[i]);
+    volumeIntegration_->setCurrentIndex(int(s.settings.volumeIntegration));
     gravity_->setChecked(s.settings.gravityEnabled);
     summary_->setText(setup ? tr("%1 elements, %2 nodes, %3 fixed")
                                   .arg(s.grid.elementCount())
@@ -220,6 +228,7 @@ CoarseSettings CoarsePanel::settings() const {
     c.material = {parameters_[0]->value(), parameters_[1]->value(), parameters_[2]->value()};
     c.damping = {parameters_[3]->value(), parameters_[4]->value()};
     c.timeStep = parameters_[5]->value();
+    c.volumeIntegration = VolumeIntegration(volumeIntegration_->currentIndex());
     c.gravityEnabled = gravity_->isChecked();
     return c;
 }

@@ -14,6 +14,7 @@
 
 class QAction;
 class QCheckBox;
+class QComboBox;
 class QFormLayout;
 class QLabel;
 class QListWidget;
@@ -36,7 +37,7 @@ public:
     // Shows `setup` (nullptr: no grid yet, the defaults).
     void showSetup(const sf::CoarseSetup* setup);
     HexGridOptions gridOptions() const;
-    CoarseSettings settings() const; // material, damping, time step, gravity
+    CoarseSettings settings() const; // material, integration, damping, time step, gravity
     bool fixBottom() const;
     void setBusy(bool busy);
     // The summary line shown under the button (for tests).
@@ -74,6 +75,7 @@ private:
     QCheckBox* fixBottom_;
     QCheckBox* gravity_;
     std::vector<ParameterSpinBox*> parameters_;
+    QComboBox* volumeIntegration_;
     QPushButton* build_;
     QLabel* summary_;
     QLabel* preview_;

@@ -90,7 +90,7 @@ inline constexpr ParameterInfo kSolverThreads{
 
 struct AccurateSettings {
     ElasticMaterial material; // E, nu, density (ElasticMaterial's declarations)
-    VolumeIntegration volumeIntegration = VolumeIntegration::SelectiveReduced;
+    VolumeIntegration volumeIntegration = VolumeIntegration(kVolumeIntegration.defaultValue);
     std::vector<double> youngsModuli; // per element; empty: material's (layeredYoungsModuli)
     bool gravityEnabled = false;
     Eigen::Vector3d gravity{0.0, 0.0, -9.81}; // m/s^2

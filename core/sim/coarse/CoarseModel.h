@@ -89,7 +89,7 @@ inline constexpr ParameterInfo kSleepFrames{
 struct CoarseSettings {
     ElasticMaterial material;
     // The elements' stiffness (HexElement.h): selective reduced does not lock.
-    VolumeIntegration volumeIntegration = VolumeIntegration::SelectiveReduced;
+    VolumeIntegration volumeIntegration = VolumeIntegration(kVolumeIntegration.defaultValue);
     RayleighDamping damping;
     double timeStep = kTimeStep.defaultValue;
     bool gravityEnabled = false;

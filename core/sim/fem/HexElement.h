@@ -10,7 +10,7 @@
 // nearly incompressible element bends far too stiffly (at nu = 0.45 a
 // cantilever 2 cells thick deflects 0.76 of Euler-Bernoulli). Selective
 // reduced integration (Malkus & Hughes 1978; Hughes, The Finite Element
-// Method, 4.4) splits the energy density of isotropic linear elasticity,
+// Method, ch. 4) splits the energy density of isotropic linear elasticity,
 //
 //   W(eps) = mu |eps|^2 + lambda/2 tr^2 eps,
 //
@@ -55,6 +55,18 @@ HexGradients hexShapeGradients(const HexNodes& rest, const Eigen::Vector3d& xi,
 // How an element integrates its lambda (volumetric) energy (see above): once,
 // with the mean dilatation, or at the 8 Gauss points with the rest (locks).
 enum class VolumeIntegration { SelectiveReduced, Full };
+inline constexpr const char* kVolumeIntegrationNames[] = {"selective_reduced", "full"};
+inline constexpr const char* kVolumeIntegrationLabels[] = {"Selective reduced", "Full (locks)"};
+inline constexpr ChoiceInfo kVolumeIntegration{
+    .key = "volume_integration",
+    .label = "Volume integration",
+    .tooltip = "Selective reduced: the volumetric (Lame lambda) energy once per element, with "
+               "its mean dilatation, so that nearly incompressible material (Poisson ratio near "
+               "0.5) does not lock in bending; full: at the 8 Gauss points with the rest "
+               "(stiffer, locks).",
+    .names = kVolumeIntegrationNames,
+    .labels = kVolumeIntegrationLabels,
+    .defaultValue = int(VolumeIntegration::SelectiveReduced)};
 
 // The quadrature of one element at rest: shape-function gradients dN/dX and
 // weights (det J times the Gauss weight) at the 2x2x2 points, and the mean
