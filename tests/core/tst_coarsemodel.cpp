@@ -81,10 +81,12 @@ int runToRest(CoarseModel& model, double h, int maxSteps) {
 
 // The rest stiffness K_e of one cell of `grid`, made as the model makes its
 // elements' (CorotationalHexes): by the element's stiffness function for the
-// settings' material. A test that needs K_e takes it from here, so that it
-// follows the model's element rather than a copy of its integration rule.
+// settings' material and volume integration. A test that needs K_e takes it
+// from here, so that it follows the model's element rather than a copy of its
+// integration rule.
 HexStiffness cellStiffness(const CoarseSettings& settings, const HexGrid& grid) {
-    return hexStiffness(cubeCorners(Eigen::Vector3d::Constant(grid.cellSize)), settings.material);
+    return hexStiffness(cubeCorners(Eigen::Vector3d::Constant(grid.cellSize)), settings.material,
+                        settings.volumeIntegration);
 }
 
 // L = sum_n m_n (x_n - c) x (v_n - v_c) about the centre of mass c.
@@ -148,6 +150,7 @@ private slots:
     void restPreconditionerSolvesRestSystem();
     void rigidMotionHasNoElasticForce_data();
     void rigidMotionHasNoElasticForce();
+    void rotatedStretchGivesCorotatedForce_data();
     void rotatedStretchGivesCorotatedForce();
     void stepSolvesWarpedSystem();
     void linearMomentumIsConserved();
@@ -397,9 +400,17 @@ void TestCoarseModel::rigidMotionHasNoElasticForce() {
 // (S - I)(X_a - X_0) + w_a - w_0 then, and f_e = -R K_e of that. R is not
 // symmetric (37 degrees about a skew axis), so R and R^T in the force differ,
 // and the stretch and the hourglass make K_e u non-zero at every node.
+void TestCoarseModel::rotatedStretchGivesCorotatedForce_data() {
+    QTest::addColumn<int>("integration");
+    QTest::newRow("selective reduced") << int(VolumeIntegration::SelectiveReduced);
+    QTest::newRow("full") << int(VolumeIntegration::Full);
+}
+
 void TestCoarseModel::rotatedStretchGivesCorotatedForce() {
+    QFETCH(int, integration);
     const HexGrid grid = boxGrid(3, 2, 4, 0.02);
     CoarseSettings settings;
+    settings.volumeIntegration = VolumeIntegration(integration);
     CoarseModel model(grid, settings);
     const Eigen::Matrix3d R = rotationAbout({0.3, -0.5, 0.8}, 37.0);
     QVERIFY((R - R.transpose()).cwiseAbs().maxCoeff() > 0.5);
