@@ -37,6 +37,11 @@ int runShow(const Args& argv) {
     report.set("coarse_nodes", project.coarse ? project.coarse->grid.nodeCount() : 0);
     report.set("fixed_nodes",
                project.coarse ? qint64(project.coarse->settings.fixedNodes.size()) : 0);
+    // The scene's gravity: set with the coarse stage, carried to the accurate one.
+    const bool gravity = project.coarse && project.coarse->settings.gravityEnabled;
+    report.set("gravity", gravity);
+    if (gravity)
+        report.set("gravity_vector", toJson(project.coarse->settings.gravity));
     report.set("accurate_elements", project.accurate ? project.accurate->grid.elementCount() : 0);
     report.set("accurate_nodes", project.accurate ? project.accurate->grid.nodeCount() : 0);
     report.set("trajectories", qint64(project.trajectories.size()));

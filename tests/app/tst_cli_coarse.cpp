@@ -8,6 +8,7 @@
 
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -74,6 +75,16 @@ void TestCliCoarse::gridIsStoredAndShown() {
     QCOMPARE(s.json["coarse_elements"].toInt(), g.json["coarse_elements"].toInt());
     QCOMPARE(s.json["coarse_nodes"].toInt(), g.json["coarse_nodes"].toInt());
     QCOMPARE(s.json["accurate_elements"].toInt(), g.json["accurate_elements"].toInt());
+    QCOMPARE(s.json["gravity"].toBool(true), false);
+    QVERIFY(!s.json.contains("gravity_vector"));
+    // The scene's gravity, set on the grid: -z for a +Z-up project.
+    QCOMPARE(run({"grid", project, "--cells", "6", "--gravity", "on"}).exitCode, 0);
+    const Result on = run({"show", project, "--json"});
+    QCOMPARE(on.json["gravity"].toBool(false), true);
+    const QJsonArray g3 = on.json["gravity_vector"].toArray();
+    QCOMPARE(g3.size(), 3);
+    QCOMPARE(g3[2].toDouble(), -9.81);
+    QCOMPARE(g3[0].toDouble(1), 0.0);
 }
 
 void TestCliCoarse::gridBuildsTheAccurateStage() {
