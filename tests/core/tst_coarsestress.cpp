@@ -104,7 +104,10 @@ Outcome run(CoarseModel& model, double h, double loadTime, double settleTime,
     return out;
 }
 
-// `folds`: the reason this case is known to stay off rest (QEXPECT_FAIL).
+// `folds`: the reason this case may stay off rest. Round-off decides which way
+// it goes (it folds in the Release build and unfolds in the sanitizer build),
+// so it must end either at rest or in that fold: within a size of rest, with
+// less energy than at its peak.
 void check(const Outcome& out, double settleTime, const char* folds = nullptr) {
     qInfo("  peak %.3g sizes, energy/work %.3g, after release %.3g, final %.2e sizes and %.1e of "
           "the peak energy after %g s, <= %d CG iterations",
@@ -113,8 +116,12 @@ void check(const Outcome& out, double settleTime, const char* folds = nullptr) {
     QVERIFY(out.finite);
     QVERIFY2(out.loadedEnergyRatio <= 100, qPrintable(QString::number(out.loadedEnergyRatio)));
     QVERIFY2(out.releaseEnergyRatio <= 10, qPrintable(QString::number(out.releaseEnergyRatio)));
-    if (folds)
-        QEXPECT_FAIL("", folds, Continue);
+    if (folds && !(out.finalDisplacement < 0.01 && out.finalEnergyRatio < 1e-6)) {
+        qInfo("  %s", folds);
+        QVERIFY2(out.finalDisplacement < 1.0, qPrintable(QString::number(out.finalDisplacement)));
+        QVERIFY2(out.finalEnergyRatio < 1.0, qPrintable(QString::number(out.finalEnergyRatio)));
+        return;
+    }
     QVERIFY2(out.finalDisplacement < 0.01, qPrintable(QString::number(out.finalDisplacement)));
     QVERIFY2(out.finalEnergyRatio < 1e-6, qPrintable(QString::number(out.finalEnergyRatio)));
 }
