@@ -508,13 +508,23 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
             const Eigen::Vector3d centre = s == substeps ? end : Eigen::Vector3d(previous.position + s * stepMotion);
             const Eigen::Vector3d* frameMotion = s == substeps ? &move : nullptr;
             orderByDepth(x, centre, tool.radius, stepMotion, frameMotion != nullptr);
-            // Sweeps until one pushes nothing (deepest first, one or two do).
+            // Sweeps until one pushes nothing (deepest first, one or two do). A
+            // sweep that has pushed nothing by the place of the last sweep's last
+            // push would push nothing after it either: each candidate there was
+            // evaluated after that push, or is farther out than anything has
+            // moved since, and nothing has moved since. So it stops there.
+            int lastPush = int(nearby_.size()) - 1;
             for (int sweep = 0; sweep < settings_.iterations; ++sweep) {
-                bool pushed = false;
-                for (int slot : nearby_)
-                    pushed = pushTriangle(x, slot, centre, tool.radius, stepMotion, frameMotion) || pushed;
-                if (!pushed)
+                int pushedAt = -1;
+                for (int k = 0; k < int(nearby_.size()); ++k) {
+                    if (pushTriangle(x, nearby_[std::size_t(k)], centre, tool.radius, stepMotion, frameMotion))
+                        pushedAt = k;
+                    else if (pushedAt < 0 && k >= lastPush)
+                        break;
+                }
+                if (pushedAt < 0)
                     break;
+                lastPush = pushedAt;
             }
         }
     }
