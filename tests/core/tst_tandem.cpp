@@ -69,6 +69,7 @@ private slots:
     void cancelStopsTheRun();
     void restSkinsAgree();
     void gravityMustActOnBoth();
+    void sameGridAndLinearRegimeLeaveNoDetail();
 };
 
 namespace {
@@ -188,6 +189,55 @@ void TestTandem::gravityMustActOnBoth() {
     }
     QVERIFY2(coarseSag < 0.0 && accurateSag < 0.0,
              qPrintable(QString("%1 %2").arg(coarseSag).arg(accurateSag)));
+}
+
+// Both models on one grid, of one material, in the linear regime (the tool
+// 2e-5 m into a 5 cm ball, held 3 s): the accurate element linearised is the
+// coarse one (selective reduced, tst_neohookean), so if the coarse model came
+// to rest in elastic equilibrium with forces on the touched triangles only,
+// the accurate model's constraint on their vertices would give back the
+// coarse skin: detail below 1e-3 of the displacement (the models' difference
+// is second order in the strain, 1e-4 here).
+//
+// It does not, and the accurate model is not the reason: the coarse model's
+// contact is a position correction after each implicit step, weighted by the
+// inverse masses, and its fixed point under a held tool is the equilibrium of
+// the elastic forces with extra forces of the form (1 + beta / h) K M^-1 A^T
+// lambda: the step's own motion into the tool, which the correction takes
+// back only along the contact's directions. Measured here: detail 9.5% of the
+// displacement at h = 0.01 s, beta = 0.01 s; 9.1% with beta = 0; 5.2% and 1.1%
+// at h = 3e-3 and 1e-3 s with beta = 0; unchanged over a 15 s hold. So the
+// detail stored today contains the coarse contact's own bias, and this check
+// fails until the coarse contact rests in equilibrium (expected failure).
+void TestTandem::sameGridAndLinearRegimeLeaveNoDetail() {
+    Scene s = ballScene(false);
+    s.accurateGrid = buildNestedHexGrid(s.skin, s.coarseGrid, 1, HexGridOptions{}).grid;
+    QCOMPARE(s.accurateGrid.nodes, s.coarseGrid.nodes);
+    s.accurate.fixedNodes = s.coarse.fixedNodes;
+    TandemSimulation tandem(s.coarseGrid, s.coarse, s.accurateGrid, s.accurate, s.skin, 0.02);
+    const auto top = std::max_element(s.skin.positions.begin(), s.skin.positions.end(),
+                                      [](const auto& a, const auto& b) { return a.z() < b.z(); });
+    const double depth = 2e-5;
+    const Eigen::Vector3d clear = *top + Eigen::Vector3d(0, 0, 0.02);
+    const TandemFrame* frame = nullptr;
+    const int in = 20, hold = int(3.0 / s.coarse.timeStep);
+    for (int f = 1; f <= in + hold; ++f) {
+        const double into = depth * std::min(1.0, double(f) / in);
+        frame = &tandem.advance(ToolPose{clear - Eigen::Vector3d(0, 0, into)});
+        QVERIFY(frame->accurate.converged);
+    }
+    QVERIFY(!frame->contactVertices.empty());
+    double detail = 0.0, moved = 0.0;
+    for (std::size_t j = 0; j < frame->sc.size(); ++j) {
+        detail = std::max(detail, frame->detail[j].norm());
+        moved = std::max(moved, (frame->sc[j] - s.skin.positions[j]).norm());
+    }
+    qInfo("%zu in contact: detail %.3e m, coarse skin moved %.3e m (ratio %.2e)",
+          frame->contactVertices.size(), detail, moved, detail / moved);
+    QVERIFY(moved > 0.5 * depth);
+    QEXPECT_FAIL("", "the coarse contact's fixed point is not an elastic equilibrium (see above)",
+                 Continue);
+    QVERIFY2(detail < 1e-3 * moved, qPrintable(QString::number(detail / moved)));
 }
 
 QTEST_APPLESS_MAIN(TestTandem)
