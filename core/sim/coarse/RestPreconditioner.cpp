@@ -127,6 +127,7 @@ void RestPreconditioner::factorize(const Eigen::SparseMatrix<double>& A,
     } else {
         sparse_.compute(Aamd);
         ok = sparse_.info() == Eigen::Success;
+        sparseDiagonal_ = sparse_.vectorD();
     }
     if (!ok)
         throw Error("coarse model: the rest system is singular (no mass and no fixed nodes?)");
@@ -138,7 +139,7 @@ void RestPreconditioner::solveWork() const {
         profile_.solveInPlace(work_);
     } else if (work_.size() > 0) {
         sparse_.matrixL().solveInPlace(work_);
-        work_.array() /= sparse_.vectorD().array();
+        work_.array() /= sparseDiagonal_.array();
         sparse_.matrixU().solveInPlace(work_);
     }
 }

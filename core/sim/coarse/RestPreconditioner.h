@@ -56,6 +56,7 @@ private:
     ProfileLdlt profile_;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
         sparse_;
+    Eigen::VectorXd sparseDiagonal_; // sparse_.vectorD(), kept: it returns a copy
     std::vector<int> slot_; // DOF -> row of the permuted system, -1 if eliminated
     mutable Eigen::VectorXd work_;
     long entries_ = 0;
