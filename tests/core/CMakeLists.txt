@@ -4,7 +4,7 @@ stampforge_add_test(tst_meshimport
   LABEL core)
 stampforge_add_test(tst_supports SOURCES tst_supports.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_trajectory SOURCES tst_trajectory.cpp LIBS stampforge_core LABEL core)
-stampforge_add_test(tst_probecontact SOURCES tst_probecontact.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_probecontact SOURCES tst_probecontact.cpp ShapeFixtures.cpp AllocationCounter.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_coarsemodel SOURCES tst_coarsemodel.cpp AllocationCounter.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_coarselocking SOURCES tst_coarselocking.cpp LIBS stampforge_core LABEL core)
 # Runs over time steps, stiffnesses, Poisson ratios and sudden loads: minutes under

@@ -7,6 +7,7 @@
 // touched area on a face and over an edge against hand computations, the
 // footprint, the spatial index against brute force; and the probe
 // simulation's quiet frames (asleep, tool away) change no result.
+#include "AllocationCounter.h"
 #include "BoxGrid.h"
 #include "ContactFixtures.h"
 #include "ShapeFixtures.h"
@@ -148,6 +149,7 @@ private slots:
     void toolSmallerThanTheTriangles();
     void generatedPressOnACoarseMesh();
     void slowPressForceRises();
+    void contactAllocatesNothingOnceGrown();
     void fastToolDoesNotEndInside();
     void contactPointOnTheReferenceSkin_data();
     void contactPointOnTheReferenceSkin();
@@ -366,6 +368,29 @@ void TestProbeContact::slowPressForceRises() {
     QVERIFY(contactFrames > 300);
     QVERIFY(peak > 0.0);
     QVERIFY2(worstDrop <= 0.02 * peak, qPrintable(QString("drop %1 of peak %2").arg(worstDrop).arg(peak)));
+}
+
+// A press, its hold and a slide, twice: the second time every buffer of the
+// contact (candidates, probes, touches, the kept query) has grown to what the
+// first needed, and the frames allocate nothing, the frames that query the
+// index again and those that keep its candidates alike.
+void TestProbeContact::contactAllocatesNothingOnceGrown() {
+    const Block block;
+    ProbeSimulation sim(block.grid, block.settings, block.skin, 0.02);
+    const auto press = [&] {
+        int contactFrames = 0;
+        for (int f = 0; f < 120; ++f) {
+            const double down = std::min(f, 60) * 1e-4, along = std::max(f - 60, 0) * 2e-4;
+            contactFrames += sim.advance(at({0.1 + along, 0.05, 0.1 + 0.02 - down})).contactVertices > 0;
+        }
+        return contactFrames;
+    };
+    QVERIFY(press() > 60);
+    sim.reset();
+    test::startCountingAllocations();
+    const int contactFrames = press();
+    QCOMPARE(test::stopCountingAllocations(), 0L);
+    QVERIFY(contactFrames > 60);
 }
 
 // 10 m/s straight down into the block, 5 cm a frame, to 3 cm inside its top:
