@@ -63,10 +63,9 @@ CoarseSettings readSettings(const FieldReader& s, const HexGrid& grid) {
     c.material.youngsModulus = s.number("youngs_modulus");
     c.material.poissonRatio = s.number("poisson_ratio");
     c.material.density = s.number("density");
-    // Files before the coarse element had a choice were fully integrated; they
-    // now load as the default, which does not lock.
-    c.volumeIntegration =
-        VolumeIntegration(s.choice(kVolumeIntegration, kVolumeIntegration.defaultValue));
+    // Files before the coarse element had a choice were fully integrated, and
+    // keep behaving as they did (settings are the user's; the panel changes it).
+    c.volumeIntegration = VolumeIntegration(s.choice(kVolumeIntegration, int(VolumeIntegration::Full)));
     c.damping.alpha = s.number("mass_damping");
     c.damping.beta = s.number("stiffness_damping");
     c.timeStep = s.number("time_step");

@@ -183,9 +183,11 @@ void TestStageSections::olderFileWithoutSectionsOpens() {
 }
 
 // Coarse sections written before the coarse element had a choice (always
-// fully integrated) load with the default rule, selective reduced.
+// fully integrated) load as fully integrated: an old project behaves as it did.
 void TestStageSections::coarseFileWithoutIntegrationOpens() {
-    saveProject(coarseProject(), path("new.sfproj").toStdString());
+    Project saved = coarseProject();
+    saved.coarse->settings.volumeIntegration = VolumeIntegration::SelectiveReduced;
+    saveProject(saved, path("new.sfproj").toStdString());
     QCborMap payload = test::payloadOf(readAll(path("new.sfproj")));
     QCborMap coarse = payload.value("coarse").toMap();
     QCborMap settings = coarse.value("settings").toMap();
@@ -195,10 +197,9 @@ void TestStageSections::coarseFileWithoutIntegrationOpens() {
     payload.insert(QStringLiteral("coarse"), coarse);
     writeAll(path("old.sfproj"), test::frame(QCborValue(payload).toCbor()));
     const Project old = loadProject(path("old.sfproj").toStdString());
-    QCOMPARE(old.coarse->settings.volumeIntegration, VolumeIntegration::SelectiveReduced);
-    Project expected = coarseProject();
-    expected.coarse->settings.volumeIntegration = VolumeIntegration::SelectiveReduced;
-    QVERIFY(old == expected);
+    QCOMPARE(old.coarse->settings.volumeIntegration, VolumeIntegration::Full);
+    saved.coarse->settings.volumeIntegration = VolumeIntegration::Full;
+    QVERIFY(old == saved);
 }
 
 void TestStageSections::malformedCoarseIsRefused_data() {
