@@ -242,15 +242,14 @@ public:
                 auto start = std::chrono::steady_clock::now();
                 model_.step();
                 stepUs.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
-                Eigen::VectorXd& x = x_;
-                x = model_.positions();
+                x_ = model_.positions();
                 start = std::chrono::steady_clock::now();
-                const ContactState& state = contact_.resolve(x, tool, previous, h);
+                const ContactState& state = contact_.resolve(x_, tool, previous, h);
                 const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
                 if (state.inContact()) {
                     contactUs.push_back(us);
                     touched.push_back(double(state.vertices.size()));
-                    model_.correctPositions(x);
+                    model_.correctPositions(x_);
                 }
                 previous = tool.pose;
             }
