@@ -29,6 +29,7 @@ add_library(stampforge_core STATIC
   sim/fem/Material.cpp
   sim/fem/HexElement.cpp
   sim/fem/Supports.cpp
+  sim/fem/SupportAgreement.cpp
   sim/fem/NodeElements.cpp
   # sim/solve: linear algebra and the worker pool
   sim/solve/ProfileLdlt.cpp

@@ -14,6 +14,7 @@
 #include "mesh/Embedding.h"
 #include "sim/contact/ProbeSimulation.h"
 #include "sim/fem/Gravity.h"
+#include "sim/fem/SupportAgreement.h"
 
 #include <algorithm>
 #include <chrono>
@@ -43,10 +44,10 @@ CoarseSetup buildCoarseSetup(const Project& project, const CliArgs& args, GridRe
     if (built.grid.elementCount() != setup.grid.elementCount())
         setup.settings.youngsModuli.clear(); // per-element values belonged to the old grid
     setup.grid = std::move(built.grid);
-    setup.supports = supportsFrom(args, setup.supports, setup.grid, project.up);
+    setup.supports = supportsFrom(args, setup.supports);
     setup.settings = settingsFrom(args, setup.settings);
     setup.settings.gravity = gravityFor(project.up);
-    setup.settings.fixedNodes = fixedNodes(setup.grid.nodes, setup.supports, 1e-6 * setup.grid.cellSize);
+    setup.settings.fixedNodes = heldNodes(setup.grid, setup.supports, setup.grid, project.up);
     setup.settings.validate(setup.grid);
     return setup;
 }
@@ -91,6 +92,10 @@ int runGrid(const Args& argv) {
                          "cells from it; they follow the grid by extrapolation (keep the surface "
                          "cells, or use more cells)\n",
                          e->outsideCount, grid, e->farthestOutside);
+    const double mismatch = supportMismatch(embedding, setup.settings.fixedNodes, accurateEmbedding,
+                                            accurate.settings.fixedNodes);
+    if (const std::string w = supportMismatchWarning(mismatch); !w.empty())
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
     project.coarse = setup;
     project.accurate = accurate;
     const std::string out = args.value("out").value_or(path);
@@ -113,6 +118,8 @@ int runGrid(const Args& argv) {
     report.set("components", gridReport.components);
     report.set("open_rows", gridReport.oddRows);
     report.set("fixed_nodes", qint64(setup.settings.fixedNodes.size()));
+    // Skin vertices held by the supports in one model only (SupportAgreement.h).
+    report.set("support_mismatch_relative", mismatch);
     report.set("grid_ms", gridMs);
     report.set("accurate_elements", accurate.grid.elementCount());
     report.set("accurate_nodes", accurate.grid.nodeCount());

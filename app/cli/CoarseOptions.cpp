@@ -26,14 +26,20 @@ std::vector<double> numberList(const std::string& option, const std::string& tex
     return values;
 }
 
-SupportRegion parseSupport(const std::string& text, const HexGrid& grid, UpAxis up) {
+SupportRegion parseSupport(const std::string& text) {
     const std::string option = "--support";
     if (text == "bottom")
-        return bottomLayerSupport(grid, up);
+        return bottomSupport();
     const auto colon = text.find(':');
     const std::string kind = text.substr(0, colon);
+    if (kind == "bottom" && colon != std::string::npos) {
+        const double height = numberList(option, text.substr(colon + 1), 1).front();
+        if (height < 0.0)
+            throw InvalidParameter(option, "the bottom slab's height must be 0 or more metres");
+        return bottomSupport(height);
+    }
     if (colon == std::string::npos || (kind != "box" && kind != "plane"))
-        throw InvalidParameter(option, "'" + text + "' is not box:..., plane:... or bottom");
+        throw InvalidParameter(option, "'" + text + "' is not box:..., plane:..., bottom or bottom:H");
     const std::vector<double> v = numberList(option, text.substr(colon + 1), 6);
     const Eigen::Vector3d a(v[0], v[1], v[2]), b(v[3], v[4], v[5]);
     return kind == "box" ? boxSupport(a, b) : halfSpaceSupport(a, b);
@@ -80,14 +86,13 @@ HexGridOptions gridOptionsFrom(const CliArgs& args, const HexGridOptions& base) 
     return o;
 }
 
-std::vector<SupportRegion> supportsFrom(const CliArgs& args, const std::vector<SupportRegion>& base,
-                                        const HexGrid& grid, UpAxis up) {
+std::vector<SupportRegion> supportsFrom(const CliArgs& args, const std::vector<SupportRegion>& base) {
     const std::vector<std::string> given = args.values("support");
     if (given.empty())
         return base;
     std::vector<SupportRegion> out;
     for (const std::string& s : given)
-        out.push_back(parseSupport(s, grid, up));
+        out.push_back(parseSupport(s));
     return out;
 }
 

@@ -19,9 +19,9 @@ std::set<std::string> coarseFlags();
 // The grid options given on the command line over `base`.
 HexGridOptions gridOptionsFrom(const CliArgs& args, const HexGridOptions& base);
 // The supports given (--support box:X0,Y0,Z0,X1,Y1,Z1 | plane:PX,PY,PZ,NX,NY,NZ |
-// bottom), or `base` if none. `grid` resolves "bottom": its lowest node layer along up.
-std::vector<SupportRegion> supportsFrom(const CliArgs& args, const std::vector<SupportRegion>& base,
-                                        const HexGrid& grid, UpAxis up);
+// bottom | bottom:H, the bottom slab one coarse cell or about H metres high), or
+// `base` if none.
+std::vector<SupportRegion> supportsFrom(const CliArgs& args, const std::vector<SupportRegion>& base);
 // Material, damping, time step and gravity given over `base`.
 CoarseSettings settingsFrom(const CliArgs& args, const CoarseSettings& base);
 

@@ -30,7 +30,7 @@ const std::vector<Command>& commands() {
         {"grid", "build the coarse and the accurate grid, embeddings, supports and materials",
          "stampforge-cli grid PROJECT [--cells N | --cell-size S] [--no-surface-cells]\n"
          "                   [--drop-weak-connections] [--keep-all-components]\n"
-         "                   [--support bottom|box:X0,Y0,Z0,X1,Y1,Z1|plane:PX,PY,PZ,NX,NY,NZ]...\n"
+         "                   [--support bottom|bottom:H|box:X0,Y0,Z0,X1,Y1,Z1|plane:PX,PY,PZ,NX,NY,NZ]...\n"
          "                   [--youngs-modulus PA] [--poisson-ratio NU] [--density KG_M3]\n"
          "                   [--mass-damping A] [--stiffness-damping B] [--time-step S]\n"
          "                   [--coarse-volume-integration selective-reduced|full]\n"

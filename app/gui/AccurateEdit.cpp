@@ -13,6 +13,8 @@ AccurateBuildResult buildAccurate(const AccurateBuildRequest& request) {
     try {
         result.setup =
             buildAccurateSetup(request.skin, request.up, request.coarse, request.request);
+        result.warning = supportMismatchWarning(
+            supportMismatchOf(request.skin, request.coarse, *result.setup));
     } catch (const Error& e) {
         result.error = e.what();
     }

@@ -22,7 +22,8 @@ struct AccurateBuildRequest {
 
 struct AccurateBuildResult {
     std::optional<AccurateSetup> setup;
-    std::string error; // "WHAT: WHY" when setup is empty
+    std::string error;   // "WHAT: WHY" when setup is empty
+    std::string warning; // e.g. supports that hold different parts of the skin
 };
 
 // Runs on a worker thread.

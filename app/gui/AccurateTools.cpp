@@ -43,6 +43,8 @@ AccurateTools::AccurateTools(ProjectDocument* document, widgets::Viewport* viewp
                         .arg(result.setup->grid.elementCount())
                         .arg(result.setup->grid.nodeCount())
                         .arg(result.setup->gridOptions.cellsAlongLongestAxis));
+        if (!result.warning.empty())
+            emit logged(tr("Warning: %1").arg(QString::fromStdString(result.warning)));
         emit built(true);
     });
     refresh();

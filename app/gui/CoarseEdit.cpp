@@ -20,20 +20,18 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request) {
             result.warning = "the grid fell apart into " + std::to_string(built.report.components) +
                              " pieces; the largest was kept (use more cells to keep them joined)";
         setup.grid = std::move(built.grid);
-        if (request.previous) {
-            const SupportRegion oldBottom = bottomLayerSupport(request.previous->grid, request.up);
-            for (const SupportRegion& r : request.previous->supports)
-                if (!(r == oldBottom))
-                    setup.supports.push_back(r);
-        }
+        // The bottom slab is the check box's to set; every other support is kept.
         if (request.fixBottom)
-            setup.supports.insert(setup.supports.begin(),
-                                  bottomLayerSupport(setup.grid, request.up));
+            setup.supports.push_back(bottomSupport());
+        if (request.previous)
+            for (const SupportRegion& r : request.previous->supports)
+                if (r.kind != SupportRegion::Kind::Bottom)
+                    setup.supports.push_back(r);
         setup.settings = request.settings;
         setup.settings.gravity = gravityFor(request.up);
         if (request.previous && request.previous->grid == setup.grid)
             setup.settings.youngsModuli = request.previous->settings.youngsModuli;
-        resolveSupports(setup);
+        resolveSupports(setup, request.up);
         setup.settings.validate(setup.grid);
         result.setup = std::move(setup);
     } catch (const Error& e) {
@@ -46,6 +44,10 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request) {
                                   ? followCoarse(*request.accurate, *result.setup, request.up)
                                   : buildAccurateSetup(request.skin, request.up, *result.setup,
                                                        accurateRequestOf(*request.accurate));
+            const std::string mismatch = supportMismatchWarning(
+                supportMismatchOf(request.skin, *result.setup, *result.accurate));
+            if (!mismatch.empty())
+                result.warning += (result.warning.empty() ? "" : "; ") + mismatch;
         } catch (const Error& e) {
             result.warning += (result.warning.empty() ? "" : "; ") +
                               std::string("the accurate grid was removed (") + e.what() +
@@ -56,16 +58,14 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request) {
 }
 
 AccurateSetup followCoarse(AccurateSetup accurate, const CoarseSetup& coarse, UpAxis up) {
-    accurate.settings.fixedNodes = supportsOnGrid(coarse, accurate.grid, up);
+    accurate.settings.fixedNodes = heldNodes(accurate.grid, coarse.supports, coarse.grid, up);
     accurate.settings.gravityEnabled = coarse.settings.gravityEnabled;
     accurate.settings.validate(accurate.grid);
     return accurate;
 }
 
-void resolveSupports(CoarseSetup& setup) {
-    // A millionth of a cell: nodes on a region's boundary count as inside.
-    setup.settings.fixedNodes =
-        fixedNodes(setup.grid.nodes, setup.supports, 1e-6 * setup.grid.cellSize);
+void resolveSupports(CoarseSetup& setup, UpAxis up) {
+    setup.settings.fixedNodes = heldNodes(setup.grid, setup.supports, setup.grid, up);
 }
 
 SetCoarseCommand::SetCoarseCommand(ProjectDocument* document, std::optional<CoarseSetup> setup,

@@ -42,9 +42,9 @@ CoarseResult buildCoarseSetup(const CoarseRequest& request);
 // InvalidParameter for a support that holds no node of it.
 AccurateSetup followCoarse(AccurateSetup accurate, const CoarseSetup& coarse, UpAxis up);
 
-// The fixed nodes of `setup`'s supports, resolved on its grid. Throws
+// The fixed nodes of `setup`'s supports, resolved on its grid for `up`. Throws
 // InvalidParameter for a support that holds nothing or one that holds everything.
-void resolveSupports(CoarseSetup& setup);
+void resolveSupports(CoarseSetup& setup, UpAxis up);
 
 class SetCoarseCommand : public QUndoCommand {
 public:

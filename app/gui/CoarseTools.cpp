@@ -179,7 +179,7 @@ void CoarseTools::resetStiffness() {
 // the project as it was and says why.
 bool CoarseTools::apply(CoarseSetup setup, const QString& text) {
     try {
-        resolveSupports(setup);
+        resolveSupports(setup, document_->project().up);
         setup.settings.validate(setup.grid);
     } catch (const Error& e) {
         emit failed(tr("Cannot change the coarse model"), QString::fromUtf8(e.what()));

@@ -19,8 +19,6 @@ QCborMap settingsMap(const AccurateSettings& a) {
          QString::fromStdString(kVolumeIntegration.name(int(a.volumeIntegration)))},
         {"element_youngs_moduli_count", qint64(a.youngsModuli.size())},
         {"element_youngs_moduli", packDoubles(a.youngsModuli.data(), a.youngsModuli.size())},
-        {"gravity_enabled", a.gravityEnabled},
-        {"gravity", xyz(a.gravity)},
         {"fixed_node_count", qint64(a.fixedNodes.size())},
         {"fixed_nodes", packInts(a.fixedNodes.data(), a.fixedNodes.size())},
         {"fixed_dof_count", qint64(a.fixedDofs.size())},
@@ -40,8 +38,6 @@ AccurateSettings readSettings(const FieldReader& s, const HexGrid& grid) {
     a.volumeIntegration = VolumeIntegration(s.choice(kVolumeIntegration, -1));
     a.youngsModuli = readDoubles(s, "element_youngs_moduli",
                                  s.count("element_youngs_moduli_count", INT_MAX / 8));
-    a.gravityEnabled = s.flag("gravity_enabled", false);
-    a.gravity = readVector3(s, "gravity");
     const int nodes = grid.nodeCount();
     a.fixedNodes = readInts(s, "fixed_nodes", s.count("fixed_node_count", INT_MAX / 4), 0, nodes - 1);
     a.fixedDofs = readInts(s, "fixed_dofs", s.count("fixed_dof_count", INT_MAX / 4), 0, 3 * nodes - 1);
@@ -79,6 +75,12 @@ void decodeAccurate(const FieldReader& section, Project& project) {
     if (!(a.shellThickness >= 0.0) || !(a.shellStiffness > 0.0))
         section.fail("the shell needs a thickness >= 0 and a stiffness factor > 0");
     a.settings = readSettings(section.map("settings", "section 'accurate', map 'settings'"), a.grid);
+    // Gravity is the scene's, kept once in the coarse section (read before this
+    // one); older files' own copy is not read, so the two models cannot differ.
+    if (project.coarse) {
+        a.settings.gravityEnabled = project.coarse->settings.gravityEnabled;
+        a.settings.gravity = project.coarse->settings.gravity;
+    }
     // Files before the footprint was offered held the touched set.
     if (section.has("constraint_region")) {
         const std::string region = section.text("constraint_region");

@@ -16,10 +16,15 @@ namespace {
 
 QCborArray supportsArray(const std::vector<SupportRegion>& supports) {
     QCborArray out;
-    for (const SupportRegion& r : supports)
+    for (const SupportRegion& r : supports) {
+        if (r.kind == SupportRegion::Kind::Bottom) {
+            out.append(QCborMap{{"kind", "bottom"}, {"height", r.height}});
+            continue;
+        }
         out.append(QCborMap{{"kind", r.kind == SupportRegion::Kind::Box ? "box" : "half_space"},
                             {"a", xyz(r.a)},
                             {"b", xyz(r.b)}});
+    }
     return out;
 }
 
@@ -27,11 +32,15 @@ std::vector<SupportRegion> readSupports(const FieldReader& s) {
     std::vector<SupportRegion> out;
     for (const FieldReader& r : s.list("supports", "support")) {
         const std::string kind = r.text("kind");
-        if (kind != "box" && kind != "half_space")
-            r.fail("the kind '" + kind + "' is neither 'box' nor 'half_space'");
+        if (kind != "box" && kind != "half_space" && kind != "bottom")
+            r.fail("the kind '" + kind + "' is not 'box', 'half_space' or 'bottom'");
         validated(r, [&] {
-            out.push_back(kind == "box" ? boxSupport(readVector3(r, "a"), readVector3(r, "b"))
-                                        : halfSpaceSupport(readVector3(r, "a"), readVector3(r, "b")));
+            if (kind == "bottom")
+                out.push_back(bottomSupport(r.number("height")));
+            else
+                out.push_back(kind == "box"
+                                  ? boxSupport(readVector3(r, "a"), readVector3(r, "b"))
+                                  : halfSpaceSupport(readVector3(r, "a"), readVector3(r, "b")));
         });
     }
     return out;

@@ -1,23 +1,35 @@
 #include "project/AccurateStage.h"
 
 #include "common/Error.h"
+#include "mesh/Embedding.h"
 #include "mesh/ShellLayers.h"
 #include "mesh/Voxeliser.h"
 #include "sim/fem/Gravity.h"
+#include "sim/fem/SupportAgreement.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sf {
 
-std::vector<int> supportsOnGrid(const CoarseSetup& coarse, const HexGrid& grid, UpAxis up) {
-    if (coarse.supports.empty())
+double supportMismatchOf(const IndexedMesh& skin, const CoarseSetup& coarse,
+                         const AccurateSetup& accurate) {
+    return supportMismatch(embedPoints(skin.positions, coarse.grid), coarse.settings.fixedNodes,
+                           embedPoints(skin.positions, accurate.grid), accurate.settings.fixedNodes);
+}
+
+std::string supportMismatchWarning(double mismatch) {
+    if (!(mismatch > 0.0))
         return {};
-    const SupportRegion coarseBottom = bottomLayerSupport(coarse.grid, up);
-    std::vector<SupportRegion> regions;
-    for (const SupportRegion& r : coarse.supports)
-        regions.push_back(r == coarseBottom ? bottomLayerSupport(grid, up) : r);
-    return fixedNodes(grid.nodes, regions, 1e-6 * grid.cellSize);
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "the supports hold different parts of the skin in the coarse and the accurate "
+                  "model (%.2g%% of its vertices held in one only%s); hold the bottom slab, or "
+                  "put boxes and planes on the coarse grid's node layers",
+                  100.0 * mismatch,
+                  mismatch > kSupportMismatchLimit ? ": tandem training refuses it" : "");
+    return text;
 }
 
 AccurateRequest accurateRequestOf(const AccurateSetup& setup) {
@@ -63,7 +75,7 @@ AccurateSetup buildAccurateSetup(const IndexedMesh& skin, UpAxis up, const Coars
     setup.settings.youngsModuli =
         layeredYoungsModuli(setup.grid, request.settings.material.youngsModulus,
                             request.shellThickness, request.shellStiffness);
-    setup.settings.fixedNodes = supportsOnGrid(coarse, setup.grid, up);
+    setup.settings.fixedNodes = heldNodes(setup.grid, coarse.supports, coarse.grid, up);
     setup.settings.validate(setup.grid);
     return setup;
 }

@@ -61,18 +61,21 @@ int accurateSubdivisions(const HexGrid& coarse, const HexGridOptions& accurate);
 
 // The accurate grid is nested in the coarse one (accurateSubdivisions), and
 // gridOptions records the resolution used. Gravity is the scene's, as the coarse
-// stage has it (on or off), pulling along -up. Throws InvalidParameter (a setting out of range, a support
+// stage has it (on or off), pulling along -up; the supports are the coarse
+// stage's, the same places in world space (heldNodes). Throws InvalidParameter (a setting out of range, a support
 // that holds no node of the finer grid) or Error (a skin that encloses no volume).
 AccurateSetup buildAccurateSetup(const IndexedMesh& skin, UpAxis up, const CoarseSetup& coarse,
                                  const AccurateRequest& request);
 
+// The fraction of the skin's vertices held by the supports in one model and not
+// in the other (SupportAgreement.h): 0 when both hold the same part of the body.
+double supportMismatchOf(const IndexedMesh& skin, const CoarseSetup& coarse,
+                         const AccurateSetup& accurate);
+// What the grid build says of a mismatch: "" for none.
+std::string supportMismatchWarning(double mismatch);
+
 // The request that rebuilds `setup` as it is: every setting the user made is kept
 // (the grid's resolution, the shell, the material, the solver, the constraint).
 AccurateRequest accurateRequestOf(const AccurateSetup& setup);
-
-// The coarse supports on another grid: boxes and planes as they are, the coarse grid's
-// "bottom layer" along `up` as this grid's own bottom layer (along the axes that are
-// not the longest, a finer lattice's lowest nodes can lie higher than the coarse one's).
-std::vector<int> supportsOnGrid(const CoarseSetup& coarse, const HexGrid& grid, UpAxis up);
 
 } // namespace sf

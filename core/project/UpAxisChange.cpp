@@ -6,14 +6,9 @@
 namespace sf {
 namespace {
 
-CoarseSetup reorientedCoarse(CoarseSetup coarse, UpAxis from, UpAxis to) {
-    const SupportRegion oldBottom = bottomLayerSupport(coarse.grid, from);
-    for (SupportRegion& r : coarse.supports)
-        if (r == oldBottom)
-            r = bottomLayerSupport(coarse.grid, to);
-    // A millionth of a cell: nodes on a region's boundary count as inside.
-    coarse.settings.fixedNodes =
-        fixedNodes(coarse.grid.nodes, coarse.supports, 1e-6 * coarse.grid.cellSize);
+// The bottom slab moves to the new bottom; boxes and planes stay where they are.
+CoarseSetup reorientedCoarse(CoarseSetup coarse, UpAxis to) {
+    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, to);
     coarse.settings.gravity = gravityFor(to);
     return coarse;
 }
@@ -24,11 +19,11 @@ void changeUpAxis(Project& project, UpAxis up) {
     std::optional<CoarseSetup> coarse = project.coarse;
     std::optional<AccurateSetup> accurate = project.accurate;
     if (coarse)
-        coarse = reorientedCoarse(std::move(*coarse), project.up, up);
+        coarse = reorientedCoarse(std::move(*coarse), up);
     if (accurate) {
         accurate->settings.gravity = gravityFor(up);
         if (coarse)
-            accurate->settings.fixedNodes = supportsOnGrid(*coarse, accurate->grid, up);
+            accurate->settings.fixedNodes = heldNodes(accurate->grid, coarse->supports, coarse->grid, up);
     }
     project.coarse = std::move(coarse);
     project.accurate = std::move(accurate);

@@ -1,8 +1,10 @@
 #include "train/TandemSimulation.h"
 
 #include "common/Error.h"
+#include "sim/fem/SupportAgreement.h"
 
 #include <chrono>
+#include <cmath>
 #include <string>
 
 namespace sf {
@@ -34,7 +36,17 @@ TandemSimulation::TandemSimulation(const HexGrid& coarseGrid, const CoarseSettin
     : coarse_(coarseGrid, withSameGravity(coarseSettings, accurateSettings), skin, toolRadius,
               contact),
       accurate_(accurateGrid, accurateSettings, embedPoints(skin.positions, accurateGrid)),
-      constraint_(constraint) {}
+      constraint_(constraint) {
+    const double mismatch = supportMismatch(coarse_.embedding(), coarseSettings.fixedNodes,
+                                            accurate_.skin(), accurateSettings.fixedNodes);
+    if (mismatch > kSupportMismatchLimit)
+        throw InvalidParameter(
+            "supports", "hold different parts of the skin in the coarse and the accurate model (" +
+                            std::to_string(int(std::lround(100.0 * mismatch))) +
+                            "% of its vertices held in one only): the held motion would be "
+                            "stored as detail; hold the bottom slab, or put boxes and planes on "
+                            "the coarse grid's node layers");
+}
 
 const TandemFrame& TandemSimulation::advance(const ToolPose& pose, const SolveControl& control) {
     const auto start = std::chrono::steady_clock::now();

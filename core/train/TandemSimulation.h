@@ -29,10 +29,11 @@ struct TandemFrame {
 
 class TandemSimulation {
 public:
-    // The accurate settings' fixed nodes should hold the same supports as the
-    // coarse ones (e.g. fixedNodes() of the same regions on each grid).
-    // Throws InvalidParameter for bad settings, and for gravity that does not act
-    // on both models alike: its whole sag would be stored as detail.
+    // The accurate settings' fixed nodes must hold the same part of the skin as
+    // the coarse ones (heldNodes() of the same supports on each grid).
+    // Throws InvalidParameter for bad settings, for supports that hold different
+    // parts of the skin (above kSupportMismatchLimit), and for gravity that does
+    // not act on both models alike: the difference would be stored as detail.
     TandemSimulation(const HexGrid& coarseGrid, const CoarseSettings& coarseSettings,
                      const HexGrid& accurateGrid, const AccurateSettings& accurateSettings,
                      const IndexedMesh& skin, double toolRadius,

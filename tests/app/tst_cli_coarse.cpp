@@ -5,6 +5,7 @@
 #include "CliRunner.h"
 
 #include "io/ProjectFile.h"
+#include "project/Project.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -36,6 +37,7 @@ private slots:
     void gridIsStoredAndShown();
     void gridBuildsTheAccurateStage();
     void gridSetsTheCoarseIntegration();
+    void gridReportsWhetherTheSupportsAgree();
     void simulatePressAndSlide_data();
     void simulatePressAndSlide();
     void simulateStoresTheTrajectory();
@@ -119,6 +121,40 @@ void TestCliCoarse::gridBuildsTheAccurateStage() {
     QCOMPARE(rounded.json["accurate_cells"].toInt(), 18);
     QVERIFY2(rounded.err.contains("18 accurate cells, 3 per coarse cell, rather than 20"),
              rounded.err.constData());
+}
+
+// The bottom slab holds the same cells in both models; a plane halfway between
+// two coarse node layers does not (the coarse model holds whole cells): the
+// grid says so, and the tandem solve refuses the set-up.
+void TestCliCoarse::gridReportsWhetherTheSupportsAgree() {
+    const QString project = freshProject("agree");
+    const Result slab = run({"grid", project, "--cells", "6", "--support", "bottom", "--json"});
+    QCOMPARE(slab.exitCode, 0);
+    QCOMPARE(slab.json["support_mismatch_relative"].toDouble(-1), 0.0);
+    QVERIFY2(!slab.err.contains("different parts"), slab.err.constData());
+    const double cell = slab.json["cell_size"].toDouble();
+    const QString twoCells = "bottom:" + QString::number(2.2 * cell);
+    const Result higher = run({"grid", project, "--cells", "6", "--support", twoCells, "--json"});
+    QCOMPARE(higher.exitCode, 0);
+    QCOMPARE(higher.json["support_mismatch_relative"].toDouble(-1), 0.0);
+    QVERIFY(higher.json["fixed_nodes"].toInt() > slab.json["fixed_nodes"].toInt());
+
+    const sf::Project p = sf::loadProject(project.toStdString());
+    double lowest = HUGE_VAL;
+    for (const Eigen::Vector3d& n : p.coarse->grid.nodes)
+        lowest = std::min(lowest, n.z());
+    const QString plane = QString("plane:0,0,%1,0,0,1").arg(lowest + 1.5 * cell, 0, 'g', 17);
+    const Result off = run({"grid", project, "--cells", "6", "--support", plane, "--json"});
+    QCOMPARE(off.exitCode, 0);
+    const double mismatch = off.json["support_mismatch_relative"].toDouble();
+    QVERIFY2(mismatch > 0.01 && mismatch < 0.5, qPrintable(QString::number(mismatch)));
+    QVERIFY2(off.err.contains("warning: the supports hold different parts of the skin"),
+             off.err.constData());
+    const QByteArray before = digest(project);
+    const Result refused = run({"accurate", project, "--frames", "4", "--json"});
+    QCOMPARE(refused.exitCode, 2);
+    QVERIFY2(refused.err.contains("different parts of the skin"), refused.err.constData());
+    QCOMPARE(digest(project), before);
 }
 
 // --coarse-volume-integration is stored in the project, kept by a rebuild
@@ -226,6 +262,10 @@ void TestCliCoarse::badSetupsExitTwoAndKeepTheProject_data() {
     QTest::newRow("support holds everything")
         << QStringList{"--support", "box:-10,-10,-10,10,10,10"} << "nothing is left to move";
     QTest::newRow("bad support") << QStringList{"--support", "circle:1"} << "--support";
+    QTest::newRow("negative bottom") << QStringList{"--support", "bottom:-1"} << "--support";
+    QTest::newRow("bottom not a number") << QStringList{"--support", "bottom:x"} << "--support";
+    QTest::newRow("bottom holds everything") << QStringList{"--support", "bottom:100"}
+                                             << "would hold the whole body";
     QTest::newRow("time step") << QStringList{"--time-step", "0"} << "--time-step";
     QTest::newRow("accurate cells 0") << QStringList{"--accurate-cells", "0"} << "--accurate-cells";
     QTest::newRow("too many accurate cells") << QStringList{"--accurate-cells", "5000"}

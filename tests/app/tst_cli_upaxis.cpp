@@ -34,13 +34,15 @@ QByteArray yPoleEllipsoidCollada(const QByteArray& upAxis) {
     return sf::test::colladaMesh(xyz, triangles, upAxis);
 }
 
-std::vector<int> lowestNodes(const sf::HexGrid& grid, int axis) {
+// The nodes of `grid` up to one cell of `coarse` above coarse's lowest node
+// along `axis`: the bottom slab, counted by hand.
+std::vector<int> bottomSlabNodes(const sf::HexGrid& grid, const sf::HexGrid& coarse, int axis) {
     double lowest = HUGE_VAL;
-    for (const Eigen::Vector3d& n : grid.nodes)
+    for (const Eigen::Vector3d& n : coarse.nodes)
         lowest = std::min(lowest, n[axis]);
     std::vector<int> out;
     for (std::size_t i = 0; i < grid.nodes.size(); ++i)
-        if (grid.nodes[i][axis] <= lowest + 1e-6 * grid.cellSize)
+        if (grid.nodes[i][axis] <= lowest + coarse.cellSize * (1.0 + 1e-6))
             out.push_back(static_cast<int>(i));
     return out;
 }
@@ -134,8 +136,9 @@ void TestCliUpAxis::yUpProjectIsHeldPressedAndPulledAlongY() {
     {
         const sf::Project p = sf::loadProject(project.toStdString());
         QCOMPARE(p.up, sf::UpAxis::PlusY);
-        QCOMPARE(p.coarse->settings.fixedNodes, lowestNodes(p.coarse->grid, 1));
-        QCOMPARE(p.accurate->settings.fixedNodes, lowestNodes(p.accurate->grid, 1));
+        QCOMPARE(p.coarse->settings.fixedNodes, bottomSlabNodes(p.coarse->grid, p.coarse->grid, 1));
+        QCOMPARE(p.accurate->settings.fixedNodes,
+                 bottomSlabNodes(p.accurate->grid, p.coarse->grid, 1));
         QCOMPARE(p.coarse->settings.gravity, down);
         QCOMPARE(p.accurate->settings.gravity, down);
     }

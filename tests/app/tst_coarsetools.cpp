@@ -17,7 +17,10 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -213,7 +216,8 @@ void TestCoarseTools::fixNodesInBoxIsUndoable() {
     QVERIFY2(fixedAfter > fixedBefore, qPrintable(QString("%1 -> %2").arg(fixedBefore).arg(fixedAfter)));
     for (int n : coarse().settings.fixedNodes) // the new ones are all on the left
         QVERIFY(coarse().grid.nodes[std::size_t(n)].x() < 0.0 ||
-                coarse().supports.front().contains(coarse().grid.nodes[std::size_t(n)], 1e-9));
+                worldRegion(coarse().supports.front(), coarse().grid, UpAxis::PlusZ)
+                    .contains(coarse().grid.nodes[std::size_t(n)], 1e-9));
     QVERIFY(window_->document()->isModified());
     window_->document()->undoStack()->undo();
     QCOMPARE(coarse().settings.fixedNodes.size(), fixedBefore);
@@ -257,13 +261,25 @@ void TestCoarseTools::rebuildKeepsTheSupports() {
     const QRect left(0, 0, viewport()->width() * 2 / 5, viewport()->height());
     tools()->fixNodesInBox(left);
     const std::vector<SupportRegion> supports = coarse().supports;
-    QCOMPARE(supports.size(), std::size_t(2)); // the bottom layer and the box
+    QCOMPARE(supports.size(), std::size_t(2)); // the bottom slab and the box
+    QCOMPARE(supports[0].kind, SupportRegion::Kind::Bottom);
     QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
     window_->buildCoarse();
     QVERIFY(built.wait(30000));
     QVERIFY(built.first().first().toBool());
     QCOMPARE(coarse().supports.size(), std::size_t(2));
     QVERIFY(coarse().supports[1] == supports[1]);
+    // The bottom slab removed stays removed through a rebuild: its box unticks.
+    auto* fixBottom = window_->findChild<QCheckBox*>("fixBottom");
+    QVERIFY(fixBottom->isChecked());
+    window_->findChild<QListWidget*>("supports")->setCurrentRow(0);
+    window_->findChild<QPushButton*>("removeSupport")->click();
+    QCOMPARE(coarse().supports.size(), std::size_t(1));
+    QVERIFY(!fixBottom->isChecked());
+    window_->buildCoarse();
+    QVERIFY(built.wait(30000));
+    QCOMPARE(coarse().supports.size(), std::size_t(1));
+    QVERIFY(coarse().supports[0] == supports[1]);
 }
 
 void TestCoarseTools::resolutionChangeIsPreviewedNotApplied() {

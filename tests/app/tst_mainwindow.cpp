@@ -310,8 +310,8 @@ void TestMainWindow::upAxisEditIsUndoable() {
     for (const Eigen::Vector3d& n : grid.nodes)
         lowest = std::min(lowest, n.y());
     QVERIFY(!turned.coarse->settings.fixedNodes.empty());
-    for (int i : turned.coarse->settings.fixedNodes)
-        QVERIFY(grid.nodes[i].y() < lowest + 1e-6 * grid.cellSize);
+    for (int i : turned.coarse->settings.fixedNodes) // the bottom slab: one cell along y
+        QVERIFY(grid.nodes[i].y() < lowest + (1.0 + 1e-6) * grid.cellSize);
     QCOMPARE(turned.coarse->settings.gravity, Eigen::Vector3d(0, -9.81, 0));
     QCOMPARE(window_->viewport()->upAxis(), UpAxis::PlusY);
     QVERIFY(window_->document()->isModified());

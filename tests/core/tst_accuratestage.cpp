@@ -26,8 +26,8 @@ CoarseSetup coarseBall(const IndexedMesh& skin) {
     CoarseSetup c;
     c.gridOptions.cellsAlongLongestAxis = 5;
     c.grid = buildHexGrid(skin, c.gridOptions).grid;
-    c.supports = {bottomLayerSupport(c.grid, UpAxis::PlusZ)};
-    c.settings.fixedNodes = fixedNodes(c.grid.nodes, c.supports, 1e-6 * c.grid.cellSize);
+    c.supports = {bottomSupport()};
+    c.settings.fixedNodes = heldNodes(c.grid, c.supports, c.grid, UpAxis::PlusZ);
     return c;
 }
 
@@ -111,16 +111,23 @@ void TestAccurateStage::finerGridWithTheCoarseSupports() {
                        5.0 * a.settings.material.youngsModulus) > 0);
     QVERIFY(std::count(a.settings.youngsModuli.begin(), a.settings.youngsModuli.end(),
                        a.settings.material.youngsModulus) > 0);
-    // The bottom layer of the finer grid: held, and nothing above it.
-    QVERIFY(!a.settings.fixedNodes.empty());
+    // The bottom slab, one coarse cell high from the coarse grid's lowest nodes:
+    // in both grids every node up to that height is held, and nothing above it.
     double lowest = 1e9;
-    for (const Eigen::Vector3d& n : a.grid.nodes)
+    for (const Eigen::Vector3d& n : coarse.grid.nodes)
         lowest = std::min(lowest, n.z());
-    for (int n : a.settings.fixedNodes)
-        QVERIFY(std::abs(a.grid.nodes[std::size_t(n)].z() - lowest) < 1e-9);
-    QCOMPARE(a.settings.fixedNodes,
-             fixedNodes(a.grid.nodes, {bottomLayerSupport(a.grid, UpAxis::PlusZ)},
-                        1e-6 * a.grid.cellSize));
+    const double top = lowest + coarse.grid.cellSize;
+    for (const auto& [grid, fixed] : {std::pair{&coarse.grid, &coarse.settings.fixedNodes},
+                                      std::pair{&a.grid, &a.settings.fixedNodes}}) {
+        std::vector<int> below;
+        for (std::size_t i = 0; i < grid->nodes.size(); ++i)
+            if (grid->nodes[i].z() <= top + 1e-9)
+                below.push_back(int(i));
+        QVERIFY(below.size() > 4);
+        QCOMPARE(*fixed, below);
+    }
+    // Held alike: the skin vertices resting on fixed nodes only are the same ones.
+    QCOMPARE(supportMismatchOf(ball, coarse, a), 0.0);
 }
 
 void TestAccurateStage::accurateGridNestsInTheCoarse_data() {
@@ -214,6 +221,19 @@ void TestAccurateStage::boxSupportCarriesOver() {
     for (int n : a.settings.fixedNodes)
         QVERIFY(a.grid.nodes[std::size_t(n)].x() <= -0.5 + 1e-9);
     QVERIFY(a.settings.youngsModuli.empty()); // homogeneous by default
+    // A box whose face is halfway between two coarse node layers, on one of the
+    // accurate grid's: the coarse model holds one cell layer of the skin, the
+    // accurate one half a coarse cell more.
+    double lowest = 1e9;
+    for (const Eigen::Vector3d& n : coarse.grid.nodes)
+        lowest = std::min(lowest, n.x());
+    coarse.supports = {boxSupport({-2, -2, -2}, {lowest + 1.5 * coarse.grid.cellSize, 2, 2})};
+    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
+    const AccurateSetup offLayers = buildAccurateSetup(ball, UpAxis::PlusZ, coarse, request);
+    const double mismatch = supportMismatchOf(ball, coarse, offLayers);
+    QVERIFY2(mismatch > 0.0 && mismatch < 0.5, qPrintable(QString::number(mismatch)));
+    QVERIFY(!supportMismatchWarning(mismatch).empty());
+    QVERIFY(supportMismatchWarning(0.0).empty());
 }
 
 void TestAccurateStage::badSettingsAreRefused() {

@@ -24,8 +24,8 @@ struct Scene {
 };
 
 // A ball of radius 5 cm, coarse grid 6 cells across, accurate 12 nested in it
-// (as the accurate stage builds it); held at
-// its lowest node layer; pressed 1 cm deep at the top by a 2 cm sphere.
+// (as the accurate stage builds it); both held by the bottom slab (one coarse
+// cell); pressed 1 cm deep at the top by a 2 cm sphere.
 Scene ballScene(bool layered, bool surfaceCells = true) {
     Scene s;
     s.skin = test::icosphere(3, 0.05);
@@ -34,12 +34,9 @@ Scene ballScene(bool layered, bool surfaceCells = true) {
     options.keepSurfaceCells = surfaceCells;
     s.coarseGrid = buildHexGrid(s.skin, options).grid;
     s.accurateGrid = buildNestedHexGrid(s.skin, s.coarseGrid, 2, options).grid;
-    s.coarse.fixedNodes = fixedNodes(s.coarseGrid.nodes,
-                                     {bottomLayerSupport(s.coarseGrid, UpAxis::PlusZ)},
-                                     1e-6 * s.coarseGrid.cellSize);
-    s.accurate.fixedNodes = fixedNodes(s.accurateGrid.nodes,
-                                       {bottomLayerSupport(s.accurateGrid, UpAxis::PlusZ)},
-                                       1e-6 * s.accurateGrid.cellSize);
+    s.coarse.fixedNodes = heldNodes(s.coarseGrid, {bottomSupport()}, s.coarseGrid, UpAxis::PlusZ);
+    s.accurate.fixedNodes =
+        heldNodes(s.accurateGrid, {bottomSupport()}, s.coarseGrid, UpAxis::PlusZ);
     s.accurate.material = s.coarse.material;
     if (layered)
         s.accurate.youngsModuli =
@@ -69,6 +66,7 @@ private slots:
     void cancelStopsTheRun();
     void restSkinsAgree();
     void gravityMustActOnBoth();
+    void supportsMustHoldTheSameSkin();
     void sameGridAndLinearRegimeLeaveNoDetail();
 };
 
@@ -114,6 +112,10 @@ PressFigures runPress(const Scene& s) {
 // detail has two causes, both the method's to capture: the accurate model
 // itself (finer, non-linear: a homogeneous ball shows it too) and the
 // material; the stiff shell changes the accurate skin by a good part of it.
+// An upper bound, from Hertz's solution: outside the contact a pressed
+// surface deflects at most half the approach, and both skins are held
+// together at the contact and at the supports, so away from the contact they
+// differ by less than half of the largest motion (here 4-7% of it).
 void TestTandem::accurateSkinFollowsTheContact() {
     const Scene layeredBall = ballScene(true);
     const PressFigures layered = runPress(layeredBall);
@@ -134,6 +136,7 @@ void TestTandem::accurateSkinFollowsTheContact() {
         QVERIFY2(p.worstConstraint < 1e-3, qPrintable(QString::number(p.worstConstraint)));
         QVERIFY(p.contactDetail < 1e-3 * layeredBall.accurateGrid.cellSize);
         QVERIFY(p.freeDetail > 0.02 * p.maxMove);
+        QVERIFY2(p.freeDetail < 0.5 * p.maxMove, qPrintable(QString::number(p.freeDetail)));
     }
     QCOMPARE(layered.sa.size(), homogeneous.sa.size());
     QVERIFY2(shellEffect > 0.2 * layered.freeDetail, qPrintable(QString::number(shellEffect)));
@@ -189,6 +192,26 @@ void TestTandem::gravityMustActOnBoth() {
     }
     QVERIFY2(coarseSag < 0.0 && accurateSag < 0.0,
              qPrintable(QString("%1 %2").arg(coarseSag).arg(accurateSag)));
+}
+
+// The accurate model held by a slab half a coarse cell thinner than the coarse
+// one: the skin vertices of the band between them are held by the coarse model
+// only, and their whole coarse motion would be stored as detail.
+void TestTandem::supportsMustHoldTheSameSkin() {
+    Scene s = ballScene(false);
+    double lowest = 1e9;
+    for (const Eigen::Vector3d& n : s.coarseGrid.nodes)
+        lowest = std::min(lowest, n.z());
+    s.accurate.fixedNodes = fixedNodes(
+        s.accurateGrid.nodes,
+        {halfSpaceSupport({0, 0, lowest + 0.5 * s.coarseGrid.cellSize}, {0, 0, 1})},
+        1e-6 * s.accurateGrid.cellSize);
+    try {
+        TandemSimulation(s.coarseGrid, s.coarse, s.accurateGrid, s.accurate, s.skin, 0.02);
+        QFAIL("supports holding different parts of the skin were accepted");
+    } catch (const InvalidParameter& e) {
+        QVERIFY2(QByteArray(e.what()).contains("different parts of the skin"), e.what());
+    }
 }
 
 // Both models on one grid, of one material, in the linear regime (the tool

@@ -26,15 +26,24 @@ Q_DECLARE_METATYPE(sf::UpAxis)
 namespace {
 
 // The nodes lowest along `up` (within a millionth of a cell), sorted.
-std::vector<int> lowestNodes(const HexGrid& grid, UpAxis up) {
+// The nodes of `grid` at most one cell of `coarse` above coarse's lowest node
+// along up: the bottom slab, counted by hand.
+std::vector<int> bottomSlabNodes(const HexGrid& grid, const HexGrid& coarse, UpAxis up) {
     double lowest = HUGE_VAL;
-    for (const Eigen::Vector3d& n : grid.nodes)
+    for (const Eigen::Vector3d& n : coarse.nodes)
         lowest = std::min(lowest, heightOf(n, up));
     std::vector<int> out;
     for (std::size_t i = 0; i < grid.nodes.size(); ++i)
-        if (heightOf(grid.nodes[i], up) <= lowest + 1e-6 * grid.cellSize)
+        if (heightOf(grid.nodes[i], up) <= lowest + coarse.cellSize * (1.0 + 1e-6))
             out.push_back(static_cast<int>(i));
     return out;
+}
+
+std::vector<int> unionOf(std::vector<int> a, const std::vector<int>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    return a;
 }
 
 // The octahedron stretched so that every axis tells apart: its tips on the axes,
@@ -198,10 +207,9 @@ void TestUpAxis::bottomSupportIsLowestAlongUp_data() {
 void TestUpAxis::bottomSupportIsLowestAlongUp() {
     QFETCH(UpAxis, up);
     const HexGrid grid = test::boxGrid(3, 4, 5, 0.1, Eigen::Vector3d(-0.2, 0.3, 1.0));
-    const std::vector<int> fixed =
-        fixedNodes(grid.nodes, {bottomLayerSupport(grid, up)}, 1e-6 * grid.cellSize);
+    const std::vector<int> fixed = heldNodes(grid, {bottomSupport()}, grid, up);
     QVERIFY(!fixed.empty());
-    QCOMPARE(fixed, lowestNodes(grid, up));
+    QCOMPARE(fixed, bottomSlabNodes(grid, grid, up));
 }
 
 void TestUpAxis::generatedPressComesDownAlongUp_data() {
@@ -244,12 +252,12 @@ void TestUpAxis::gravityPointsDown() {
     const IndexedMesh ball = test::icosphere(2, 0.5);
     CoarseSetup coarse;
     coarse.grid = buildHexGrid(ball, {}).grid;
-    coarse.supports = {bottomLayerSupport(coarse.grid, UpAxis::PlusY)};
+    coarse.supports = {bottomSupport()};
     AccurateRequest request;
     request.gridOptions.cellsAlongLongestAxis = 6;
     const AccurateSetup a = buildAccurateSetup(ball, UpAxis::PlusY, coarse, request);
     QCOMPARE(a.settings.gravity, Eigen::Vector3d(0, -kStandardGravity, 0));
-    QCOMPARE(a.settings.fixedNodes, lowestNodes(a.grid, UpAxis::PlusY));
+    QCOMPARE(a.settings.fixedNodes, bottomSlabNodes(a.grid, coarse.grid, UpAxis::PlusY));
 }
 
 // From +Z to +Y: the bottom moves to the lowest y, a box the user placed stays,
@@ -260,8 +268,8 @@ void TestUpAxis::changingTheAxisReResolvesTheStages() {
     CoarseSetup coarse;
     coarse.grid = buildHexGrid(p.skin, {}).grid;
     const SupportRegion box = boxSupport({-1, -1, -1}, {1, 1, -0.3});
-    coarse.supports = {bottomLayerSupport(coarse.grid, UpAxis::PlusZ), box};
-    coarse.settings.fixedNodes = fixedNodes(coarse.grid.nodes, coarse.supports, 1e-9);
+    coarse.supports = {bottomSupport(), box};
+    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
     p.coarse = coarse;
     AccurateRequest request;
     request.gridOptions.cellsAlongLongestAxis = 6;
@@ -270,15 +278,16 @@ void TestUpAxis::changingTheAxisReResolvesTheStages() {
     changeUpAxis(p, UpAxis::PlusY);
     QCOMPARE(p.up, UpAxis::PlusY);
     QCOMPARE(p.coarse->supports.size(), std::size_t(2));
-    QCOMPARE(p.coarse->supports[0], bottomLayerSupport(coarse.grid, UpAxis::PlusY));
+    QCOMPARE(p.coarse->supports[0], bottomSupport());
     QCOMPARE(p.coarse->supports[1], box);
     QCOMPARE(p.coarse->settings.fixedNodes,
-             fixedNodes(coarse.grid.nodes, {p.coarse->supports[0], box}, 1e-9));
+             unionOf(bottomSlabNodes(coarse.grid, coarse.grid, UpAxis::PlusY),
+                     fixedNodes(coarse.grid.nodes, {box}, 1e-9)));
     QCOMPARE(p.coarse->settings.gravity, Eigen::Vector3d(0, -kStandardGravity, 0));
     QCOMPARE(p.accurate->settings.gravity, Eigen::Vector3d(0, -kStandardGravity, 0));
     QCOMPARE(p.accurate->settings.fixedNodes,
-             fixedNodes(p.accurate->grid.nodes,
-                        {bottomLayerSupport(p.accurate->grid, UpAxis::PlusY), box}, 1e-9));
+             unionOf(bottomSlabNodes(p.accurate->grid, coarse.grid, UpAxis::PlusY),
+                     fixedNodes(p.accurate->grid.nodes, {box}, 1e-9)));
 }
 
 void TestUpAxis::changingTheAxisFailsWithoutChange() {
@@ -288,9 +297,8 @@ void TestUpAxis::changingTheAxisFailsWithoutChange() {
     coarse.grid = test::boxGrid(2, 2, 2, 1.0);
     // A box holding all but the top layer: with the bottom along +Z that leaves the
     // top free, but along -Z the bottom is the top layer and nothing could move.
-    coarse.supports = {bottomLayerSupport(coarse.grid, UpAxis::PlusZ),
-                       boxSupport({-1, -1, -1}, {3, 3, 1.5})};
-    coarse.settings.fixedNodes = fixedNodes(coarse.grid.nodes, coarse.supports, 1e-9);
+    coarse.supports = {bottomSupport(), boxSupport({-1, -1, -1}, {3, 3, 1.5})};
+    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
     p.coarse = coarse;
     const Project before = p;
     QVERIFY_THROWS_EXCEPTION(InvalidParameter, changeUpAxis(p, UpAxis::MinusZ));

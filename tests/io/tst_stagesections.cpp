@@ -42,8 +42,9 @@ Project coarseProject() {
     c.gridOptions.cellsAlongLongestAxis = 4;
     c.gridOptions.dropWeakConnections = true;
     c.grid = buildHexGrid(p.skin, c.gridOptions).grid;
-    c.supports = {halfSpaceSupport({0, 0, 0.1}, {0, 0, 1}), boxSupport({1.9, -1, -1}, {3, 2, 2})};
-    c.settings.fixedNodes = fixedNodes(c.grid.nodes, c.supports, 1e-9);
+    c.supports = {halfSpaceSupport({0, 0, 0.1}, {0, 0, 1}), boxSupport({1.9, -1, -1}, {3, 2, 2}),
+                  bottomSupport(0.3)};
+    c.settings.fixedNodes = heldNodes(c.grid, c.supports, c.grid, UpAxis::PlusZ);
     c.settings.material = {12345.678, 0.4321, 987.6};
     c.settings.volumeIntegration = VolumeIntegration::Full; // not the default
     c.settings.damping = {0.25, 0.003};
@@ -62,9 +63,10 @@ Project coarseProject() {
     a.settings.volumeIntegration = VolumeIntegration::Full;
     for (int e = 0; e < a.grid.elementCount(); ++e)
         a.settings.youngsModuli.push_back(2e4 + 3.5 * e);
-    a.settings.fixedNodes = fixedNodes(a.grid.nodes, c.supports, 1e-9);
+    a.settings.fixedNodes = heldNodes(a.grid, c.supports, c.grid, UpAxis::PlusZ);
     a.settings.fixedDofs = {2, 5, 3 * a.grid.nodeCount() - 1};
-    a.settings.gravityEnabled = true;
+    a.settings.gravityEnabled = true; // the scene's: the coarse section's
+    a.settings.gravity = c.settings.gravity;
     a.settings.newtonTolerance = 1e-8;
     a.settings.newtonMaxIterations = 17;
     a.settings.tandemStiffness = 3e5;
@@ -118,6 +120,7 @@ private slots:
     void projectWithoutStagesRoundTrips();
     void olderFileWithoutSectionsOpens();
     void coarseFileWithoutIntegrationOpens();
+    void accurateGravityIsTheScenes();
     void malformedCoarseIsRefused_data();
     void malformedCoarseIsRefused();
     void malformedAccurateIsRefused_data();
@@ -200,6 +203,25 @@ void TestStageSections::coarseFileWithoutIntegrationOpens() {
     QCOMPARE(old.coarse->settings.volumeIntegration, VolumeIntegration::Full);
     saved.coarse->settings.volumeIntegration = VolumeIntegration::Full;
     QVERIFY(old == saved);
+}
+
+// The accurate section has no gravity of its own: an older file's copy, even
+// one that differs from the scene's, is not read.
+void TestStageSections::accurateGravityIsTheScenes() {
+    const Project saved = coarseProject();
+    QVERIFY(saved.coarse->settings.gravityEnabled);
+    saveProject(saved, path("new.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("new.sfproj")));
+    QCborMap accurate = payload.value("accurate").toMap();
+    QCborMap settings = accurate.value("settings").toMap();
+    QVERIFY(!settings.contains(QStringLiteral("gravity_enabled")));
+    settings.insert(QStringLiteral("gravity_enabled"), false);
+    accurate.insert(QStringLiteral("settings"), settings);
+    payload.insert(QStringLiteral("accurate"), accurate);
+    writeAll(path("old.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    const Project old = loadProject(path("old.sfproj").toStdString());
+    QVERIFY(old.accurate->settings.gravityEnabled);
+    QCOMPARE(old.accurate->settings.gravity, saved.coarse->settings.gravity);
 }
 
 void TestStageSections::malformedCoarseIsRefused_data() {

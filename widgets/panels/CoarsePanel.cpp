@@ -64,8 +64,9 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
     dropWeak_ = checkBox(tr("Drop cells joined by an edge or corner only"),
                          tr("Such hinges make the coarse model floppy"),
                          defaults.dropWeakConnections, this);
-    fixBottom_ = checkBox(tr("Fix the bottom node layer"),
-                          tr("Holds the lowest nodes along the project's up axis in place"),
+    fixBottom_ = checkBox(tr("Hold the bottom slab"),
+                          tr("Holds the lowest coarse cell layer along the project's up axis, "
+                             "in both models alike"),
                           true, this);
     fixBottom_->setObjectName("fixBottom");
     form->addRow(surfaceCells_);
@@ -191,6 +192,11 @@ void CoarsePanel::showSetup(const CoarseSetup* setup) {
     cells_->setValue(s.gridOptions.cellsAlongLongestAxis);
     surfaceCells_->setChecked(s.gridOptions.keepSurfaceCells);
     dropWeak_->setChecked(s.gridOptions.dropWeakConnections);
+    // Ticked while the supports hold the bottom slab, so that a removed one stays removed.
+    if (setup)
+        fixBottom_->setChecked(std::any_of(s.supports.begin(), s.supports.end(), [](const auto& r) {
+            return r.kind == SupportRegion::Kind::Bottom;
+        }));
     refreshing_ = false;
     const double values[] = {s.settings.material.youngsModulus, s.settings.material.poissonRatio,
                              s.settings.material.density,       s.settings.damping.alpha,

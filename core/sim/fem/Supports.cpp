@@ -3,6 +3,7 @@
 #include "common/Error.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace sf {
@@ -17,6 +18,8 @@ std::string vectorText(const Eigen::Vector3d& v) {
 } // namespace
 
 bool SupportRegion::contains(const Eigen::Vector3d& x, double tolerance) const {
+    if (kind == Kind::Bottom)
+        throw InvalidParameter("supports", "the bottom slab is placed on a grid first (worldRegion)");
     if (kind == Kind::Box)
         return (x.array() >= a.array() - tolerance).all() &&
                (x.array() <= b.array() + tolerance).all();
@@ -26,6 +29,13 @@ bool SupportRegion::contains(const Eigen::Vector3d& x, double tolerance) const {
 std::string SupportRegion::describe() const {
     if (kind == Kind::Box)
         return "box " + vectorText(a) + " to " + vectorText(b);
+    if (kind == Kind::Bottom) {
+        if (height == 0.0)
+            return "bottom slab, one coarse cell high";
+        char text[64];
+        std::snprintf(text, sizeof text, "bottom slab, %g m high (whole coarse cells)", height);
+        return text;
+    }
     return "half-space through " + vectorText(a) + " with normal " + vectorText(b);
 }
 
@@ -52,15 +62,36 @@ SupportRegion boxAround(const std::vector<Eigen::Vector3d>& points, double margi
     return boxSupport(min.array() - margin, max.array() + margin);
 }
 
-SupportRegion bottomLayerSupport(const HexGrid& grid, UpAxis up) {
-    if (grid.nodes.empty())
+SupportRegion bottomSupport(double height) {
+    if (!std::isfinite(height) || height < 0.0)
+        throw InvalidParameter("supports", "the bottom slab's height must be 0 or more metres");
+    SupportRegion r;
+    r.kind = SupportRegion::Kind::Bottom;
+    r.height = height;
+    return r;
+}
+
+SupportRegion worldRegion(const SupportRegion& region, const HexGrid& coarse, UpAxis up) {
+    if (region.kind != SupportRegion::Kind::Bottom)
+        return region;
+    if (coarse.nodes.empty())
         throw InvalidParameter("supports", "the grid has no nodes to hold");
-    double lowest = heightOf(grid.nodes.front(), up);
-    for (const Eigen::Vector3d& n : grid.nodes)
+    double lowest = heightOf(coarse.nodes.front(), up), highest = lowest;
+    for (const Eigen::Vector3d& n : coarse.nodes) {
         lowest = std::min(lowest, heightOf(n, up));
-    // A quarter cell above the lowest layer: that layer, and nothing of the next.
+        highest = std::max(highest, heightOf(n, up));
+    }
+    const int cells = std::max(1, int(std::lround(region.height / coarse.cellSize)));
+    const int bodyCells = int(std::lround((highest - lowest) / coarse.cellSize));
+    if (cells >= bodyCells)
+        throw InvalidParameter(
+            "supports", "the bottom slab, " + std::to_string(cells) +
+                            " coarse cell(s) high, would hold the whole body, which is " +
+                            std::to_string(bodyCells) +
+                            " cell(s) high along up: use more cells, or hold it with a box");
+    // Exactly a node layer of the coarse lattice, so a nested grid has the same one.
     const Eigen::Vector3d u = upVector(up);
-    return halfSpaceSupport((lowest + 0.25 * grid.cellSize) * u, u);
+    return halfSpaceSupport((lowest + cells * coarse.cellSize) * u, u);
 }
 
 std::vector<int> fixedNodes(const std::vector<Eigen::Vector3d>& nodes,
@@ -84,6 +115,15 @@ std::vector<int> fixedNodes(const std::vector<Eigen::Vector3d>& nodes,
     if (!nodes.empty() && out.size() == nodes.size())
         throw InvalidParameter("supports", "every grid node is fixed: nothing is left to move");
     return out;
+}
+
+std::vector<int> heldNodes(const HexGrid& grid, const std::vector<SupportRegion>& supports,
+                           const HexGrid& coarse, UpAxis up) {
+    std::vector<SupportRegion> world;
+    world.reserve(supports.size());
+    for (const SupportRegion& r : supports)
+        world.push_back(worldRegion(r, coarse, up));
+    return fixedNodes(grid.nodes, world, 1e-6 * grid.cellSize);
 }
 
 } // namespace sf
