@@ -17,6 +17,7 @@ add_library(stampforge_widgets STATIC
   panels/CoarsePanel.cpp
   panels/AccuratePanel.cpp
   panels/ParameterSpinBox.cpp
+  panels/FieldGuard.cpp
 )
 target_include_directories(stampforge_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_widgets

@@ -16,6 +16,7 @@
 #include "common/Error.h"
 #include "panels/AccuratePanel.h"
 #include "panels/CoarsePanel.h"
+#include "panels/FieldGuard.h"
 #include "panels/ProjectSummaryPanel.h"
 #include "panels/SkinPanel.h"
 #include "panels/WorkflowPanel.h"
@@ -256,6 +257,13 @@ void MainWindow::createMenus() {
     tools->addSeparator();
     tools->addActions(coarseActions);
     tools->addAction(accurateTools_->solveAction());
+    // Every action's tooltip names its shortcut.
+    for (QAction* action : findChildren<QAction*>()) {
+        const QString keys = action->shortcut().toString(QKeySequence::NativeText);
+        const QString named = QStringLiteral("(%1)").arg(keys);
+        if (!keys.isEmpty() && !action->toolTip().endsWith(named))
+            action->setToolTip(action->toolTip() + " " + named);
+    }
     updateRecentMenu();
 }
 
@@ -272,24 +280,22 @@ void MainWindow::createDocks() {
     summary_ = new widgets::ProjectSummaryPanel(this);
     addDock(tr("Properties"), "propertiesDock", summary_, Qt::RightDockWidgetArea);
     connect(summary_, &widgets::ProjectSummaryPanel::upAxisChosen, this, &MainWindow::changeUpAxis);
+    widgets::guardFields(summary_);
+    // A stage's panel scrolls in its dock; its fields follow the panels' rules (FieldGuard.h).
+    auto scrolled = [this](QWidget* panel) {
+        widgets::guardFields(panel);
+        auto* scroll = new QScrollArea(this);
+        scroll->setWidget(panel);
+        scroll->setWidgetResizable(true);
+        scroll->setFrameShape(QFrame::NoFrame);
+        return scroll;
+    };
     skinPanel_ = new widgets::SkinPanel(this);
-    auto* skinScroll = new QScrollArea(this);
-    skinScroll->setWidget(skinPanel_);
-    skinScroll->setWidgetResizable(true);
-    skinScroll->setFrameShape(QFrame::NoFrame);
-    addDock(tr("Skin"), "skinDock", skinScroll, Qt::RightDockWidgetArea);
+    addDock(tr("Skin"), "skinDock", scrolled(skinPanel_), Qt::RightDockWidgetArea);
     coarsePanel_ = new widgets::CoarsePanel(this);
-    auto* coarseScroll = new QScrollArea(this);
-    coarseScroll->setWidget(coarsePanel_);
-    coarseScroll->setWidgetResizable(true);
-    coarseScroll->setFrameShape(QFrame::NoFrame);
-    addDock(tr("Coarse Model"), "coarseDock", coarseScroll, Qt::RightDockWidgetArea);
+    addDock(tr("Coarse Model"), "coarseDock", scrolled(coarsePanel_), Qt::RightDockWidgetArea);
     accuratePanel_ = new widgets::AccuratePanel(this);
-    auto* accurateScroll = new QScrollArea(this);
-    accurateScroll->setWidget(accuratePanel_);
-    accurateScroll->setWidgetResizable(true);
-    accurateScroll->setFrameShape(QFrame::NoFrame);
-    addDock(tr("Accurate Model"), "accurateDock", accurateScroll, Qt::RightDockWidgetArea);
+    addDock(tr("Accurate Model"), "accurateDock", scrolled(accuratePanel_), Qt::RightDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("skinDock"));
     tabifyDockWidget(findChild<QDockWidget*>("skinDock"), findChild<QDockWidget*>("coarseDock"));
     tabifyDockWidget(findChild<QDockWidget*>("coarseDock"), findChild<QDockWidget*>("accurateDock"));

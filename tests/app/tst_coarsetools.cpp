@@ -19,6 +19,8 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -98,6 +100,7 @@ private slots:
     void rebuildKeepsTheSupports();
     void resolutionChangeIsPreviewedNotApplied();
     void volumeIntegrationIsBuiltAndShown();
+    void toolShortcutsWorkWhileAFieldHasFocus();
 };
 
 void TestCoarseTools::init() {
@@ -320,6 +323,29 @@ void TestCoarseTools::volumeIntegrationIsBuiltAndShown() {
     window_->document()->undoStack()->undo();
     QCOMPARE(coarse().settings.volumeIntegration, VolumeIntegration::SelectiveReduced);
     QCOMPARE(rule->currentIndex(), int(VolumeIntegration::SelectiveReduced));
+}
+
+// The window's letter shortcuts (P probe, B fix in a box, K stiffness in a box)
+// work while a number field of the panel has the focus, and their tooltips say them.
+void TestCoarseTools::toolShortcutsWorkWhileAFieldHasFocus() {
+    window_->findChild<QDockWidget*>("coarseDock")->raise();
+    QApplication::setActiveWindow(window_.get());
+    auto* field = window_->findChild<QDoubleSpinBox*>("mass_damping");
+    QVERIFY(field);
+    field->setFocus();
+    QTRY_VERIFY(field->hasFocus());
+    const double value = field->value();
+    QTest::keyClick(field, Qt::Key_B);
+    QVERIFY(tools()->fixBoxAction()->isChecked());
+    QTest::keyClick(field, Qt::Key_K);
+    QVERIFY(tools()->stiffnessBoxAction()->isChecked());
+    QTest::keyClick(field, Qt::Key_P);
+    QVERIFY(tools()->probeAction()->isChecked());
+    QTest::keyClick(field, Qt::Key_P);
+    QVERIFY(!tools()->probeAction()->isChecked());
+    QCOMPARE(field->value(), value);
+    QVERIFY2(tools()->probeAction()->toolTip().endsWith("(P)"),
+             qPrintable(tools()->probeAction()->toolTip()));
 }
 
 int main(int argc, char** argv) {

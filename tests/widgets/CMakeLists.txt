@@ -8,3 +8,7 @@ stampforge_add_test(tst_viewport_overlays
   SOURCES tst_viewport_overlays.cpp ViewportFixtures.cpp
   LIBS stampforge_widgets
   LABEL widgets)
+stampforge_add_test(tst_fieldguard
+  SOURCES tst_fieldguard.cpp
+  LIBS stampforge_widgets
+  LABEL widgets)
