@@ -13,6 +13,8 @@
 #include <QActionGroup>
 #include <QRect>
 
+#include <algorithm>
+
 namespace sf::gui {
 namespace {
 
@@ -131,9 +133,17 @@ void CoarseTools::fixNodesInBox(const QRect& rect) {
         return;
     }
     CoarseSetup setup = current;
-    setup.supports.push_back(boxAround(framed, kBoxMargin * current.grid.cellSize));
-    if (apply(std::move(setup), tr("Fix %1 nodes in a box").arg(framed.size())))
-        emit logged(tr("Fixed the nodes in a box: %1 fixed in all")
+    const SupportRegion box = boxAround(framed, kBoxMargin * current.grid.cellSize);
+    setup.supports.push_back(box);
+    const auto inBox = std::count_if(current.grid.nodes.begin(), current.grid.nodes.end(),
+                                     [&](const Eigen::Vector3d& n) {
+                                         return box.contains(n, 1e-6 * current.grid.cellSize);
+                                     });
+    if (apply(std::move(setup), [&](const CoarseSetup& s) {
+            return tr("Fix a box of %1 nodes (%2 fixed in all)").arg(inBox).arg(s.settings.fixedNodes.size());
+        }))
+        emit logged(tr("Fixed the nodes in a box: %1 in it, %2 fixed in all")
+                        .arg(inBox)
                         .arg(document_->project().coarse->settings.fixedNodes.size()));
 }
 
@@ -165,8 +175,13 @@ void CoarseTools::removeSupport(int index) {
     CoarseSetup setup = *document_->project().coarse;
     if (index < 0 || index >= int(setup.supports.size()))
         return;
+    const SupportRegion removed = setup.supports[std::size_t(index)];
     setup.supports.erase(setup.supports.begin() + index);
-    apply(std::move(setup), tr("Remove a support"));
+    apply(std::move(setup), [&](const CoarseSetup& s) {
+        return tr("Remove the %1 (%2 fixed in all)")
+            .arg(QString::fromStdString(removed.name()))
+            .arg(s.settings.fixedNodes.size());
+    });
 }
 
 void CoarseTools::resetStiffness() {
@@ -178,6 +193,10 @@ void CoarseTools::resetStiffness() {
 // Re-resolves the fixed nodes, validates and pushes the edit; a refused edit leaves
 // the project as it was and says why.
 bool CoarseTools::apply(CoarseSetup setup, const QString& text) {
+    return apply(std::move(setup), [&](const CoarseSetup&) { return text; });
+}
+
+bool CoarseTools::apply(CoarseSetup setup, const std::function<QString(const CoarseSetup&)>& text) {
     try {
         resolveSupports(setup, document_->project().up);
         setup.settings.validate(setup.grid);
@@ -185,7 +204,8 @@ bool CoarseTools::apply(CoarseSetup setup, const QString& text) {
         emit failed(tr("Cannot change the coarse model"), QString::fromUtf8(e.what()));
         return false;
     }
-    document_->undoStack()->push(new SetCoarseCommand(document_, std::move(setup), text));
+    const QString label = text(setup); // with the counts the user will see
+    document_->undoStack()->push(new SetCoarseCommand(document_, std::move(setup), label));
     return true;
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <QObject>
 
+#include <functional>
 #include <vector>
 
 class QAction;
@@ -59,6 +60,8 @@ private:
     void resetStiffness();
     std::vector<int> nodesInRect(const std::vector<Eigen::Vector3d>& points, const QRect& rect) const;
     bool apply(CoarseSetup setup, const QString& text);
+    // The label made once the fixed nodes are resolved, to state their count.
+    bool apply(CoarseSetup setup, const std::function<QString(const CoarseSetup&)>& text);
 
     ProjectDocument* document_;
     widgets::Viewport* viewport_;

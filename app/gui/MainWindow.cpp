@@ -387,7 +387,7 @@ void MainWindow::refreshCoarse() {
         viewport_->setGrid(coarse->grid, coarse->settings.fixedNodes);
     else
         viewport_->clearGrid();
-    coarsePanel_->showSetup(has && coarse ? &*coarse : nullptr);
+    coarsePanel_->showSetup(has && coarse ? &*coarse : nullptr, document_->project().up);
     coarsePanel_->setEnabled(has);
     if (!coarseTools_->probe()->running())
         statusProbe_->clear();

@@ -222,6 +222,17 @@ void TestCoarseTools::fixNodesInBoxIsUndoable() {
                 worldRegion(coarse().supports.front(), coarse().grid, UpAxis::PlusZ)
                     .contains(coarse().grid.nodes[std::size_t(n)], 1e-9));
     QVERIFY(window_->document()->isModified());
+    // The undo label and the support list state the counts the user sees.
+    const QString label = window_->document()->undoStack()->undoText();
+    QVERIFY2(label.endsWith(QString("(%1 fixed in all)").arg(fixedAfter)), qPrintable(label));
+    std::size_t inBox = 0;
+    for (const Eigen::Vector3d& n : coarse().grid.nodes)
+        inBox += coarse().supports.back().contains(n, 1e-6 * coarse().grid.cellSize);
+    QVERIFY2(label.startsWith(QString("Fix a box of %1 nodes").arg(inBox)), qPrintable(label));
+    auto* list = window_->findChild<QListWidget*>("supports");
+    QCOMPARE(list->count(), int(supportsBefore + 1));
+    QCOMPARE(list->item(list->count() - 1)->text(), QString("box: %1 nodes").arg(inBox));
+    QVERIFY(list->item(0)->text().startsWith("bottom slab, one coarse cell: "));
     window_->document()->undoStack()->undo();
     QCOMPARE(coarse().settings.fixedNodes.size(), fixedBefore);
     QCOMPARE(coarse().supports.size(), supportsBefore);
@@ -279,10 +290,16 @@ void TestCoarseTools::rebuildKeepsTheSupports() {
     window_->findChild<QPushButton*>("removeSupport")->click();
     QCOMPARE(coarse().supports.size(), std::size_t(1));
     QVERIFY(!fixBottom->isChecked());
+    QCOMPARE(window_->document()->undoStack()->undoText(),
+             QString("Remove the bottom slab, one coarse cell (%1 fixed in all)")
+                 .arg(coarse().settings.fixedNodes.size()));
     window_->buildCoarse();
     QVERIFY(built.wait(30000));
     QCOMPARE(coarse().supports.size(), std::size_t(1));
     QVERIFY(coarse().supports[0] == supports[1]);
+    // The fixed nodes are the box's alone.
+    QCOMPARE(coarse().settings.fixedNodes,
+             heldNodes(coarse().grid, {supports[1]}, coarse().grid, UpAxis::PlusZ));
 }
 
 void TestCoarseTools::resolutionChangeIsPreviewedNotApplied() {

@@ -2,6 +2,7 @@
 
 #include "ParameterSpinBox.h"
 
+#include "common/Error.h"
 #include "project/Project.h"
 #include "train/PressPoint.h"
 
@@ -185,7 +186,7 @@ void CoarsePanel::setPressDepth(double fraction) { pressDepth_->setValue(fractio
 
 int CoarsePanel::selectedSupport() const { return supports_->currentRow(); }
 
-void CoarsePanel::showSetup(const CoarseSetup* setup) {
+void CoarsePanel::showSetup(const CoarseSetup* setup, UpAxis up) {
     const CoarseSetup defaults;
     const CoarseSetup& s = setup ? *setup : defaults;
     refreshing_ = true;
@@ -210,9 +211,19 @@ void CoarsePanel::showSetup(const CoarseSetup* setup) {
                                   .arg(s.grid.nodeCount())
                                   .arg(s.settings.fixedNodes.size())
                             : tr("No coarse grid yet."));
+    // Each support in words, with the nodes it holds on its own; its coordinates in the tooltip.
     supports_->clear();
-    for (const SupportRegion& region : s.supports)
-        supports_->addItem(QString::fromStdString(region.describe()));
+    for (const SupportRegion& region : s.supports) {
+        QString nodes;
+        try {
+            nodes = tr("%1 nodes").arg(heldNodes(s.grid, {region}, s.grid, up).size());
+        } catch (const Error& e) {
+            nodes = QString::fromStdString(e.what());
+        }
+        auto* item = new QListWidgetItem(
+            tr("%1: %2").arg(QString::fromStdString(region.name()), nodes), supports_);
+        item->setToolTip(QString::fromStdString(region.describe()));
+    }
     removeSupport_->setEnabled(setup && !s.supports.empty());
     const auto own = std::count_if(s.settings.youngsModuli.begin(), s.settings.youngsModuli.end(),
                                    [&](double e) { return e != s.settings.material.youngsModulus; });

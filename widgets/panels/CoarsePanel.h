@@ -5,6 +5,7 @@
 // interactive probe). The panel only edits values; the window builds the grid
 // off the GUI thread and applies every change as an undoable edit.
 
+#include "mesh/UpAxis.h"
 #include "mesh/Voxeliser.h"
 #include "sim/coarse/CoarseModel.h"
 
@@ -35,7 +36,8 @@ public:
     explicit CoarsePanel(QWidget* parent = nullptr);
 
     // Shows `setup` (nullptr: no grid yet, the defaults).
-    void showSetup(const sf::CoarseSetup* setup);
+    // The stage as the project has it (`up` places the bottom slab's nodes).
+    void showSetup(const sf::CoarseSetup* setup, sf::UpAxis up = sf::kDefaultUpAxis);
     HexGridOptions gridOptions() const;
     CoarseSettings settings() const; // material, integration, damping, time step, gravity
     bool fixBottom() const;

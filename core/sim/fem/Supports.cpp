@@ -26,6 +26,18 @@ bool SupportRegion::contains(const Eigen::Vector3d& x, double tolerance) const {
     return (x - a).dot(b.normalized()) <= tolerance;
 }
 
+std::string SupportRegion::name() const {
+    if (kind == Kind::Box)
+        return "box";
+    if (kind == Kind::HalfSpace)
+        return "half-space";
+    if (height == 0.0)
+        return "bottom slab, one coarse cell";
+    char text[64];
+    std::snprintf(text, sizeof text, "bottom slab, %g m", height);
+    return text;
+}
+
 std::string SupportRegion::describe() const {
     if (kind == Kind::Box)
         return "box " + vectorText(a) + " to " + vectorText(b);

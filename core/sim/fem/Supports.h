@@ -30,7 +30,8 @@ struct SupportRegion {
 
     // Box and HalfSpace only: a Bottom region is placed by worldRegion().
     bool contains(const Eigen::Vector3d& x, double tolerance) const;
-    std::string describe() const;
+    std::string name() const;     // in words: "bottom slab, one coarse cell", "box", "half-space"
+    std::string describe() const; // with its coordinates
     bool operator==(const SupportRegion&) const = default;
 };
 
