@@ -12,6 +12,12 @@
 #include <algorithm>
 
 namespace sf::gui {
+namespace {
+
+// Of the skin's bounding-box diagonal: a smaller |sa - sc| is round-off.
+constexpr double kNoDetailFloor = 1e-9;
+
+} // namespace
 
 AccurateTools::AccurateTools(ProjectDocument* document, widgets::Viewport* viewport,
                              widgets::AccuratePanel* panel, InteractiveProbe* probe,
@@ -28,9 +34,22 @@ AccurateTools::AccurateTools(ProjectDocument* document, widgets::Viewport* viewp
     connect(panel_, &widgets::AccuratePanel::cancelSolveRequested, job_, &AccurateSolveJob::cancel);
     connect(job_, &AccurateSolveJob::progressed, panel_, &widgets::AccuratePanel::showSolveProgress);
     connect(job_, &AccurateSolveJob::finished, this, &AccurateTools::showResult);
+    // An edit while a solve runs cancels it: its result would be for another project.
+    connect(document_, &ProjectDocument::generationChanged, this, [this] {
+        if (job_->running() && document_->generation() != solveGeneration_) {
+            job_->cancel();
+            emit logged(tr("The project changed: the accurate solve was cancelled"));
+        }
+    });
     connect(&buildWatcher_, &QFutureWatcher<AccurateBuildResult>::finished, this, [this] {
         panel_->setBusy(false);
         const AccurateBuildResult result = buildWatcher_.result();
+        if (document_->generation() != buildGeneration_) {
+            refresh();
+            emit logged(tr("The accurate grid built was dropped: the project changed meanwhile"));
+            emit built(false);
+            return;
+        }
         if (!result.setup) {
             refresh();
             emit failed(tr("Cannot build the accurate grid"), QString::fromStdString(result.error));
@@ -79,6 +98,7 @@ void AccurateTools::build() {
                                                      ? accurateRequestOf(*document_->project().accurate)
                                                      : AccurateRequest{})};
     panel_->setBusy(true);
+    buildGeneration_ = document_->generation();
     emit logged(tr("Building the accurate grid (%1 cells along the longest axis) …")
                     .arg(request.request.gridOptions.cellsAlongLongestAxis));
     buildWatcher_.setFuture(QtConcurrent::run(buildAccurate, std::move(request)));
@@ -98,6 +118,7 @@ void AccurateTools::solve() {
     }
     if (!job_->start(p, std::move(state)))
         return;
+    solveGeneration_ = document_->generation();
     solve_->setEnabled(false);
     panel_->showSolveProgress(0, 1.0);
     emit logged(tr("Solving the accurate model (%1 elements, %2 skin vertices in contact) …")
@@ -107,6 +128,11 @@ void AccurateTools::solve() {
 
 void AccurateTools::showResult(const AccurateSolveResult& result) {
     solve_->setEnabled(document_->hasProject() && document_->project().accurate);
+    if (document_->generation() != solveGeneration_) {
+        panel_->showSolveIdle({});
+        emit logged(tr("The accurate solve's result was dropped: the project changed while it ran"));
+        return;
+    }
     if (!result.ok()) {
         panel_->showSolveIdle({});
         emit failed(tr("Cannot solve the accurate model"), QString::fromStdString(result.error));
@@ -119,8 +145,19 @@ void AccurateTools::showResult(const AccurateSolveResult& result) {
         detail[i] = (result.accurateSkin[i] - result.coarseSkin[i]).norm();
         largest = std::max(largest, detail[i]);
     }
-    viewport_->setGhostSkin(result.accurateSkin);
-    viewport_->setSkinHeatMap(detail, largest, tr("|sa − sc| (m)"));
+    // Below a billionth of the skin's size the difference is round-off: no
+    // detail, not a vivid pattern of noise. A cancelled solve shows nothing; one
+    // that did not converge shows its partial state, marked as such.
+    const double floor = kNoDetailFloor * document_->project().skin.bounds().diagonal();
+    const bool noDetail = !(largest > floor);
+    viewport_->clearDetail();
+    if (!s.cancelled && !noDetail) {
+        viewport_->setGhostSkin(result.accurateSkin);
+        viewport_->setSkinHeatMap(detail, largest,
+                                  s.converged ? tr("|sa − sc| (m)")
+                                              : tr("|sa − sc| (m), not converged: residual %1")
+                                                    .arg(s.relativeResidual, 0, 'g', 2));
+    }
     const QString outcome = s.cancelled   ? tr("cancelled")
                             : s.converged ? tr("converged")
                                           : tr("not converged (kept %1% of the load)")
@@ -128,11 +165,14 @@ void AccurateTools::showResult(const AccurateSolveResult& result) {
     const QString iterations = s.newtonIterations == 1
                                    ? tr("1 Newton iteration")
                                    : tr("%1 Newton iterations").arg(s.newtonIterations);
-    const QString summary = tr("accurate %1: %2, %3 ms, residual %4, max detail %5 m")
+    const QString detailText = s.cancelled ? tr("nothing shown")
+                               : noDetail  ? tr("no detail")
+                                           : tr("max detail %1 m").arg(largest, 0, 'g', 3);
+    const QString summary = tr("accurate %1: %2, %3 ms, residual %4, %5")
                                 .arg(outcome, iterations)
                                 .arg(s.milliseconds, 0, 'f', 0)
                                 .arg(s.relativeResidual, 0, 'g', 2)
-                                .arg(largest, 0, 'g', 3);
+                                .arg(detailText);
     panel_->showSolveIdle(summary);
     emit logged(summary);
     emit solved(summary);

@@ -10,6 +10,8 @@
 #include <QFutureWatcher>
 #include <QObject>
 
+#include <cstdint>
+
 class QAction;
 
 namespace sf::widgets {
@@ -57,6 +59,10 @@ private:
     QAction* solve_;
     AccurateSolveJob* job_;
     QFutureWatcher<AccurateBuildResult> buildWatcher_;
+    // The project generations the running solve and build started from
+    // (ProjectDocument::generation): an edit meanwhile cancels the solve, and
+    // a result from an older generation is dropped, never shown.
+    std::uint64_t solveGeneration_ = 0, buildGeneration_ = 0;
 };
 
 } // namespace sf::gui

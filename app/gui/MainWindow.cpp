@@ -116,6 +116,12 @@ MainWindow::MainWindow(QWidget* parent)
     connect(coarseWatcher_, &QFutureWatcher<CoarseResult>::finished, this, [this] {
         coarsePanel_->setBusy(false);
         const CoarseResult result = coarseWatcher_->result();
+        if (document_->generation() != coarseGeneration_) {
+            refreshCoarse();
+            log(tr("The coarse grid built was dropped: the project changed meanwhile"));
+            emit coarseBuilt(false);
+            return;
+        }
         if (!result.setup) {
             refreshCoarse();
             showError(tr("Cannot build the coarse grid"), QString::fromStdString(result.error),
@@ -427,6 +433,7 @@ void MainWindow::buildCoarse() {
                           coarsePanel_->fixBottom(), document_->project().coarse,
                           document_->project().accurate};
     coarsePanel_->setBusy(true);
+    coarseGeneration_ = document_->generation();
     log(tr("Building the coarse grid (%1 cells along the longest axis) …")
             .arg(request.gridOptions.cellsAlongLongestAxis));
     coarseWatcher_->setFuture(QtConcurrent::run(buildCoarseSetup, std::move(request)));

@@ -11,6 +11,7 @@
 #include <QStringList>
 #include <QTimer>
 
+#include <cstdint>
 #include <memory>
 
 class QAction;
@@ -115,6 +116,7 @@ private:
     SkinTools* skinTools_ = nullptr;
     widgets::CoarsePanel* coarsePanel_ = nullptr;
     QFutureWatcher<CoarseResult>* coarseWatcher_ = nullptr;
+    std::uint64_t coarseGeneration_ = 0; // the project generation the running build started from
     CoarseTools* coarseTools_ = nullptr;
     widgets::AccuratePanel* accuratePanel_ = nullptr;
     AccurateTools* accurateTools_ = nullptr;

@@ -31,6 +31,7 @@ void ProjectDocument::reset(Project project, const QString& path) {
     undoStack_.clear();
     emit projectReplaced();
     emit stateChanged();
+    bumpGeneration();
 }
 
 void ProjectDocument::close() {
@@ -42,6 +43,12 @@ void ProjectDocument::close() {
     undoStack_.clear();
     emit projectReplaced();
     emit stateChanged();
+    bumpGeneration();
+}
+
+void ProjectDocument::bumpGeneration() {
+    ++generation_;
+    emit generationChanged();
 }
 
 void ProjectDocument::open(const QString& path) {
@@ -52,22 +59,26 @@ void ProjectDocument::open(const QString& path) {
 void ProjectDocument::setUpAxis(UpAxis up) {
     project_.up = up;
     emit upAxisChanged();
+    bumpGeneration();
 }
 
 void ProjectDocument::setCoarse(std::optional<CoarseSetup> coarse) {
     project_.coarse = std::move(coarse);
     emit coarseChanged();
+    bumpGeneration();
 }
 
 void ProjectDocument::setAccurate(std::optional<AccurateSetup> accurate) {
     project_.accurate = std::move(accurate);
     emit accurateChanged();
+    bumpGeneration();
 }
 
 void ProjectDocument::setSkinStage(SkinStage stage, bool gridsStale) {
     sf::setSkinStage(project_, std::move(stage));
     gridsStale_ = gridsStale;
     emit skinChanged();
+    bumpGeneration();
 }
 
 void ProjectDocument::saveAs(const QString& path) {

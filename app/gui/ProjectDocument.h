@@ -9,6 +9,8 @@
 #include <QString>
 #include <QUndoStack>
 
+#include <cstdint>
+
 namespace sf::gui {
 
 class ProjectDocument : public QObject {
@@ -23,6 +25,10 @@ public:
     QString displayName() const;
     bool isModified() const;
     QUndoStack* undoStack() { return &undoStack_; }
+    // Bumped by every change of the project's content (an edit, an undo, a
+    // replacement): a job records the generation it started from, and its
+    // result applies only while the project is still in it.
+    std::uint64_t generation() const { return generation_; }
 
     // Replaces the document. `path` empty means "never saved" (modified).
     void reset(Project project, const QString& path);
@@ -53,6 +59,8 @@ signals:
     void upAxisChanged();
     // The skin was replaced by a skin edit (its grids with it).
     void skinChanged();
+    // After any of the above: the generation moved on.
+    void generationChanged();
 
 private:
     Project project_;
@@ -61,6 +69,8 @@ private:
     bool gridsStale_ = false;
     QString filePath_;
     QUndoStack undoStack_;
+    std::uint64_t generation_ = 0;
+    void bumpGeneration();
 };
 
 } // namespace sf::gui

@@ -87,6 +87,8 @@ private slots:
     void coarseRebuildCarriesTheAccurateStage();
     void solveWhilePressingShowsTheDetail();
     void longSolveCanBeCancelled();
+    void undoDuringASolveDropsItsResult();
+    void solveAtRestShowsNoDetail();
 };
 
 void TestAccurateTools::init() {
@@ -257,8 +259,55 @@ void TestAccurateTools::longSolveCanBeCancelled() {
     QVERIFY2(result.stats.newtonIterations < 3, qPrintable(QString::number(result.stats.newtonIterations)));
     QVERIFY(maxDisplacement(result.accurateSkin, rest) < 1e-9); // still where it started: at rest
     QVERIFY(panel()->solveResult().contains("cancelled"));
+    QVERIFY(!viewport()->heatMapShown()); // a cancelled solve is no result
+    QVERIFY(!viewport()->ghostSkinShown());
     QVERIFY(tools()->solveAction()->isEnabled()); // ready for the next
     QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
+}
+
+// Undo while a solve runs: the solve is cancelled, and whatever it returns is
+// for a project that is no longer there, so nothing of it is drawn. The undo
+// lands before the worker's result can be delivered (both on this thread), so
+// the order does not depend on the machine's speed.
+void TestAccurateTools::undoDuringASolveDropsItsResult() {
+    QVERIFY(buildAccurate(12));
+    QVERIFY(window_->document()->project().accurate);
+    // Pressed in, so that a result, if it were shown, would show detail.
+    window_->coarseTools()->probeAction()->trigger();
+    gui::InteractiveProbe* probe = window_->coarseTools()->probe();
+    const QPoint centre(viewport()->width() / 2, viewport()->height() / 2);
+    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
+    const std::vector<Eigen::Vector3d>& rest = window_->document()->project().skin.positions;
+    QTRY_VERIFY_WITH_TIMEOUT(!probe->shownFrame().contactSet.empty() &&
+                                 maxDisplacement(probe->shownFrame().skin, rest) > 0.05,
+                             5000);
+    QSignalSpy done(tools()->solveJob(), &gui::AccurateSolveJob::finished);
+    QSignalSpy logs(tools(), &gui::AccurateTools::logged);
+    tools()->solveAction()->trigger();
+    QVERIFY(tools()->solveJob()->running());
+    window_->document()->undoStack()->undo(); // the accurate grid goes
+    QVERIFY(!window_->document()->project().accurate);
+    QVERIFY(done.count() > 0 || done.wait(120000));
+    QCoreApplication::processEvents();
+    QVERIFY(!viewport()->heatMapShown());
+    QVERIFY(!viewport()->ghostSkinShown());
+    QStringList lines;
+    for (const QList<QVariant>& l : logs)
+        lines << l.first().toString();
+    QVERIFY2(lines.join("\n").contains("the project changed"), qPrintable(lines.join("\n")));
+    QVERIFY(!tools()->solveAction()->isEnabled()); // no accurate grid: nothing to solve
+    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
+}
+
+// At rest the two skins agree to round-off: "no detail", not a colour map of noise.
+void TestAccurateTools::solveAtRestShowsNoDetail() {
+    QVERIFY(buildAccurate(10));
+    QSignalSpy done(tools()->solveJob(), &gui::AccurateSolveJob::finished);
+    tools()->solveAction()->trigger();
+    QVERIFY(done.wait(120000));
+    QCoreApplication::processEvents();
+    QVERIFY2(panel()->solveResult().contains("no detail"), qPrintable(panel()->solveResult()));
+    QVERIFY(!viewport()->heatMapShown());
 }
 
 int main(int argc, char** argv) {
