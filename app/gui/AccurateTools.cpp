@@ -87,6 +87,8 @@ void AccurateTools::refresh() {
                       hasCoarse ? p.coarse->settings.material : ElasticMaterial{});
     solve_->setEnabled(hasCoarse && p.accurate && !job_->running());
     viewport_->clearDetail();
+    if (!job_->running())
+        panel_->showSolveIdle({}); // a solve's line belongs to the stage it solved
 }
 
 void AccurateTools::build() {

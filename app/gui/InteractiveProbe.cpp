@@ -54,6 +54,7 @@ void InteractiveProbe::stop() {
     viewport_->updateGridNodes(restNodes_);
     viewport_->setToolSphere(Eigen::Vector3d::Zero(), 0.0, false);
     viewport_->clearDetail();
+    emit stopped();
 }
 
 const InteractiveFrame& InteractiveProbe::shownFrame() const {
@@ -105,6 +106,7 @@ void InteractiveProbe::dragged(const QPoint& pos) {
 
 void InteractiveProbe::released() {
     pressing_ = false;
+    viewport_->clearDetail(); // the solve shown was for the press's state, which is going
     if (worker_)
         worker_->setTarget(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), false);
 }

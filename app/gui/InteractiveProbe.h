@@ -39,6 +39,7 @@ public:
 
 signals:
     void frameShown(const sf::ProbeFrame& frame);
+    void stopped(); // the probe mode ended: what it showed is gone
     void failed(const QString& message);
 
 private:

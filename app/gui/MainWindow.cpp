@@ -75,6 +75,7 @@ MainWindow::MainWindow(QWidget* parent)
     createMenus();
     statusCounts_ = new QLabel(this);
     statusProbe_ = new QLabel(this);
+    statusProbe_->setObjectName("statusProbe");
     statusFrame_ = new QLabel(this);
     statusBar()->addWidget(statusCounts_, 1);
     statusBar()->addPermanentWidget(statusProbe_);
@@ -102,6 +103,7 @@ MainWindow::MainWindow(QWidget* parent)
                                                   .arg(f.contactVertices)
                                                   .arg(f.toolForce.norm(), 0, 'g', 3));
     });
+    connect(coarseTools_->probe(), &InteractiveProbe::stopped, statusProbe_, &QLabel::clear);
     connect(viewport_, &widgets::Viewport::frameRendered, this, [this](double ms) {
         statusFrame_->setText(tr("frame %1 ms").arg(ms, 0, 'f', 1));
     });

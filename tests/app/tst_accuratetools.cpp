@@ -18,6 +18,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScopeGuard>
@@ -224,13 +225,19 @@ void TestAccurateTools::solveWhilePressingShowsTheDetail() {
     QVERIFY(panel()->solveResult().contains("converged"));
     saveShot("accurate-solved");
     QVERIFY(tools()->solveAction()->isEnabled());
+    // Releasing makes the solve shown stale (the skin goes back): the detail goes.
     QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
-    // A new press makes the solve shown stale: the detail goes.
-    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
     QVERIFY(!viewport()->ghostSkinShown());
     QVERIFY(!viewport()->heatMapShown());
-    QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
+    // Leaving the probe clears its status line; closing the project, the solve's line.
+    auto* statusProbe = window_->findChild<QLabel*>("statusProbe");
+    QTRY_VERIFY(!statusProbe->text().isEmpty());
     window_->coarseTools()->probeAction()->trigger();
+    QVERIFY(!window_->coarseTools()->probe()->running());
+    QVERIFY2(statusProbe->text().isEmpty(), qPrintable(statusProbe->text()));
+    QVERIFY(!panel()->solveResult().isEmpty());
+    window_->document()->close();
+    QVERIFY2(panel()->solveResult().isEmpty(), qPrintable(panel()->solveResult()));
 }
 
 void TestAccurateTools::longSolveCanBeCancelled() {
