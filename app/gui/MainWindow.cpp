@@ -155,13 +155,25 @@ MainWindow::MainWindow(QWidget* parent)
         if (importProgress_)
             importProgress_->reset();
         showError(tr("Import failed"), message,
-                  tr("Your open project is unchanged. Check the file in the program that wrote "
-                     "it, or export it again as OBJ, STL or PLY."));
+                  (document_->hasProject() ? tr("Your open project is unchanged.")
+                                           : tr("No project was open; nothing has changed.")) +
+                      " " + tr("Check the file in the program that wrote it, or export it "
+                               "again as OBJ, STL or PLY."));
         emit importFinished(false);
     });
     connect(&autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
     restoreSettings();
     refreshFromDocument();
+    showFirstOpenStage();
+    connect(document_, &ProjectDocument::projectReplaced, this, &MainWindow::showFirstOpenStage);
+}
+
+void MainWindow::showFirstOpenStage() {
+    const Project& p = document_->project();
+    const char* dock = !document_->hasProject() ? "skinDock"
+                       : !p.coarse              ? "coarseDock"
+                                                : "accurateDock";
+    findChild<QDockWidget*>(dock)->raise();
 }
 
 MainWindow::~MainWindow() {
@@ -489,9 +501,12 @@ bool MainWindow::openProject(const QString& path) {
     try {
         document_->open(path);
     } catch (const Error& e) {
+        const QString kept = document_->hasProject()
+                                 ? tr("The project that was open is unchanged.")
+                                 : tr("No project was open; nothing has changed.");
         showError(tr("Cannot open project"), QString::fromUtf8(e.what()),
-                  tr("The project that was open is unchanged. If the file was damaged, "
-                     "look for a recovery file or an earlier copy."));
+                  kept + " " + tr("If the file was damaged, look for a recovery file or an "
+                                  "earlier copy."));
         return false;
     }
     recovery_->discard();
@@ -582,7 +597,38 @@ void MainWindow::open() {
     const QString path =
         QFileDialog::getOpenFileName(this, tr("Open Project"), lastFolder(), tr(kProjectFilter));
     if (!path.isEmpty())
+        openChosen(path);
+}
+
+// What Open does with the file chosen: a project opens; a mesh is offered for
+// import as a new project (a project's own errors say what is wrong with it).
+void MainWindow::openChosen(const QString& path) {
+    if (isProjectFile(path)) {
         openProject(path);
+        return;
+    }
+    if (!interactive_) {
+        importMesh(path);
+        return;
+    }
+    const auto answer = QMessageBox::question(
+        this, tr("Import a mesh?"),
+        tr("“%1” is not a StampForge project. Import it as a mesh into a new project?")
+            .arg(QFileInfo(path).fileName()),
+        QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Yes);
+    if (answer != QMessageBox::Yes)
+        return;
+    const ImportUpAxisAnswer up = askImportUpAxis(this);
+    if (up.accepted)
+        importMesh(path, up.up);
+}
+
+QString MainWindow::unsavedChangesQuestion() const {
+    return document_->filePath().isEmpty()
+               ? tr("The new project “%1” has not been saved. Save it first?")
+                     .arg(QString::fromStdString(document_->project().name))
+               : tr("“%1” has changes that are not saved. Save them first?")
+                     .arg(document_->displayName());
 }
 
 bool MainWindow::maybeSave() {
@@ -590,7 +636,7 @@ bool MainWindow::maybeSave() {
         return true;
     const auto answer = QMessageBox::warning(
         this, tr("Unsaved changes"),
-        tr("“%1” has unsaved changes. Save them first?").arg(document_->displayName()),
+        unsavedChangesQuestion(),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save)
         return save();
@@ -645,6 +691,7 @@ void MainWindow::showPreferences() {
 
 void MainWindow::showError(const QString& title, const QString& message, const QString& advice) {
     lastError_ = message;
+    lastErrorAdvice_ = advice;
     log(title + ": " + message);
     if (!interactive_)
         return;

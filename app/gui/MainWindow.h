@@ -57,6 +57,8 @@ public:
     // dialog (unless `quiet`, then only logged); returns whether it worked.
     bool openPath(const QString& path);
     bool openProject(const QString& path);
+    // File > Open's choice: a project opens, a mesh is offered for import.
+    void openChosen(const QString& path);
     // `up`: the user's choice over the up axis the file declares (nullopt: keep it).
     void importMesh(const QString& path, std::optional<UpAxis> up = std::nullopt);
     bool saveProjectAs(const QString& path);
@@ -65,6 +67,11 @@ public:
     // No dialogs: errors are only logged (tests, --screenshot).
     void setInteractive(bool interactive) { interactive_ = interactive; }
     QString lastError() const { return lastError_; }
+    QString lastErrorAdvice() const { return lastErrorAdvice_; }
+    // The question asked before unsaved changes would be lost, naming the document.
+    QString unsavedChangesQuestion() const;
+    // Shows the dock of the first stage that is not done (the Skin dock with no project).
+    void showFirstOpenStage();
 
     // Builds the coarse stage from the coarse panel's values, off the GUI thread.
     void buildCoarse();
@@ -135,7 +142,7 @@ private:
     QAction* saveAsAction_ = nullptr;
     QAction* closeAction_ = nullptr;
     bool interactive_ = true;
-    QString lastError_;
+    QString lastError_, lastErrorAdvice_;
 };
 
 } // namespace sf::gui

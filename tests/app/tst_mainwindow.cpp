@@ -97,6 +97,9 @@ private slots:
     void importTakesTheDeclaredOrChosenUpAxis();
     void importUpAxisQuestion_data();
     void importUpAxisQuestion();
+    void firstLaunchShowsTheFirstOpenStage();
+    void wordsFitTheSituation();
+    void openOnAMeshImportsIt();
 };
 
 void TestMainWindow::init() {
@@ -373,6 +376,60 @@ void TestMainWindow::importUpAxisQuestion() {
     const gui::ImportUpAxisAnswer answer = gui::askImportUpAxis(window_.get());
     QCOMPARE(answer.accepted, accepted);
     QCOMPARE(answer.up ? QString::fromStdString(formatUpAxis(*answer.up)) : QString(), up);
+}
+
+namespace {
+
+// Shown, not hidden behind another tab of its dock area.
+bool dockShown(gui::MainWindow* window, const char* name) {
+    QCoreApplication::processEvents();
+    auto* dock = window->findChild<QDockWidget*>(name);
+    return dock && !dock->visibleRegion().isEmpty();
+}
+
+} // namespace
+
+// The docks open at the first stage that is not done: the Skin dock with no
+// project, the Coarse dock for a project without a grid, then the Accurate one.
+void TestMainWindow::firstLaunchShowsTheFirstOpenStage() {
+    QVERIFY(dockShown(window_.get(), "skinDock"));
+    QVERIFY(!dockShown(window_.get(), "accurateDock"));
+    QVERIFY(window_->openProject(projectFile("stages")));
+    QVERIFY(!window_->document()->project().coarse);
+    QVERIFY(dockShown(window_.get(), "coarseDock"));
+    QVERIFY(!dockShown(window_.get(), "accurateDock"));
+}
+
+// An error or a question names the situation as it is.
+void TestMainWindow::wordsFitTheSituation() {
+    const QString bad = dir_.filePath("bad.sfproj");
+    QVERIFY(test::writeFile(bad, "not a project"));
+    QVERIFY(!window_->openProject(bad));
+    QVERIFY2(window_->lastErrorAdvice().startsWith("No project was open; nothing has changed."),
+             qPrintable(window_->lastErrorAdvice()));
+    QVERIFY(window_->openProject(projectFile("words")));
+    QVERIFY(!window_->openProject(bad));
+    QVERIFY2(window_->lastErrorAdvice().startsWith("The project that was open is unchanged."),
+             qPrintable(window_->lastErrorAdvice()));
+    QCOMPARE(window_->unsavedChangesQuestion(),
+             QString("“words.sfproj” has changes that are not saved. Save them first?"));
+    Project fresh = boxProject("fresh");
+    window_->document()->reset(fresh, {});
+    QCOMPARE(window_->unsavedChangesQuestion(),
+             QString("The new project “fresh” has not been saved. Save it first?"));
+}
+
+// File > Open on a mesh imports it as a new project (the question is asked
+// when the window is interactive).
+void TestMainWindow::openOnAMeshImportsIt() {
+    const QString mesh = dir_.filePath("chosen.obj");
+    QVERIFY(test::writeFile(mesh, test::cubeObj()));
+    QSignalSpy done(window_.get(), &gui::MainWindow::importFinished);
+    window_->openChosen(mesh);
+    QVERIFY(done.wait(30000));
+    QVERIFY(done.first().first().toBool());
+    QVERIFY(window_->document()->hasProject());
+    QCOMPARE(window_->document()->project().skinSource.fileName, std::string("chosen.obj"));
 }
 
 int main(int argc, char** argv) {
