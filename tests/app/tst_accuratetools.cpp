@@ -68,6 +68,21 @@ private:
     widgets::AccuratePanel* panel() { return window_->findChild<widgets::AccuratePanel*>(); }
     widgets::Viewport* viewport() { return window_->viewport(); }
     bool buildAccurate(int cells);
+    // Probe mode, pressed at the view's centre until the skin has moved 5 cm
+    // (the accurate model then has work to do); returns where, for the release.
+    QPoint pressIn() {
+        window_->coarseTools()->probeAction()->trigger();
+        gui::InteractiveProbe* probe = window_->coarseTools()->probe();
+        const QPoint centre(viewport()->width() / 2, viewport()->height() / 2);
+        QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
+        const std::vector<Eigen::Vector3d>& rest = window_->document()->project().skin.positions;
+        [&] {
+            QTRY_VERIFY_WITH_TIMEOUT(!probe->shownFrame().contactSet.empty() &&
+                                         maxDisplacement(probe->shownFrame().skin, rest) > 0.05,
+                                     5000);
+        }();
+        return centre;
+    }
     // With STAMPFORGE_TEST_SHOTS=DIR set, the window as it looks, for a person to check.
     void saveShot(const QString& name) {
         const QString shots = qEnvironmentVariable("STAMPFORGE_TEST_SHOTS");
@@ -242,15 +257,9 @@ void TestAccurateTools::solveWhilePressingShowsTheDetail() {
 
 void TestAccurateTools::longSolveCanBeCancelled() {
     QVERIFY(buildAccurate(12));
-    window_->coarseTools()->probeAction()->trigger();
-    gui::InteractiveProbe* probe = window_->coarseTools()->probe();
-    const QPoint centre(viewport()->width() / 2, viewport()->height() / 2);
-    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
-    // Pressed in far enough that the accurate model has work to do.
+    const QPoint centre = pressIn();
+    QVERIFY(!QTest::currentTestFailed());
     const std::vector<Eigen::Vector3d>& rest = window_->document()->project().skin.positions;
-    QTRY_VERIFY_WITH_TIMEOUT(!probe->shownFrame().contactSet.empty() &&
-                                 maxDisplacement(probe->shownFrame().skin, rest) > 0.05,
-                             5000);
     QSignalSpy done(tools()->solveJob(), &gui::AccurateSolveJob::finished);
     tools()->solveAction()->trigger();
     // Cancelled at once, as a user who clicked by mistake: the solver stops at its
@@ -280,14 +289,8 @@ void TestAccurateTools::undoDuringASolveDropsItsResult() {
     QVERIFY(buildAccurate(12));
     QVERIFY(window_->document()->project().accurate);
     // Pressed in, so that a result, if it were shown, would show detail.
-    window_->coarseTools()->probeAction()->trigger();
-    gui::InteractiveProbe* probe = window_->coarseTools()->probe();
-    const QPoint centre(viewport()->width() / 2, viewport()->height() / 2);
-    QTest::mousePress(viewport(), Qt::LeftButton, {}, centre);
-    const std::vector<Eigen::Vector3d>& rest = window_->document()->project().skin.positions;
-    QTRY_VERIFY_WITH_TIMEOUT(!probe->shownFrame().contactSet.empty() &&
-                                 maxDisplacement(probe->shownFrame().skin, rest) > 0.05,
-                             5000);
+    const QPoint centre = pressIn();
+    QVERIFY(!QTest::currentTestFailed());
     QSignalSpy done(tools()->solveJob(), &gui::AccurateSolveJob::finished);
     QSignalSpy logs(tools(), &gui::AccurateTools::logged);
     tools()->solveAction()->trigger();
