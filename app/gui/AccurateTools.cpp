@@ -1,5 +1,6 @@
 #include "AccurateTools.h"
 
+#include "ActionHint.h"
 #include "InteractiveProbe.h"
 #include "ProjectDocument.h"
 
@@ -85,7 +86,7 @@ void AccurateTools::refresh() {
     panel_->setEnabled(hasCoarse);
     panel_->showSetup(hasCoarse && p.accurate ? &*p.accurate : nullptr,
                       hasCoarse ? p.coarse->settings.material : ElasticMaterial{});
-    solve_->setEnabled(hasCoarse && p.accurate && !job_->running());
+    updateSolveAction();
     viewport_->clearDetail();
     if (!job_->running())
         panel_->showSolveIdle({}); // a solve's line belongs to the stage it solved
@@ -121,15 +122,26 @@ void AccurateTools::solve() {
     if (!job_->start(p, std::move(state)))
         return;
     solveGeneration_ = document_->generation();
-    solve_->setEnabled(false);
+    updateSolveAction();
     panel_->showSolveProgress(0, 1.0);
     emit logged(tr("Solving the accurate model (%1 elements, %2 skin vertices in contact) …")
                     .arg(p.accurate->grid.elementCount())
                     .arg(probe_->running() ? frame.contactSet.size() : 0));
 }
 
+// Enabled when there is something to solve and no solve running; else it says why.
+void AccurateTools::updateSolveAction() {
+    const Project& p = document_->project();
+    const bool hasCoarse = document_->hasProject() && p.coarse;
+    const QString reason =
+        job_->running() ? tr("A solve is running")
+        : !hasCoarse    ? tr("Needs a coarse grid: Build Coarse Grid in the Coarse Model dock")
+                        : tr("Needs an accurate grid: Build Accurate Grid in the Accurate Model dock");
+    enableWithReason(solve_, hasCoarse && p.accurate && !job_->running(), reason);
+}
+
 void AccurateTools::showResult(const AccurateSolveResult& result) {
-    solve_->setEnabled(document_->hasProject() && document_->project().accurate);
+    updateSolveAction();
     if (document_->generation() != solveGeneration_) {
         panel_->showSolveIdle({});
         emit logged(tr("The accurate solve's result was dropped: the project changed while it ran"));

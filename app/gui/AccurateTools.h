@@ -51,6 +51,7 @@ signals:
 
 private:
     void showResult(const AccurateSolveResult& result);
+    void updateSolveAction();
 
     ProjectDocument* document_;
     widgets::Viewport* viewport_;

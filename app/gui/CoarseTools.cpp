@@ -1,5 +1,6 @@
 #include "CoarseTools.h"
 
+#include "ActionHint.h"
 #include "CoarseEdit.h"
 #include "InteractiveProbe.h"
 #include "ProjectDocument.h"
@@ -76,8 +77,11 @@ CoarseTools::~CoarseTools() = default;
 
 void CoarseTools::refresh() {
     const bool has = document_->hasProject() && document_->project().coarse;
+    const QString reason = !document_->hasProject()
+                               ? tr("Needs a project: File ▸ New from Mesh or Open")
+                               : tr("Needs a coarse grid: Build Coarse Grid in the Coarse Model dock");
     for (QAction* a : group_->actions()) {
-        a->setEnabled(has);
+        enableWithReason(a, has, reason);
         if (!has)
             a->setChecked(false);
     }

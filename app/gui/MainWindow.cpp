@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "AccurateTools.h"
+#include "ActionHint.h"
 #include "CoarseTools.h"
 #include "GridPreview.h"
 #include "InteractiveProbe.h"
@@ -38,6 +39,7 @@
 #include <QPlainTextEdit>
 #include <QProgressDialog>
 #include <QScrollArea>
+#include <QStandardPaths>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -207,13 +209,17 @@ void MainWindow::createMenus() {
     saveAction_ = file->addAction(tr("&Save"), this, &MainWindow::save);
     saveAction_->setShortcut(QKeySequence::Save);
     saveAsAction_ = file->addAction(tr("Save &As…"), this, &MainWindow::saveAs);
-    saveAsAction_->setShortcut(QKeySequence::SaveAs);
+    // Not every platform theme defines Save As: Ctrl+Shift+S then.
+    saveAsAction_->setShortcuts(QKeySequence::keyBindings(QKeySequence::SaveAs).isEmpty()
+                                    ? QList<QKeySequence>{QKeySequence(tr("Ctrl+Shift+S"))}
+                                    : QKeySequence::keyBindings(QKeySequence::SaveAs));
     closeAction_ = file->addAction(tr("&Close Project"), this, [this] {
         if (maybeSave()) {
             document_->close();
             recovery_->discard();
         }
     });
+    closeAction_->setShortcut(QKeySequence(tr("Ctrl+W")));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -232,11 +238,17 @@ void MainWindow::createMenus() {
     fit->setShortcut(Qt::Key_F);
     using SV = widgets::Viewport::StandardView;
     QMenu* views = viewMenu_->addMenu(tr("Standard &Views"));
-    for (auto [name, view] : {std::pair{tr("&Front"), SV::Front}, {tr("&Back"), SV::Back},
-                              {tr("&Left"), SV::Left}, {tr("&Right"), SV::Right},
-                              {tr("&Top"), SV::Top}, {tr("B&ottom"), SV::Bottom},
-                              {tr("&Isometric"), SV::Isometric}})
-        views->addAction(name, viewport_, [this, v = view] { viewport_->setStandardView(v); });
+    struct Named {
+        QString name;
+        SV view;
+        const char* keys;
+    };
+    for (const Named& v : {Named{tr("&Front"), SV::Front, "Ctrl+1"}, Named{tr("&Back"), SV::Back, "Ctrl+2"},
+                           Named{tr("&Left"), SV::Left, "Ctrl+3"}, Named{tr("&Right"), SV::Right, "Ctrl+4"},
+                           Named{tr("&Top"), SV::Top, "Ctrl+5"}, Named{tr("B&ottom"), SV::Bottom, "Ctrl+6"},
+                           Named{tr("&Isometric"), SV::Isometric, "Ctrl+0"}})
+        views->addAction(v.name, viewport_, [this, view = v.view] { viewport_->setStandardView(view); })
+            ->setShortcut(QKeySequence(v.keys));
     viewMenu_->addSeparator();
     auto toggle = [this](const QString& name, bool on, auto slot) {
         QAction* a = viewMenu_->addAction(name);
@@ -281,8 +293,8 @@ void MainWindow::createMenus() {
     for (QAction* action : findChildren<QAction*>()) {
         const QString keys = action->shortcut().toString(QKeySequence::NativeText);
         const QString named = QStringLiteral("(%1)").arg(keys);
-        if (!keys.isEmpty() && !action->toolTip().endsWith(named))
-            action->setToolTip(action->toolTip() + " " + named);
+        if (!keys.isEmpty() && !ownToolTip(action).endsWith(named))
+            setOwnToolTip(action, ownToolTip(action) + " " + named);
     }
     updateRecentMenu();
 }
@@ -512,6 +524,7 @@ bool MainWindow::openProject(const QString& path) {
     recovery_->discard();
     addRecentFile(path);
     setLastFolder(path);
+    setProjectFolder(path);
     log(tr("Opened %1").arg(path));
     return true;
 }
@@ -553,6 +566,7 @@ bool MainWindow::saveProjectAs(const QString& path) {
     recovery_->discard();
     addRecentFile(path);
     setLastFolder(path);
+    setProjectFolder(path);
     log(tr("Saved %1").arg(path));
     return true;
 }
@@ -569,7 +583,7 @@ bool MainWindow::saveAs() {
     if (!document_->hasProject())
         return false;
     const QString suggested =
-        lastFolder() + "/" + QString::fromStdString(document_->project().name) + ".sfproj";
+        saveFolder() + "/" + QString::fromStdString(document_->project().name) + ".sfproj";
     QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggested,
                                                 tr(kProjectFilter));
     if (path.isEmpty())
@@ -702,6 +716,24 @@ void MainWindow::showError(const QString& title, const QString& message, const Q
 
 void MainWindow::log(const QString& line) {
     log_->appendPlainText(QDateTime::currentDateTime().toString("HH:mm:ss  ") + line);
+}
+
+// Where Save As starts: the folder of the last project saved or opened, else
+// the user's documents; never a folder the user cannot write to (a mesh's
+// folder, say /usr/share/..., is not a project folder).
+QString MainWindow::saveFolder() const {
+    for (const QString& folder :
+         {QSettings().value("lastProjectFolder").toString(),
+          QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation), QDir::homePath()}) {
+        const QFileInfo info(folder);
+        if (!folder.isEmpty() && info.isDir() && info.isWritable())
+            return info.absoluteFilePath();
+    }
+    return QDir::homePath();
+}
+
+void MainWindow::setProjectFolder(const QString& projectFile) {
+    QSettings().setValue("lastProjectFolder", QFileInfo(projectFile).absolutePath());
 }
 
 QString MainWindow::lastFolder() const {

@@ -72,6 +72,8 @@ public:
     QString unsavedChangesQuestion() const;
     // Shows the dock of the first stage that is not done (the Skin dock with no project).
     void showFirstOpenStage();
+    // Where Save As proposes to save (see MainWindow.cpp).
+    QString saveFolder() const;
 
     // Builds the coarse stage from the coarse panel's values, off the GUI thread.
     void buildCoarse();
@@ -114,6 +116,7 @@ private:
     void log(const QString& line);
     QString lastFolder() const;
     void setLastFolder(const QString& fileOrFolder);
+    void setProjectFolder(const QString& projectFile);
 
     ProjectDocument* document_;
     widgets::Viewport* viewport_;

@@ -2,6 +2,8 @@
 // save as, reopen; bad files leave the open work intact; crash recovery.
 #include "../core/MeshFixtures.h"
 
+#include "AccurateTools.h"
+#include "CoarseTools.h"
 #include "MainWindow.h"
 #include "ProjectDocument.h"
 #include "RecoveryStore.h"
@@ -19,6 +21,7 @@
 #include <QDockWidget>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -100,6 +103,8 @@ private slots:
     void firstLaunchShowsTheFirstOpenStage();
     void wordsFitTheSituation();
     void openOnAMeshImportsIt();
+    void disabledActionsSayWhy();
+    void saveAsStartsInAWritableProjectFolder();
 };
 
 void TestMainWindow::init() {
@@ -430,6 +435,52 @@ void TestMainWindow::openOnAMeshImportsIt() {
     QVERIFY(done.first().first().toBool());
     QVERIFY(window_->document()->hasProject());
     QCOMPARE(window_->document()->project().skinSource.fileName, std::string("chosen.obj"));
+}
+
+// A disabled tool says why, in its tooltip and its status tip, and says
+// nothing once it can be used; Save As, Close and the views have shortcuts.
+void TestMainWindow::disabledActionsSayWhy() {
+    QAction* probe = window_->coarseTools()->probeAction();
+    QAction* solve = window_->accurateTools()->solveAction();
+    QVERIFY(!probe->isEnabled() && !solve->isEnabled());
+    QVERIFY2(probe->statusTip().startsWith("Needs a project"), qPrintable(probe->statusTip()));
+    QVERIFY(probe->toolTip().contains(probe->statusTip()));
+    QVERIFY(window_->openProject(projectFile("why")));
+    QVERIFY2(probe->statusTip().startsWith("Needs a coarse grid"), qPrintable(probe->statusTip()));
+    QVERIFY2(solve->statusTip().startsWith("Needs a coarse grid"), qPrintable(solve->statusTip()));
+    QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
+    window_->buildCoarse();
+    QVERIFY(built.wait(30000));
+    QVERIFY(probe->isEnabled());
+    QVERIFY(probe->statusTip().isEmpty());
+    QVERIFY2(!probe->toolTip().contains("Needs"), qPrintable(probe->toolTip()));
+    QVERIFY2(probe->toolTip().endsWith("(P)"), qPrintable(probe->toolTip()));
+    QVERIFY2(solve->statusTip().startsWith("Needs an accurate grid") || solve->isEnabled(),
+             qPrintable(solve->statusTip()));
+    QStringList missing;
+    for (const QString& text : {QString("Save &As…"), QString("&Close Project"), QString("&Front")}) {
+        bool found = false;
+        for (QAction* a : window_->findChildren<QAction*>())
+            found = found || (a->text() == text && !a->shortcut().isEmpty());
+        if (!found)
+            missing << text;
+    }
+    QVERIFY2(missing.isEmpty(), qPrintable(missing.join(", ")));
+}
+
+// A mesh imported from a folder the user cannot write to does not make that
+// folder Save As's proposal; a project saved somewhere does.
+void TestMainWindow::saveAsStartsInAWritableProjectFolder() {
+    QSettings().remove("lastProjectFolder");
+    QSignalSpy done(window_.get(), &gui::MainWindow::importFinished);
+    window_->importMesh(STAMPFORGE_SOURCE_DIR "/resources/samples/bumpy-capsule.obj");
+    QVERIFY(done.wait(30000));
+    const QString proposed = window_->saveFolder();
+    QVERIFY2(QFileInfo(proposed).isWritable(), qPrintable(proposed));
+    QVERIFY2(!proposed.startsWith(STAMPFORGE_SOURCE_DIR "/resources"), qPrintable(proposed));
+    const QString saved = dir_.filePath("kept.sfproj");
+    QVERIFY(window_->saveProjectAs(saved));
+    QCOMPARE(window_->saveFolder(), QFileInfo(saved).absolutePath());
 }
 
 int main(int argc, char** argv) {
