@@ -153,6 +153,9 @@ void TestSupports::bottomSlabOfAThinBodyIsRefused() {
     QCOMPARE(heldNodes(plate, {bottomSupport()}, plate, UpAxis::PlusY).size(),
              std::size_t(7 * 2 * 2));
     QVERIFY_THROWS_EXCEPTION(InvalidParameter, bottomSupport(-0.1));
+    // A height beyond any grid (a file's 1e300, say) holds the whole body: refused.
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter,
+                             heldNodes(plate, {bottomSupport(1e300)}, plate, UpAxis::PlusY));
 }
 
 void TestSupports::heldPointsByHand() {

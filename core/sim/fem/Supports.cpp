@@ -41,13 +41,8 @@ std::string SupportRegion::name() const {
 std::string SupportRegion::describe() const {
     if (kind == Kind::Box)
         return "box " + vectorText(a) + " to " + vectorText(b);
-    if (kind == Kind::Bottom) {
-        if (height == 0.0)
-            return "bottom slab, one coarse cell high";
-        char text[64];
-        std::snprintf(text, sizeof text, "bottom slab, %g m high (whole coarse cells)", height);
-        return text;
-    }
+    if (kind == Kind::Bottom)
+        return name() + " high, in whole coarse cells from the coarse grid's lowest nodes";
     return "half-space through " + vectorText(a) + " with normal " + vectorText(b);
 }
 
@@ -93,7 +88,8 @@ SupportRegion worldRegion(const SupportRegion& region, const HexGrid& coarse, Up
         lowest = std::min(lowest, heightOf(n, up));
         highest = std::max(highest, heightOf(n, up));
     }
-    const int cells = std::max(1, int(std::lround(region.height / coarse.cellSize)));
+    // (A height of more cells than any grid has is capped, not overflowed.)
+    const int cells = std::max(1, int(std::lround(std::min(region.height / coarse.cellSize, 1e9))));
     const int bodyCells = int(std::lround((highest - lowest) / coarse.cellSize));
     if (cells >= bodyCells)
         throw InvalidParameter(
