@@ -123,6 +123,14 @@ void TestMainWindow::testDefaults() {
     for (const char* dock : {"workflowDock", "propertiesDock", "logDock"})
         QVERIFY2(window_->findChild<QDockWidget*>(dock), dock);
     QVERIFY(window_->windowTitle().contains("no project"));
+    // Stages this build does not have do not look like stages one can do.
+    auto* workflow = window_->findChild<widgets::WorkflowPanel*>();
+    for (auto stage : {widgets::WorkflowPanel::Stage::Paths, widgets::WorkflowPanel::Stage::Preview})
+        QCOMPARE(workflow->state(stage), widgets::WorkflowPanel::State::Unavailable);
+    QVERIFY(workflow->item(3)->text().endsWith("not yet"));
+    QVERIFY(workflow->item(3)->toolTip().contains("Not in this build yet"));
+    QCOMPARE(workflow->state(widgets::WorkflowPanel::Stage::Coarse),
+             widgets::WorkflowPanel::State::NotStarted);
 }
 
 void TestMainWindow::openProjectShowsTheMesh() {

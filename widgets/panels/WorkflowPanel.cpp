@@ -1,6 +1,8 @@
 #include "WorkflowPanel.h"
 
 #include <QApplication>
+#include <QIcon>
+#include <QPixmap>
 #include <QStyle>
 
 namespace sf::widgets {
@@ -22,6 +24,8 @@ constexpr StageText kStages[] = {
 };
 
 constexpr int kStateRole = Qt::UserRole + 1;
+// The stages from here on are not in this build yet (training and the run time).
+constexpr WorkflowPanel::Stage kFirstUnavailable = WorkflowPanel::Stage::Paths;
 
 } // namespace
 
@@ -34,7 +38,9 @@ WorkflowPanel::WorkflowPanel(QWidget* parent) : QListWidget(parent) {
         item->setToolTip(tr(s.tooltip));
     }
     for (int i = 0; i < count(); ++i)
-        setState(static_cast<Stage>(i), State::NotStarted);
+        setState(static_cast<Stage>(i), static_cast<Stage>(i) >= kFirstUnavailable
+                                            ? State::Unavailable
+                                            : State::NotStarted);
     connect(this, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row >= 0)
             emit stageSelected(static_cast<Stage>(row));
@@ -59,10 +65,22 @@ void WorkflowPanel::setState(Stage stage, State state, const QString& detail) {
         it->setIcon(style->standardIcon(QStyle::SP_DialogNoButton));
         status = tr("not started");
         break;
+    case State::Unavailable: {
+        QPixmap blank(iconSize()); // keeps the names in line with the others
+        blank.fill(Qt::transparent);
+        it->setIcon(QIcon(blank));
+        status = tr("not yet"); // short: the dock is narrow; the tooltip says more
+        break;
+    }
     }
     it->setData(kStateRole, static_cast<int>(state));
     it->setText(tr(s.name) + "  —  " + status);
-    it->setToolTip(tr(s.tooltip) + (detail.isEmpty() ? QString() : "\n" + detail));
+    it->setForeground(palette().brush(state == State::Unavailable ? QPalette::Disabled : QPalette::Normal,
+                                      QPalette::Text));
+    const QString note = state == State::Unavailable
+                             ? tr("Not in this build yet: it comes with the training stage.")
+                             : detail;
+    it->setToolTip(tr(s.tooltip) + (note.isEmpty() ? QString() : "\n" + note));
 }
 
 WorkflowPanel::State WorkflowPanel::state(Stage stage) const {

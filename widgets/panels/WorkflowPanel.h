@@ -1,6 +1,8 @@
 #pragma once
 // The workflow down the left of the window: the seven stages of the pipeline,
-// each done, stale or not started. Clicking a stage selects it.
+// each done, stale, not started, or not available in this build (greyed, and
+// saying so, so that it does not look like a stage one can do). Clicking a
+// stage selects it.
 
 #include <QListWidget>
 
@@ -10,7 +12,7 @@ class WorkflowPanel : public QListWidget {
     Q_OBJECT
 public:
     enum class Stage { Mesh, Coarse, Accurate, Paths, Train, Stamps, Preview };
-    enum class State { NotStarted, Done, Stale };
+    enum class State { NotStarted, Done, Stale, Unavailable };
 
     explicit WorkflowPanel(QWidget* parent = nullptr);
 
