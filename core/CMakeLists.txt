@@ -40,6 +40,7 @@ add_library(stampforge_core STATIC
   sim/coarse/RestPreconditioner.cpp
   sim/coarse/CoarseModel.cpp
   sim/coarse/CoarseStep.cpp
+  sim/coarse/StepResponse.cpp
   # sim/contact: the probe against the coarse skin
   sim/contact/SkinTriangleIndex.cpp
   sim/contact/ProbeContact.cpp

@@ -149,6 +149,7 @@ private slots:
     void toolSmallerThanTheTriangles();
     void generatedPressOnACoarseMesh();
     void slowPressForceRises();
+    void heldPressForceIsWhatTheSupportsHold();
     void contactAllocatesNothingOnceGrown();
     void fastToolDoesNotEndInside();
     void contactPointOnTheReferenceSkin_data();
@@ -370,6 +371,47 @@ void TestProbeContact::slowPressForceRises() {
     QVERIFY2(worstDrop <= 0.02 * peak, qPrintable(QString("drop %1 of peak %2").arg(worstDrop).arg(peak)));
 }
 
+// A 5 cm ball (E 30 kPa, nu 0.45) held on its bottom slab, pressed 2 mm at
+// its top by a 2 cm tool and held for 3 s. At rest, the elastic forces of the
+// free nodes balance the contact and those of the fixed nodes the supports,
+// so the tool force must equal the supports' reaction, minus the sum of the
+// fixed nodes' elastic forces (an independent figure: the model's own forces
+// at its rest state, not the contact's account of its pushes): within 2%.
+// And Hertz: two spheres, one rigid, F = 4/3 E* sqrt(R) d^1.5 with
+// E* = E / (1 - nu^2), 1/R = 1/0.05 + 1/0.02: 0.54 N. A ball on a bonded
+// slab, meshed by 6 coarse cells, is not Hertz's half-spaces, so the band is a
+// factor of 2 either way: it catches a force of the wrong scale (the
+// mass-weighted correction's m dx / h^2 reported 0.023 N here).
+void TestProbeContact::heldPressForceIsWhatTheSupportsHold() {
+    const IndexedMesh skin = test::icosphere(3, 0.05);
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 6;
+    const HexGrid grid = buildHexGrid(skin, options).grid;
+    CoarseSettings settings;
+    settings.fixedNodes = heldNodes(grid, {bottomSupport()}, grid, UpAxis::PlusZ);
+    settings.sleepSpeed = 0.0; // rest is measured, not assumed
+    QCOMPARE(settings.material.youngsModulus, 3e4);
+    QCOMPARE(settings.material.poissonRatio, 0.45);
+    const double toolRadius = 0.02, depth = 0.002;
+    ProbeSimulation sim(grid, settings, skin, toolRadius);
+    const Eigen::Vector3d touching(0, 0, 0.05 + toolRadius);
+    const int in = 40, hold = int(3.0 / settings.timeStep);
+    ProbeFrame frame;
+    for (int f = 1; f <= in + hold; ++f)
+        frame = sim.advance(at(touching - Eigen::Vector3d(0, 0, depth * std::min(1.0, double(f) / in))));
+    QVERIFY(frame.contactVertices > 0);
+    QVERIFY2(sim.model().kineticEnergy() < 1e-12, qPrintable(QString::number(sim.model().kineticEnergy())));
+    Eigen::Vector3d supports = Eigen::Vector3d::Zero();
+    for (int node : settings.fixedNodes)
+        supports -= sim.model().elasticForces().segment<3>(3 * node);
+    const double nu = 0.45, E = 3e4, R = 1.0 / (1.0 / 0.05 + 1.0 / toolRadius);
+    const double hertz = 4.0 / 3.0 * E / (1 - nu * nu) * std::sqrt(R) * std::pow(depth, 1.5);
+    qInfo("tool force %.4f N, supports %.4f N, Hertz %.4f N", frame.toolForce.z(), supports.z(), hertz);
+    QVERIFY2((frame.toolForce - supports).norm() < 0.02 * supports.norm(),
+             qPrintable(QString("%1 vs %2").arg(frame.toolForce.z()).arg(supports.z())));
+    QVERIFY(frame.toolForce.z() > 0.5 * hertz && frame.toolForce.z() < 2.0 * hertz);
+}
+
 // A press, its hold and a slide, twice: the second time every buffer of the
 // contact (candidates, probes, touches, the kept query) has grown to what the
 // first needed, and the frames allocate nothing, the frames that query the
@@ -394,13 +436,17 @@ void TestProbeContact::contactAllocatesNothingOnceGrown() {
 }
 
 // 10 m/s straight down into the block, 5 cm a frame, to 3 cm inside its top:
-// the skin goes ahead of the tool, whose centre is never inside the skin.
+// the skin goes ahead of the tool, whose centre is never inside the skin. The
+// skin leaves the frame of the impact at the tool's speed, so when the tool
+// stops it runs on for a frame and comes back: out of contact for at most one
+// frame of the hold, and in contact from then on.
 void TestProbeContact::fastToolDoesNotEndInside() {
     const Block block;
     ProbeSimulation sim(block.grid, block.settings, block.skin, 0.01);
     std::vector<ToolPose> poses;
     for (double z = 0.17; z > 0.07 + 1e-9; z -= 0.05)
         poses.push_back(at({0.1, 0.05, z}));
+    const std::size_t impact = poses.size(); // the first frame at 3 cm inside
     for (int hold = 0; hold < 20; ++hold)
         poses.push_back(at({0.1, 0.05, 0.07}));
     QVERIFY((poses[1].position - poses[0].position).norm() / block.settings.timeStep >= 10.0);
@@ -411,7 +457,7 @@ void TestProbeContact::fastToolDoesNotEndInside() {
         sim.skinPositions(deformed);
         QVERIFY2(!test::insideSkin(deformed, block.skin.triangles, poses[f].position),
                  qPrintable(QString("frame %1").arg(f)));
-        if (poses[f].position.z() < 0.1)
+        if (f == impact || f > impact + 1)
             QVERIFY2(frame.contactVertices > 0, qPrintable(QString("frame %1").arg(f)));
     }
 }

@@ -216,22 +216,14 @@ void TestTandem::supportsMustHoldTheSameSkin() {
 
 // Both models on one grid, of one material, in the linear regime (the tool
 // 2e-5 m into a 5 cm ball, held 3 s): the accurate element linearised is the
-// coarse one (selective reduced, tst_neohookean), so if the coarse model came
-// to rest in elastic equilibrium with forces on the touched triangles only,
-// the accurate model's constraint on their vertices would give back the
-// coarse skin: detail below 1e-3 of the displacement (the models' difference
-// is second order in the strain, 1e-4 here).
-//
-// It does not, and the accurate model is not the reason: the coarse model's
-// contact is a position correction after each implicit step, weighted by the
-// inverse masses, and its fixed point under a held tool is the equilibrium of
-// the elastic forces with extra forces of the form (1 + beta / h) K M^-1 A^T
-// lambda: the step's own motion into the tool, which the correction takes
-// back only along the contact's directions. Measured here: detail 9.5% of the
-// displacement at h = 0.01 s, beta = 0.01 s; 9.1% with beta = 0; 5.2% and 1.1%
-// at h = 3e-3 and 1e-3 s with beta = 0; unchanged over a 15 s hold. So the
-// detail stored today contains the coarse contact's own bias, and this check
-// fails until the coarse contact rests in equilibrium (expected failure).
+// coarse one (selective reduced, tst_neohookean), and the coarse model comes
+// to rest in elastic equilibrium with forces at the contact vertices only
+// (StepResponse), so the accurate model's constraint on those vertices gives
+// back the coarse skin: detail below 1e-3 of the displacement (the models'
+// difference is second order in the strain, 1e-4 here). With the contact's
+// corrections on the nodes under the touched points alone (mass-weighted, as
+// an explicit step would take them) it was 8.2e-2: the rest state then holds
+// the stiffness forces of each step's motion into the tool as well.
 void TestTandem::sameGridAndLinearRegimeLeaveNoDetail() {
     Scene s = ballScene(false);
     s.accurateGrid = buildNestedHexGrid(s.skin, s.coarseGrid, 1, HexGridOptions{}).grid;
@@ -258,8 +250,6 @@ void TestTandem::sameGridAndLinearRegimeLeaveNoDetail() {
     qInfo("%zu in contact: detail %.3e m, coarse skin moved %.3e m (ratio %.2e)",
           frame->contactVertices.size(), detail, moved, detail / moved);
     QVERIFY(moved > 0.5 * depth);
-    QEXPECT_FAIL("", "the coarse contact's fixed point is not an elastic equilibrium (see above)",
-                 Continue);
     QVERIFY2(detail < 1e-3 * moved, qPrintable(QString::number(detail / moved)));
 }
 

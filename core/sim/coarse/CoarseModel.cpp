@@ -5,6 +5,7 @@
 #include "common/Error.h"
 #include "sim/coarse/CorotationalHexes.h"
 #include "sim/coarse/RestPreconditioner.h"
+#include "sim/coarse/StepResponse.h"
 
 #include <string>
 
@@ -64,6 +65,7 @@ CoarseModel::CoarseModel(const HexGrid& grid, const CoarseSettings& settings)
     hexes_ = std::make_unique<CorotationalHexes>(
         grid, settings_.material, settings_.volumeIntegration, settings_.youngsModuli);
     preconditioner_ = std::make_unique<RestPreconditioner>();
+    response_ = std::make_unique<StepResponse>(nodeCount_, fixed_);
     x0_ = flatten(grid.nodes);
     size_ = boundingDiagonal(grid.nodes);
     mass_ = hexes_->lumpedMass(nodeCount_, settings_.material.density);

@@ -22,13 +22,16 @@
 #include "sim/fem/Material.h"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace sf {
 
 class CorotationalHexes;
 class RestPreconditioner;
+class StepResponse;
 
 inline constexpr ParameterInfo kTimeStep{
     .key = "time_step",
@@ -142,6 +145,13 @@ public:
     // Position-based contact after a step: moves to x and adds (x - x_old) / h of
     // the last step to the velocities, so that momentum follows the correction.
     void correctPositions(const Eigen::VectorXd& x);
+    // How the step's own system spreads the contact's position corrections
+    // `dx` to the whole grid (StepResponse; `vertices`: the contact vertices,
+    // rows of the skin's embedding `weights`): the move, into `move`, and the
+    // force that makes it. Nothing if no contact vertex has a free node.
+    std::optional<Eigen::Vector3d> respondToCorrection(
+        const Eigen::VectorXd& dx, const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights,
+        const std::vector<int>& vertices, Eigen::VectorXd& move);
 
     // At the current positions (computed on demand, once per change).
     const Eigen::VectorXd& elasticForces() const;
@@ -193,6 +203,7 @@ private:
     double size_ = 0.0; // rest bounding-box diagonal
     std::unique_ptr<CorotationalHexes> hexes_;
     std::unique_ptr<RestPreconditioner> preconditioner_;
+    std::unique_ptr<StepResponse> response_; // A0^-1's columns at the contact, cached
     double factoredStep_ = 0.0; // h of the factor; 0: refactor
     double massCoefficient_ = 0.0, stiffnessCoefficient_ = 0.0;
 

@@ -3,6 +3,7 @@
 #include "sim/coarse/CoarseModel.h"
 #include "sim/coarse/CorotationalHexes.h"
 #include "sim/coarse/RestPreconditioner.h"
+#include "sim/coarse/StepResponse.h"
 
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -57,6 +58,18 @@ void CoarseModel::refactor(double h) {
             eliminated[std::size_t(3 * node + i)] = fixed_[std::size_t(node)];
     preconditioner_->factorize(A, eliminated, massCoefficient_ * mass_.minCoeff());
     factoredStep_ = h;
+    response_->reset(fixed_);
+}
+
+// The contact's corrections after the last step, spread by that step's system.
+std::optional<Eigen::Vector3d> CoarseModel::respondToCorrection(
+    const Eigen::VectorXd& dx, const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights,
+    const std::vector<int>& vertices, Eigen::VectorXd& move) {
+    const double h = lastStep_ > 0.0 ? lastStep_ : settings_.timeStep;
+    if (h != factoredStep_)
+        refactor(h);
+    return response_->spread(*preconditioner_, hexes_->nodeRotations(), h, dx, weights, vertices,
+                             move);
 }
 
 // Fixed nodes stay (v+ = 0) unless prescribed; a prescription reaches its target

@@ -100,6 +100,9 @@ ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embeddi
       pushTravel_(elements.size(), 0.0),
       elementNodes_(elements.size()), vertexPosition_(restSkin.positions.size()), vertexStamp_(restSkin.positions.size(), 0),
       previousX_(3 * nodeMass_.size()) {
+    nodeMoved_.assign(nodeMass_.size(), 0);
+    correction_.setZero(3 * Eigen::Index(nodeMass_.size()));
+    move_.setZero(3 * Eigen::Index(nodeMass_.size()));
     vertexNeighbours(restSkin, neighbourStart_, neighbours_);
     restShape_.reserve(restSkin.triangles.size());
     for (std::size_t t = 0; t < restSkin.triangles.size(); ++t) {
@@ -240,7 +243,11 @@ void ProbeContact::movePoint(Eigen::VectorXd& x, const std::array<int, 3>& trian
             continue;
         const double share = c / nodeMass_[std::size_t(node)] / denominator;
         x.segment<3>(3 * node) += share * delta;
-        impulse_ += nodeMass_[std::size_t(node)] * share * delta;
+        correction_.segment<3>(3 * node) += share * delta;
+        if (nodeMoved_[std::size_t(node)] != frameStart_) {
+            nodeMoved_[std::size_t(node)] = frameStart_;
+            movedNodes_.push_back(node);
+        }
         if (share == 0.0) // a corner the point does not weigh: unmoved
             continue;
         const double move = std::abs(share) * size;
@@ -390,19 +397,38 @@ bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vecto
     return true;
 }
 
-void ProbeContact::summarise(double h) {
+// The frame's corrections as the grid takes them (see setResponse), and the
+// force of the object on the tool: minus the force that made them.
+void ProbeContact::respond(Eigen::VectorXd& x, double h) {
+    state_.toolForce.setZero();
+    if (movedNodes_.empty())
+        return;
+    const std::optional<Eigen::Vector3d> force =
+        response_ ? response_(correction_, state_.vertices, move_) : std::nullopt;
+    if (force) {
+        x += move_ - correction_;
+        state_.toolForce = -*force;
+    } else {
+        Eigen::Vector3d impulse = Eigen::Vector3d::Zero();
+        for (int node : movedNodes_)
+            impulse += nodeMass_[std::size_t(node)] * correction_.segment<3>(3 * node);
+        state_.toolForce = -impulse / (h * h);
+    }
+    for (int node : movedNodes_)
+        correction_.segment<3>(3 * node).setZero();
+    movedNodes_.clear();
+}
+
+void ProbeContact::summarise() {
     state_.vertices.clear();
     state_.triangles.clear();
     state_.maxPenetration = 0.0;
     state_.touchedArea = 0.0;
-    state_.toolForce.setZero();
     state_.contactPoint.setZero();
     state_.normal.setZero();
     state_.contactTriangle = -1;
     if (touches_.empty())
         return;
-    // The object's reaction on the tool: minus the impulse of the corrections.
-    state_.toolForce = -impulse_ / (h * h);
     ++mark_;
     Eigen::Vector3d centre = Eigen::Vector3d::Zero(), byDepth = Eigen::Vector3d::Zero();
     double depthSum = 0.0;
@@ -492,7 +518,6 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
     touches_.clear();
     ++mark_;
     frameStart_ = ++clock_;
-    impulse_.setZero();
     // The candidates kept, or the tool near the grid's box: a query.
     const double slack = kQuerySlack * tool.radius;
     bool near = candidatesHold(x, middle, reach, slack);
@@ -528,7 +553,8 @@ const ContactState& ProbeContact::resolve(Eigen::VectorXd& x, const SphereTool& 
             }
         }
     }
-    summarise(h);
+    summarise();
+    respond(x, h);
     previousX_ = x;
     havePrevious_ = true;
     return state_;

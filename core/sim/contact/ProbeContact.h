@@ -12,6 +12,12 @@
 // correction and slides otherwise. Corrections change positions only; the
 // caller turns them into velocities (dx / h) so momentum follows.
 //
+// How the corrections reach the rest of the grid is the caller's to say
+// (setResponse): ProbeSimulation spreads them as the coarse step's own system
+// would (StepResponse), and the tool force is the force that makes that move.
+// Without a response only the nodes under the touched points move, and the
+// tool force is minus their mass times the correction over h^2.
+//
 // Skin within 1% of the radius outside the sphere counts as touching (a
 // contact offset) without being pushed.
 //
@@ -30,6 +36,8 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 namespace sf {
@@ -105,6 +113,13 @@ public:
     // radius of a disc of the touched area). Written into `out`, sorted.
     void footprint(double margin, std::vector<int>& out);
 
+    // The frame's corrections `dx` (3 N) and the contact vertices -> the move
+    // of every node (into `move`, 3 N) and the force on the body that makes
+    // it; nothing to keep the corrections as they are.
+    using Response = std::function<std::optional<Eigen::Vector3d>(
+        const Eigen::VectorXd& dx, const std::vector<int>& vertices, Eigen::VectorXd& move)>;
+    void setResponse(Response response) { response_ = std::move(response); }
+
     // Forget the skin's previous positions (after a reset or a teleport).
     void reset() {
         havePrevious_ = false;
@@ -161,7 +176,8 @@ private:
                       const Eigen::Vector3d& stepMotion, const Eigen::Vector3d* frameMotion);
     void movePoint(Eigen::VectorXd& x, const std::array<int, 3>& triangle,
                    const Eigen::Vector3d& barycentric, const Eigen::Vector3d& delta);
-    void summarise(double h);
+    void respond(Eigen::VectorXd& x, double h);
+    void summarise();
 
     const IndexedMesh& skin_;
     const Embedding& embedding_;
@@ -204,7 +220,12 @@ private:
     std::vector<ElementNodes> elementNodes_;      // per element, when copied
     std::vector<Eigen::Vector3d> vertexPosition_; // deformed skin vertices, when computed
     std::vector<std::uint64_t> vertexStamp_;      // ... at this tick
-    Eigen::Vector3d impulse_ = Eigen::Vector3d::Zero(); // sum of mass times correction, this frame
+    // This frame's corrections: the nodes moved, in order, and by how much (3 N,
+    // zero elsewhere); the response's move of every node.
+    std::vector<int> movedNodes_;
+    std::vector<std::uint64_t> nodeMoved_; // frameStart_ of the frame that last moved it
+    Eigen::VectorXd correction_, move_;
+    Response response_;
     Eigen::VectorXd previousX_;     // node positions after the last frame
     bool havePrevious_ = false;
 };

@@ -36,6 +36,10 @@ ProbeSimulation::ProbeSimulation(const HexGrid& grid, const CoarseSettings& sett
       embedding_(embedPoints(skin.positions, grid)),
       contact_(skin_, embedding_, elements_, nodeMasses(model_), fixedFlags(model_), contact) {
     tool_.radius = radiusChecked(toolRadius);
+    contact_.setResponse([this](const Eigen::VectorXd& dx, const std::vector<int>& vertices,
+                                Eigen::VectorXd& move) {
+        return model_.respondToCorrection(dx, embedding_.weights, vertices, move);
+    });
 }
 
 // A frame can be skipped when the model slept through its step (so nothing

@@ -1,0 +1,232 @@
+#include "sim/coarse/StepResponse.h"
+
+#include "sim/coarse/RestPreconditioner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sf {
+namespace {
+
+// The cache's size: at most some 4 million doubles (32 MB) of columns, and
+// never fewer than a contact's worth of nodes.
+int slotCapacity(int nodeCount) {
+    return std::max(64, int(4'000'000 / (9 * std::max(1, nodeCount))));
+}
+
+// Directions of W's row space whose squared singular value is below this
+// fraction of the largest are dropped: forces there would take the contact
+// vertices' forces to cancel almost exactly (and at 0, none can make them).
+constexpr double kRankTolerance = 1e-10;
+
+// G = P L L^T P^T for the symmetric positive semi-definite G (overwritten),
+// stopping at the first pivot below `tolerance` times the largest: writes the
+// k x r factor P L into `basis` and returns the rank r.
+Eigen::Index pivotedCholesky(Eigen::Ref<Eigen::MatrixXd> G, Eigen::Ref<Eigen::MatrixXd> basis,
+                             double tolerance) {
+    const Eigen::Index k = G.rows();
+    basis.setZero();
+    const double largest = G.diagonal().maxCoeff();
+    Eigen::Index r = 0;
+    for (; r < k; ++r) {
+        Eigen::Index p = 0;
+        const double pivot = G.diagonal().maxCoeff(&p);
+        if (!(pivot > tolerance * largest))
+            break;
+        // Column r of L: G's column p over sqrt(pivot); then G -= l l^T.
+        const double s = std::sqrt(pivot);
+        for (Eigen::Index i = 0; i < k; ++i)
+            basis(i, r) = G(i, p) / s;
+        for (Eigen::Index j = 0; j < k; ++j)
+            for (Eigen::Index i = 0; i < k; ++i)
+                G(i, j) -= basis(i, r) * basis(j, r);
+    }
+    return r;
+}
+
+// In-place Cholesky factor S = L L^T (lower triangle); false if S is not
+// positive definite.
+bool cholesky(Eigen::Ref<Eigen::MatrixXd> S) {
+    for (Eigen::Index j = 0; j < S.rows(); ++j) {
+        double d = S(j, j) - S.row(j).head(j).squaredNorm();
+        if (!(d > 0.0))
+            return false;
+        d = std::sqrt(d);
+        S(j, j) = d;
+        for (Eigen::Index i = j + 1; i < S.rows(); ++i)
+            S(i, j) = (S(i, j) - S.row(i).head(j).dot(S.row(j).head(j))) / d;
+    }
+    return true;
+}
+
+// y = S^-1 y with S's Cholesky factor (lower triangle).
+void choleskySolve(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::VectorXd> y) {
+    const Eigen::Index n = L.rows();
+    for (Eigen::Index i = 0; i < n; ++i)
+        y[i] = (y[i] - L.row(i).head(i).dot(y.head(i))) / L(i, i);
+    for (Eigen::Index i = n - 1; i >= 0; --i)
+        y[i] = (y[i] - L.col(i).tail(n - 1 - i).dot(y.tail(n - 1 - i))) / L(i, i);
+}
+
+// Grows `m` to at least rows x cols, never shrinks it: the frames that follow
+// a smaller contact allocate nothing.
+void reserve(Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols) {
+    if (m.rows() < rows || m.cols() < cols)
+        m.resize(std::max(rows, m.rows()), std::max(cols, m.cols()));
+}
+void reserve(Eigen::VectorXd& v, Eigen::Index size) {
+    if (v.size() < size)
+        v.resize(size);
+}
+
+} // namespace
+
+StepResponse::StepResponse(int nodeCount, const std::vector<bool>& fixed)
+    : nodeCount_(nodeCount), fixed_(fixed), slot_(std::size_t(nodeCount), -1),
+      unit_(Eigen::VectorXd::Zero(3 * Eigen::Index(nodeCount))),
+      column_(3 * Eigen::Index(nodeCount)), nodeMark_(std::size_t(nodeCount), -1),
+      combined_(3 * Eigen::Index(nodeCount)) {}
+
+void StepResponse::reset(const std::vector<bool>& fixed) {
+    fixed_ = fixed;
+    std::fill(slot_.begin(), slot_.end(), -1);
+    slots_ = 0;
+    vertices_.clear();
+    rank_ = 0;
+}
+
+// `node`'s three columns of A0^-1, computed on first use.
+void StepResponse::slotOf(const RestPreconditioner& restSystem, int node) {
+    int& slot = slot_[std::size_t(node)];
+    if (slot >= 0)
+        return;
+    if (3 * (slots_ + 1) > columns_.cols())
+        columns_.conservativeResize(3 * Eigen::Index(nodeCount_),
+                                    std::max<Eigen::Index>(24, 2 * columns_.cols()));
+    slot = slots_++;
+    for (int i = 0; i < 3; ++i) {
+        unit_[3 * node + i] = 1.0;
+        restSystem.apply(unit_, column_);
+        unit_[3 * node + i] = 0.0;
+        columns_.col(3 * slot + i) = column_;
+    }
+}
+
+// K, Q and the factor of Q^T C_KK Q for the contact vertices in sorted_.
+void StepResponse::prepare(const RestPreconditioner& restSystem,
+                           const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights) {
+    vertices_ = sorted_;
+    for (int node : nodes_)
+        nodeMark_[std::size_t(node)] = -1;
+    nodes_.clear();
+    for (int v : vertices_)
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(weights, v); it; ++it)
+            if (!fixed_[std::size_t(it.col())] && nodeMark_[std::size_t(it.col())] < 0) {
+                nodeMark_[std::size_t(it.col())] = 0;
+                nodes_.push_back(int(it.col()));
+            }
+    std::sort(nodes_.begin(), nodes_.end());
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+        nodeMark_[std::size_t(nodes_[i])] = int(i);
+    rank_ = 0;
+    if (nodes_.empty())
+        return;
+    const Eigen::Index k = Eigen::Index(nodes_.size());
+    const auto fresh = std::count_if(nodes_.begin(), nodes_.end(),
+                                     [&](int node) { return slot_[std::size_t(node)] < 0; });
+    if (slots_ + fresh > slotCapacity(nodeCount_)) {
+        std::fill(slot_.begin(), slot_.end(), -1);
+        slots_ = 0;
+    }
+    for (int node : nodes_)
+        slotOf(restSystem, node);
+    // G = W^T W over K, then Q = P L from G's pivoted Cholesky factor: a basis
+    // of G's range, which is W's row space.
+    reserve(gram_, k, k);
+    auto G = gram_.topLeftCorner(k, k);
+    G.setZero();
+    for (int v : vertices_)
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator a(weights, v); a; ++a)
+            for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator b(weights, v); b; ++b) {
+                const int i = nodeMark_[std::size_t(a.col())], j = nodeMark_[std::size_t(b.col())];
+                if (i >= 0 && j >= 0)
+                    G(i, j) += a.value() * b.value();
+            }
+    reserve(basis_, k, k);
+    rank_ = pivotedCholesky(G, basis_.topLeftCorner(k, k), kRankTolerance);
+    const auto Q = basis_.topLeftCorner(k, rank_);
+    // S = (Q x I3)^T C_KK (Q x I3), by 3 x 3 blocks: T = C_KK (Q x I3) first.
+    reserve(product_, 3 * k, 3 * rank_);
+    auto T = product_.topLeftCorner(3 * k, 3 * rank_);
+    T.setZero();
+    for (Eigen::Index m = 0; m < k; ++m) {
+        const auto column = columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(m)])], 3);
+        for (Eigen::Index i = 0; i < k; ++i) {
+            const Eigen::Matrix3d Cim = column.middleRows(3 * nodes_[std::size_t(i)], 3);
+            for (Eigen::Index l = 0; l < rank_; ++l)
+                T.block<3, 3>(3 * i, 3 * l) += Q(m, l) * Cim;
+        }
+    }
+    reserve(system_, 3 * rank_, 3 * rank_);
+    auto S = system_.topLeftCorner(3 * rank_, 3 * rank_);
+    S.setZero();
+    for (Eigen::Index j = 0; j < rank_; ++j)
+        for (Eigen::Index i = 0; i < k; ++i)
+            for (Eigen::Index l = 0; l < rank_; ++l)
+                S.block<3, 3>(3 * j, 3 * l) += Q(i, j) * T.block<3, 3>(3 * i, 3 * l);
+    if (!cholesky(S))
+        rank_ = 0;
+    reserve(local_, 3 * k);
+    reserve(nu_, 3 * k);
+    reserve(rhs_, 3 * rank_);
+}
+
+std::optional<Eigen::Vector3d> StepResponse::spread(
+    const RestPreconditioner& restSystem, const std::vector<Eigen::Matrix3d>& frames, double h,
+    const Eigen::VectorXd& dx, const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights,
+    const std::vector<int>& vertices, Eigen::VectorXd& move) {
+    sorted_.assign(vertices.begin(), vertices.end());
+    std::sort(sorted_.begin(), sorted_.end());
+    if (sorted_ != vertices_)
+        prepare(restSystem, weights);
+    if (rank_ == 0)
+        return std::nullopt;
+    // The contact's frame: the rotation of its most corrected node.
+    std::size_t most = 0;
+    for (std::size_t i = 1; i < nodes_.size(); ++i)
+        if (dx.segment<3>(3 * nodes_[i]).squaredNorm() > dx.segment<3>(3 * nodes_[most]).squaredNorm())
+            most = i;
+    const Eigen::Matrix3d& R = frames[std::size_t(nodes_[most])];
+    const Eigen::Index k = Eigen::Index(nodes_.size());
+    for (Eigen::Index i = 0; i < k; ++i)
+        local_.segment<3>(3 * i) = R.transpose() * dx.segment<3>(3 * nodes_[std::size_t(i)]);
+    // alpha = S^-1 (Q x I3)^T local, nu = (Q x I3) alpha.
+    const auto Q = basis_.topLeftCorner(k, rank_);
+    auto alpha = rhs_.head(3 * rank_);
+    for (Eigen::Index j = 0; j < rank_; ++j) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (Eigen::Index i = 0; i < k; ++i)
+            sum += Q(i, j) * local_.segment<3>(3 * i);
+        alpha.segment<3>(3 * j) = sum;
+    }
+    choleskySolve(system_.topLeftCorner(3 * rank_, 3 * rank_), alpha);
+    for (Eigen::Index i = 0; i < k; ++i) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (Eigen::Index j = 0; j < rank_; ++j)
+            sum += Q(i, j) * alpha.segment<3>(3 * j);
+        nu_.segment<3>(3 * i) = sum;
+    }
+    // move = R C_:K nu; the force on K, R nu / h^2.
+    combined_.setZero();
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        const Eigen::Vector3d nu = nu_.segment<3>(3 * Eigen::Index(i));
+        combined_.noalias() += columns_.middleCols(3 * slot_[std::size_t(nodes_[i])], 3) * nu;
+        force += nu;
+    }
+    for (int node = 0; node < nodeCount_; ++node)
+        move.segment<3>(3 * node) = R * combined_.segment<3>(3 * node);
+    return R * force / (h * h);
+}
+
+} // namespace sf
