@@ -18,6 +18,7 @@ add_library(stampforge_widgets STATIC
   panels/AccuratePanel.cpp
   panels/ParameterSpinBox.cpp
   panels/FieldGuard.cpp
+  panels/PendingEdits.cpp
 )
 target_include_directories(stampforge_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_widgets

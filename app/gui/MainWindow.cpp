@@ -168,6 +168,11 @@ MainWindow::MainWindow(QWidget* parent)
     refreshFromDocument();
     showFirstOpenStage();
     connect(document_, &ProjectDocument::projectReplaced, this, &MainWindow::showFirstOpenStage);
+    // The window asked before the project went (maybeSave): what was pending goes with it.
+    connect(document_, &ProjectDocument::projectReplaced, this, [this] {
+        coarsePanel_->discardPendingEdits();
+        accuratePanel_->discardPendingEdits();
+    });
 }
 
 void MainWindow::showFirstOpenStage() {
@@ -637,17 +642,45 @@ void MainWindow::openChosen(const QString& path) {
         importMesh(path, up.up);
 }
 
+// The panels' edits that no build has applied yet, "Stage: field" each.
+QStringList MainWindow::pendingEdits() const {
+    QStringList edits;
+    for (const QString& name : coarsePanel_->pendingEdits())
+        edits << tr("Coarse: %1").arg(name);
+    for (const QString& name : accuratePanel_->pendingEdits())
+        edits << tr("Accurate: %1").arg(name);
+    return edits;
+}
+
+QString MainWindow::pendingEditsWarning() const {
+    const QStringList edits = pendingEdits();
+    return edits.isEmpty() ? QString()
+                           : tr("The edits no build has applied (%1) will be lost.")
+                                 .arg(edits.join("; "));
+}
+
 QString MainWindow::unsavedChangesQuestion() const {
-    return document_->filePath().isEmpty()
-               ? tr("The new project “%1” has not been saved. Save it first?")
-                     .arg(QString::fromStdString(document_->project().name))
-               : tr("“%1” has changes that are not saved. Save them first?")
-                     .arg(document_->displayName());
+    const QString pending = pendingEditsWarning();
+    const QString question =
+        document_->filePath().isEmpty()
+            ? tr("The new project “%1” has not been saved. Save it first?")
+                  .arg(QString::fromStdString(document_->project().name))
+            : tr("“%1” has changes that are not saved. Save them first?")
+                  .arg(document_->displayName());
+    return pending.isEmpty() ? question : question + "\n\n" + pending;
 }
 
 bool MainWindow::maybeSave() {
-    if (!document_->isModified() || !interactive_)
+    if (!interactive_)
         return true;
+    if (!document_->isModified()) {
+        if (pendingEdits().isEmpty())
+            return true;
+        return QMessageBox::warning(this, tr("Edits not applied"),
+                                    pendingEditsWarning() + " " + tr("Discard them?"),
+                                    QMessageBox::Discard | QMessageBox::Cancel,
+                                    QMessageBox::Cancel) == QMessageBox::Discard;
+    }
     const auto answer = QMessageBox::warning(
         this, tr("Unsaved changes"),
         unsavedChangesQuestion(),

@@ -68,8 +68,11 @@ public:
     void setInteractive(bool interactive) { interactive_ = interactive; }
     QString lastError() const { return lastError_; }
     QString lastErrorAdvice() const { return lastErrorAdvice_; }
-    // The question asked before unsaved changes would be lost, naming the document.
+    // The question asked before unsaved changes would be lost, naming the
+    // document, and the panels' edits not applied that would go with it.
     QString unsavedChangesQuestion() const;
+    QStringList pendingEdits() const; // "Coarse: Time step", ...
+    QString pendingEditsWarning() const;
     // Shows the dock of the first stage that is not done (the Skin dock with no project).
     void showFirstOpenStage();
     // Where Save As proposes to save (see MainWindow.cpp).

@@ -128,7 +128,11 @@ bool TestAccurateTools::buildAccurate(int cells) {
 
 void TestAccurateTools::buildIsUndoableAndSaved() {
     QVERIFY(!tools()->solveAction()->isEnabled()); // nothing to solve yet
+    // The cells typed are pending (the panel's edit model, PendingEdits) until the build.
+    panel()->findChild<QSpinBox*>("accurateCells")->setValue(10);
+    QCOMPARE(window_->pendingEdits(), QStringList({"Accurate: Cells along longest axis"}));
     QVERIFY(buildAccurate(10));
+    QVERIFY(window_->pendingEdits().isEmpty());
     const auto& accurate = window_->document()->project().accurate;
     QVERIFY(accurate);
     QVERIFY(accurate->grid.elementCount() > window_->document()->project().coarse->grid.elementCount());

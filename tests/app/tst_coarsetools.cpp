@@ -23,6 +23,7 @@
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -101,6 +102,7 @@ private slots:
     void resolutionChangeIsPreviewedNotApplied();
     void volumeIntegrationIsBuiltAndShown();
     void toolShortcutsWorkWhileAFieldHasFocus();
+    void fieldEditsArePendingUntilBuilt();
 };
 
 void TestCoarseTools::init() {
@@ -363,6 +365,74 @@ void TestCoarseTools::toolShortcutsWorkWhileAFieldHasFocus() {
     QCOMPARE(field->value(), value);
     QVERIFY2(tools()->probeAction()->toolTip().endsWith("(P)"),
              qPrintable(tools()->probeAction()->toolTip()));
+}
+
+// The edit model (PendingEdits): a typed value is pending, shown as such and
+// named, until Build applies it as one undoable edit or Revert puts back the
+// project's value; a refresh from the project (another edit, an undo) keeps it,
+// and the question before the project goes names it. A double, an integer and
+// a check box alike.
+void TestCoarseTools::fieldEditsArePendingUntilBuilt() {
+    auto* panel = window_->findChild<widgets::CoarsePanel*>();
+    auto* damping = panel->findChild<QDoubleSpinBox*>("mass_damping");
+    auto* cells = panel->findChild<QSpinBox*>("cells");
+    QCheckBox* gravity = nullptr;
+    for (QCheckBox* box : panel->findChildren<QCheckBox*>())
+        if (box->text() == "Gravity")
+            gravity = box;
+    QVERIFY(damping && cells && gravity);
+    auto* bar = panel->findChild<QWidget*>("pendingEdits");
+    auto* revert = panel->findChild<QPushButton*>("revertEdits");
+    const double alpha = coarse().settings.damping.alpha;
+    const int resolution = coarse().gridOptions.cellsAlongLongestAxis;
+    QVERIFY(panel->pendingEdits().isEmpty());
+    QVERIFY(bar->isHidden());
+    damping->setValue(alpha + 0.5);
+    cells->setValue(resolution + 1);
+    gravity->setChecked(!coarse().settings.gravityEnabled);
+    QCOMPARE(panel->pendingEdits(),
+             QStringList({"Cells along longest axis", "Mass damping (alpha)", "Gravity"}));
+    QVERIFY(!bar->isHidden());
+    window_->findChild<QDockWidget*>("coarseDock")->raise();
+    if (auto* scroll = qobject_cast<QScrollArea*>(panel->parentWidget()->parentWidget()))
+        scroll->ensureWidgetVisible(bar);
+    saveShot("pending-edits");
+    QVERIFY(!window_->document()->isModified()); // not in the project yet, and it says so
+    QVERIFY2(window_->unsavedChangesQuestion().contains("Coarse: Mass damping (alpha)"),
+             qPrintable(window_->unsavedChangesQuestion()));
+    revert->click();
+    QVERIFY(panel->pendingEdits().isEmpty());
+    QVERIFY(bar->isHidden());
+    QCOMPARE(damping->value(), alpha);
+    QCOMPARE(cells->value(), resolution);
+    QCOMPARE(gravity->isChecked(), coarse().settings.gravityEnabled);
+    // Pending through another edit's refresh.
+    damping->setValue(alpha + 0.5);
+    tools()->fixNodesInBox(QRect(0, 0, viewport()->width() * 2 / 5, viewport()->height()));
+    QCOMPARE(window_->document()->undoStack()->count(), 1);
+    QCOMPARE(panel->pendingEdits(), QStringList({"Mass damping (alpha)"}));
+    QCOMPARE(damping->value(), alpha + 0.5);
+    // Build applies it: one undoable edit, the project modified, nothing pending.
+    QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
+    window_->buildCoarse();
+    QVERIFY(built.wait(30000));
+    QVERIFY(built.first().first().toBool());
+    QCOMPARE(coarse().settings.damping.alpha, alpha + 0.5);
+    QVERIFY(panel->pendingEdits().isEmpty());
+    QVERIFY(window_->document()->isModified());
+    QVERIFY(window_->isWindowModified());
+    // Undone, the field shows the project's value again, and redone the new one.
+    window_->document()->undoStack()->undo();
+    QCOMPARE(coarse().settings.damping.alpha, alpha);
+    QCOMPARE(damping->value(), alpha);
+    QVERIFY(panel->pendingEdits().isEmpty());
+    window_->document()->undoStack()->redo();
+    QCOMPARE(damping->value(), alpha + 0.5);
+    // A project replaced drops what was pending (the window asked first).
+    damping->setValue(alpha + 1.0);
+    QVERIFY(!panel->pendingEdits().isEmpty());
+    window_->document()->close();
+    QVERIFY(panel->pendingEdits().isEmpty());
 }
 
 int main(int argc, char** argv) {

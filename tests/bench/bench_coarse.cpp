@@ -177,7 +177,13 @@ public:
           skin_(boxSkin(size_, quads)), settings_(fixedBottom(grid_)), model_(grid_, settings_),
           embedding_(embedPoints(skin_.positions, grid_)),
           contact_(skin_, embedding_, grid_.elements, masses(), fixedFlags()),
-          rest_(model_.positions()) {}
+          rest_(model_.positions()) {
+        // As ProbeSimulation: the corrections spread by the step's system.
+        contact_.setResponse([this](const Eigen::VectorXd& dx, const std::vector<int>& vertices,
+                                    Eigen::VectorXd& move) {
+            return model_.respondToCorrection(dx, embedding_.weights, vertices, move);
+        });
+    }
 
     // The tool of `radius` pressed into the top's centre by 3/8 of its radius
     // (7.5 mm for 2 cm), from the rest state: the contact set's size.

@@ -1,6 +1,7 @@
 #include "AccuratePanel.h"
 
 #include "ParameterSpinBox.h"
+#include "PendingEdits.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -46,6 +47,13 @@ AccuratePanel::AccuratePanel(QWidget* parent) : QWidget(parent) {
                                   "nearly incompressible material (Poisson ratio near 0.5) does "
                                   "not lock"));
     form->addRow(reducedVolume_);
+    pending_ = new PendingEdits(form, tr("Build"), this);
+    pending_->watch(cells_, tr("Cells along longest axis"));
+    for (std::size_t i = 0; i < parameters_.size(); ++i)
+        pending_->watch(parameters_[i], tr(kPanelParameters[i]->label));
+    pending_->watch(reducedVolume_, reducedVolume_->text());
+    column->addWidget(pending_->bar());
+    connect(pending_, &PendingEdits::pendingChanged, this, &AccuratePanel::pendingEditsChanged);
     build_ = new QPushButton(tr("Build Accurate Grid"), this);
     build_->setObjectName("buildAccurate");
     build_->setToolTip(tr("Voxelise the skin finely, carry the coarse supports over and apply "
@@ -75,6 +83,7 @@ AccuratePanel::AccuratePanel(QWidget* parent) : QWidget(parent) {
 
 void AccuratePanel::showSetup(const AccurateSetup* setup, const ElasticMaterial& coarseMaterial) {
     const AccurateRequest defaults;
+    pending_->beginRefresh();
     const double cells = setup ? setup->gridOptions.cellsAlongLongestAxis
                                : defaults.gridOptions.cellsAlongLongestAxis;
     cells_->setValue(int(cells));
@@ -86,6 +95,7 @@ void AccuratePanel::showSetup(const AccurateSetup* setup, const ElasticMaterial&
     for (std::size_t i = 0; i < parameters_.size(); ++i)
         parameters_[i]->setValue(values[i]);
     reducedVolume_->setChecked(s.volumeIntegration == VolumeIntegration::SelectiveReduced);
+    pending_->endRefresh();
     if (!setup) {
         summary_->setText(tr("No accurate grid yet."));
         return;
@@ -118,6 +128,10 @@ void AccuratePanel::setBusy(bool busy) {
 }
 
 QString AccuratePanel::summary() const { return summary_->text(); }
+
+QStringList AccuratePanel::pendingEdits() const { return pending_->pending(); }
+
+void AccuratePanel::discardPendingEdits() { pending_->discard(); }
 
 void AccuratePanel::setSolveAction(QAction* solve) {
     solve_->setText(solve->text().remove('&'));

@@ -7,6 +7,7 @@
 
 #include "project/AccurateStage.h"
 
+#include <QStringList>
 #include <QWidget>
 
 #include <vector>
@@ -21,6 +22,7 @@ class QSpinBox;
 namespace sf::widgets {
 
 class ParameterSpinBox;
+class PendingEdits;
 
 class AccuratePanel : public QWidget {
     Q_OBJECT
@@ -33,6 +35,9 @@ public:
     AccurateRequest request(AccurateRequest base) const;
     void setBusy(bool busy);
     QString summary() const;
+    // The fields edited and not yet applied by a build (PendingEdits), by label.
+    QStringList pendingEdits() const;
+    void discardPendingEdits();
 
     // The window's "solve accurate" action, shown as a button.
     void setSolveAction(QAction* solve);
@@ -44,11 +49,13 @@ public:
 signals:
     void buildRequested();
     void cancelSolveRequested();
+    void pendingEditsChanged(const QStringList& names);
 
 private:
     QSpinBox* cells_;
     std::vector<ParameterSpinBox*> parameters_; // shell thickness, stiffness, E, nu, density
     QCheckBox* reducedVolume_;
+    PendingEdits* pending_;
     QPushButton* build_;
     QLabel* summary_;
     QPushButton* solve_;

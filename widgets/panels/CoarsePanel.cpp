@@ -1,6 +1,7 @@
 #include "CoarsePanel.h"
 
 #include "ParameterSpinBox.h"
+#include "PendingEdits.h"
 
 #include "common/Error.h"
 #include "project/Project.h"
@@ -98,6 +99,17 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr(kVolumeIntegration.label), volumeIntegration_);
     gravity_ = checkBox(tr("Gravity"), tr("9.81 m/s² against the project's up axis"), false, this);
     form->addRow(gravity_);
+    pending_ = new PendingEdits(form, tr("Build"), this);
+    pending_->watch(cells_, tr(kCellsAlongLongestAxis.label));
+    pending_->watch(surfaceCells_, surfaceCells_->text());
+    pending_->watch(dropWeak_, dropWeak_->text());
+    pending_->watch(fixBottom_, fixBottom_->text());
+    for (std::size_t i = 0; i < parameters_.size(); ++i)
+        pending_->watch(parameters_[i], tr(kPanelParameters[i]->label));
+    pending_->watch(volumeIntegration_, tr(kVolumeIntegration.label));
+    pending_->watch(gravity_, gravity_->text());
+    form->addRow(pending_->bar());
+    connect(pending_, &PendingEdits::pendingChanged, this, &CoarsePanel::pendingEditsChanged);
     build_ = new QPushButton(tr("Build Coarse Grid"), this);
     build_->setObjectName("buildGrid");
     build_->setToolTip(tr("Voxelise the skin, embed it and apply supports and material "
@@ -186,9 +198,14 @@ void CoarsePanel::setPressDepth(double fraction) { pressDepth_->setValue(fractio
 
 int CoarsePanel::selectedSupport() const { return supports_->currentRow(); }
 
+QStringList CoarsePanel::pendingEdits() const { return pending_->pending(); }
+
+void CoarsePanel::discardPendingEdits() { pending_->discard(); }
+
 void CoarsePanel::showSetup(const CoarseSetup* setup, UpAxis up) {
     const CoarseSetup defaults;
     const CoarseSetup& s = setup ? *setup : defaults;
+    pending_->beginRefresh();
     refreshing_ = true;
     cells_->setValue(s.gridOptions.cellsAlongLongestAxis);
     surfaceCells_->setChecked(s.gridOptions.keepSurfaceCells);
@@ -206,6 +223,7 @@ void CoarsePanel::showSetup(const CoarseSetup* setup, UpAxis up) {
         parameters_[i]->setValue(values[i]);
     volumeIntegration_->setCurrentIndex(int(s.settings.volumeIntegration));
     gravity_->setChecked(s.settings.gravityEnabled);
+    pending_->endRefresh();
     summary_->setText(setup ? tr("%1 elements, %2 nodes, %3 fixed")
                                   .arg(s.grid.elementCount())
                                   .arg(s.grid.nodeCount())

@@ -9,6 +9,7 @@
 #include "mesh/Voxeliser.h"
 #include "sim/coarse/CoarseModel.h"
 
+#include <QStringList>
 #include <QWidget>
 
 #include <vector>
@@ -29,6 +30,7 @@ struct CoarseSetup;
 namespace sf::widgets {
 
 class ParameterSpinBox;
+class PendingEdits;
 
 class CoarsePanel : public QWidget {
     Q_OBJECT
@@ -57,6 +59,9 @@ public:
     void setPressDepth(double fraction);
     // The support selected in the list, or -1.
     int selectedSupport() const;
+    // The fields edited and not yet applied by a build (PendingEdits), by label.
+    QStringList pendingEdits() const;
+    void discardPendingEdits();
 
 signals:
     void buildRequested();
@@ -65,6 +70,7 @@ signals:
     void removeSupportRequested(int index);
     void resetStiffnessRequested();
     void pressDepthChanged(double fraction);
+    void pendingEditsChanged(const QStringList& names);
 
 private:
     void addSupportRows(QFormLayout* form);
@@ -78,6 +84,7 @@ private:
     QCheckBox* gravity_;
     std::vector<ParameterSpinBox*> parameters_;
     QComboBox* volumeIntegration_;
+    PendingEdits* pending_;
     QPushButton* build_;
     QLabel* summary_;
     QLabel* preview_;
