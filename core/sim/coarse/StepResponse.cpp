@@ -92,6 +92,7 @@ void StepResponse::reset(const std::vector<bool>& fixed) {
     std::fill(slot_.begin(), slot_.end(), -1);
     slots_ = 0;
     vertices_.clear();
+    factoredNodes_.clear();
     rank_ = 0;
 }
 
@@ -152,33 +153,53 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
                 if (i >= 0 && j >= 0)
                     G(i, j) += a.value() * b.value();
             }
-    reserve(basis_, k, k);
-    rank_ = pivotedCholesky(G, basis_.topLeftCorner(k, k), kRankTolerance);
-    const auto Q = basis_.topLeftCorner(k, rank_);
-    // S = (Q x I3)^T C_KK (Q x I3), by 3 x 3 blocks: T = C_KK (Q x I3) first.
-    reserve(product_, 3 * k, 3 * rank_);
-    auto T = product_.topLeftCorner(3 * k, 3 * rank_);
-    T.setZero();
-    for (Eigen::Index m = 0; m < k; ++m) {
-        const auto column = columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(m)])], 3);
-        for (Eigen::Index i = 0; i < k; ++i) {
-            const Eigen::Matrix3d Cim = column.middleRows(3 * nodes_[std::size_t(i)], 3);
-            for (Eigen::Index l = 0; l < rank_; ++l)
-                T.block<3, 3>(3 * i, 3 * l) += Q(m, l) * Cim;
-        }
-    }
-    reserve(system_, 3 * rank_, 3 * rank_);
-    auto S = system_.topLeftCorner(3 * rank_, 3 * rank_);
-    S.setZero();
-    for (Eigen::Index j = 0; j < rank_; ++j)
-        for (Eigen::Index i = 0; i < k; ++i)
-            for (Eigen::Index l = 0; l < rank_; ++l)
-                S.block<3, 3>(3 * j, 3 * l) += Q(i, j) * T.block<3, 3>(3 * i, 3 * l);
-    if (!cholesky(S))
-        rank_ = 0;
     reserve(local_, 3 * k);
     reserve(nu_, 3 * k);
-    reserve(rhs_, 3 * rank_);
+    reserve(rhs_, 3 * k);
+    reserve(basis_, k, k);
+    rank_ = pivotedCholesky(G, basis_.topLeftCorner(k, k), kRankTolerance);
+    // Of full rank (the usual case once a contact has more vertices than
+    // nodes), any basis gives the same nu = C_KK^-1 dx_K: Q = I, and the factor
+    // of C_KK serves every set of contact vertices over the same nodes.
+    const bool full = rank_ == k;
+    if (full)
+        basis_.topLeftCorner(k, k).setIdentity();
+    if (full && factoredFull_ && nodes_ == factoredNodes_)
+        return;
+    factoredNodes_ = nodes_;
+    factoredFull_ = full;
+    reserve(system_, 3 * rank_, 3 * rank_);
+    auto S = system_.topLeftCorner(3 * rank_, 3 * rank_);
+    if (full) {
+        for (Eigen::Index j = 0; j < k; ++j) {
+            const auto column = columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(j)])], 3);
+            for (Eigen::Index i = j; i < k; ++i)
+                S.block<3, 3>(3 * i, 3 * j) = column.middleRows(3 * nodes_[std::size_t(i)], 3);
+        }
+    } else {
+        // S = (Q x I3)^T C_KK (Q x I3), by 3 x 3 blocks: T = C_KK (Q x I3) first.
+        const auto Q = basis_.topLeftCorner(k, rank_);
+        reserve(product_, 3 * k, 3 * rank_);
+        auto T = product_.topLeftCorner(3 * k, 3 * rank_);
+        T.setZero();
+        for (Eigen::Index m = 0; m < k; ++m) {
+            const auto column = columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(m)])], 3);
+            for (Eigen::Index i = 0; i < k; ++i) {
+                const Eigen::Matrix3d Cim = column.middleRows(3 * nodes_[std::size_t(i)], 3);
+                for (Eigen::Index l = 0; l < rank_; ++l)
+                    T.block<3, 3>(3 * i, 3 * l) += Q(m, l) * Cim;
+            }
+        }
+        S.setZero();
+        for (Eigen::Index j = 0; j < rank_; ++j)
+            for (Eigen::Index i = 0; i < k; ++i)
+                for (Eigen::Index l = 0; l < rank_; ++l)
+                    S.block<3, 3>(3 * j, 3 * l) += Q(i, j) * T.block<3, 3>(3 * i, 3 * l);
+    }
+    if (!cholesky(S)) {
+        rank_ = 0;
+        factoredNodes_.clear();
+    }
 }
 
 std::optional<Eigen::Vector3d> StepResponse::spread(

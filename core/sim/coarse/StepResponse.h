@@ -76,6 +76,8 @@ private:
     std::vector<int> vertices_, sorted_, nodes_;
     std::vector<int> nodeMark_; // node -> position in nodes_, -1 if not in it
     Eigen::Index rank_ = 0;     // 0: no response
+    std::vector<int> factoredNodes_; // the K of system_'s factor
+    bool factoredFull_ = false;      // ... factored as C_KK itself
     Eigen::MatrixXd gram_, basis_, product_, system_;
     Eigen::VectorXd local_, rhs_, nu_, combined_;
 };
