@@ -11,6 +11,8 @@ add_library(stampforge_widgets STATIC
   viewport/SkinPicking.cpp
   viewport/ToolSphere.cpp
   viewport/DetailOverlay.cpp
+  viewport/ColourLegend.cpp
+  viewport/SequentialColours.cpp
   panels/WorkflowPanel.cpp
   panels/ProjectSummaryPanel.cpp
   panels/SkinPanel.cpp

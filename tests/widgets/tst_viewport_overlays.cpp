@@ -4,6 +4,7 @@
 
 #include "../core/BoxGrid.h"
 #include "ViewportFixtures.h"
+#include "viewport/ColourLegend.h"
 #include "viewport/GridOverlay.h"
 #include "viewport/Viewport.h"
 
@@ -168,6 +169,7 @@ private slots:
     void testToolSphere();
     void testGhostSkin();
     void testHeatMap();
+    void testLegendIsReadable();
 
 private:
     QImage grab() { return harness->grab(); }
@@ -461,7 +463,8 @@ void TestViewportOverlays::testHeatMap() {
     const sf::IndexedMesh mesh = defaultMesh();
     viewport->setSkin(mesh);
     const QImage skinOnly = grab();
-    // Zero on the -x half, the maximum on the +x half: blue there, red here.
+    // Zero on the -x half, the maximum on the +x half: the sequential map's dark
+    // purple there, its yellow here (lighter: more reads as lighter).
     std::vector<double> values;
     for (const Eigen::Vector3d& v : mesh.positions)
         values.push_back(v.x() > 0.2 ? 1.0 : 0.0);
@@ -480,12 +483,52 @@ void TestViewportOverlays::testHeatMap() {
              qPrintable(QString("%1 %2").arg(hotPick.point.x()).arg(coldPick.point.x())));
     const QRgb hot = shown.pixel(pixelOf(hotPick.point));
     const QRgb cold = shown.pixel(pixelOf(coldPick.point));
-    VERIFY_IMAGE(qRed(hot) > qBlue(hot) + 60, shown, "heat-hot");
-    VERIFY_IMAGE(qBlue(cold) > qRed(cold) + 30, shown, "heat-cold");
+    VERIFY_IMAGE(qGray(hot) > qGray(cold) + 80, shown, "heat-lighter");
+    VERIFY_IMAGE(qRed(hot) > qBlue(hot) + 60 && qGreen(hot) > qBlue(hot) + 60, shown, "heat-hot");
+    VERIFY_IMAGE(qBlue(cold) > qGreen(cold) + 30, shown, "heat-cold");
     // A new skin starts plain.
     viewport->setSkin(mesh);
     QVERIFY(!viewport->heatMapShown());
     VERIFY_IMAGE(pixelDifference(skinOnly, grab()) < 0.001, grab(), "heat-cleared");
+}
+
+// The legend: over the scene in the lower-right corner, its title above the
+// bar and clear of every tick label, the labels clear of each other; a child
+// widget, so the scene (here the grid's lines and node markers, drawn through
+// the skin) is never drawn over it: its pixels are the same with the grid and
+// without. It goes with the heat map.
+void TestViewportOverlays::testLegendIsReadable() {
+    const sf::IndexedMesh mesh = defaultMesh();
+    viewport->setSkin(mesh);
+    viewport->setGrid(ellipsoidGrid(), bottomNodes(ellipsoidGrid()));
+    std::vector<double> values;
+    for (const Eigen::Vector3d& v : mesh.positions)
+        values.push_back(std::abs(v.x()));
+    viewport->setSkinHeatMap(values, 3.4e-3, "not converged: residual 0.67 — |sa - sc| (m)");
+    const sf::widgets::ColourLegend* legend = viewport->legend();
+    QVERIFY(legend->isVisible());
+    QVERIFY(viewport->rect().contains(legend->geometry()));
+    const sf::widgets::ColourLegend::Layout l = legend->layout();
+    QCOMPARE(l.ticks.size(), std::size_t(3));
+    QVERIFY(legend->rect().contains(l.title) && legend->rect().contains(l.bar));
+    for (std::size_t i = 0; i < l.ticks.size(); ++i) {
+        QVERIFY2(!l.ticks[i].intersects(l.title), qPrintable(l.tickTexts[i]));
+        QVERIFY(legend->rect().contains(l.ticks[i]));
+        QVERIFY(l.ticks[i].top() > l.title.bottom());
+        for (std::size_t j = i + 1; j < l.ticks.size(); ++j)
+            QVERIFY(!l.ticks[i].intersects(l.ticks[j]));
+    }
+    QCOMPARE(l.tickTexts.front(), QString("0"));
+    QCOMPARE(l.tickTexts.back(), QString("0.0034"));
+    const auto legendPixels = [&] {
+        return viewport->QWidget::grab(legend->geometry()).toImage().convertToFormat(QImage::Format_RGB32);
+    };
+    const QImage withGrid = legendPixels();
+    viewport->setGridVisible(false);
+    const QImage withoutGrid = legendPixels();
+    VERIFY_IMAGE(pixelDifference(withGrid, withoutGrid) == 0.0, withGrid, "legend-over-grid");
+    viewport->clearDetail();
+    QVERIFY(!legend->isVisible());
 }
 
 int main(int argc, char** argv) {

@@ -1,6 +1,7 @@
 #include "viewport/DetailOverlay.h"
 
-#include <algorithm>
+#include "viewport/SequentialColours.h"
+
 #include <vtkActor.h>
 #include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
@@ -11,8 +12,6 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
-#include <vtkTextProperty.h>
 
 namespace sf::widgets {
 
@@ -20,16 +19,11 @@ namespace {
 
 constexpr const char* kHeatArray = "detail";
 
-// Blue (none) through white to red (most): reads on the clay skin and in grey print.
-void fillCoolWarm(vtkLookupTable* lut) {
+void fillSequential(vtkLookupTable* lut) {
     lut->SetNumberOfTableValues(256);
     for (int i = 0; i < 256; ++i) {
-        const double t = i / 255.0;
-        const double r = t < 0.5 ? 0.23 + 1.54 * t : 1.0 - 0.3 * (t - 0.5);
-        const double g = t < 0.5 ? 0.30 + 1.30 * t : 0.95 - 1.8 * (t - 0.5);
-        const double b = t < 0.5 ? 0.75 + 0.40 * t : 0.95 - 1.6 * (t - 0.5);
-        lut->SetTableValue(i, std::clamp(r, 0.0, 1.0), std::clamp(g, 0.0, 1.0),
-                           std::clamp(b, 0.0, 1.0), 1.0);
+        const auto c = sequentialColour(i / 255.0);
+        lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
     }
 }
 
@@ -44,7 +38,7 @@ struct DetailOverlay::Parts {
     vtkNew<vtkActor> ghostActor;
     vtkNew<vtkFloatArray> heat;
     vtkNew<vtkLookupTable> lut;
-    vtkNew<vtkScalarBarActor> bar;
+    bool heatShown = false;
 };
 
 DetailOverlay::DetailOverlay(vtkRenderer* scene, vtkPolyData* skin, vtkPolyDataMapper* skinMapper)
@@ -65,21 +59,7 @@ DetailOverlay::DetailOverlay(vtkRenderer* scene, vtkPolyData* skin, vtkPolyDataM
     scene->AddActor(p->ghostActor);
 
     p->heat->SetName(kHeatArray);
-    fillCoolWarm(p->lut);
-    p->bar->SetLookupTable(p->lut);
-    p->bar->SetNumberOfLabels(3);
-    // Far enough from the right edge for the labels and the centred title.
-    p->bar->SetWidth(0.1);
-    p->bar->SetHeight(0.4);
-    p->bar->SetPosition(0.8, 0.05);
-    p->bar->UnconstrainedFontSizeOn();
-    p->bar->GetTitleTextProperty()->SetFontSize(13);
-    p->bar->GetLabelTextProperty()->SetFontSize(12);
-    p->bar->GetTitleTextProperty()->ShadowOff();
-    p->bar->GetLabelTextProperty()->ShadowOff();
-    p->bar->SetLabelFormat("%.2g");
-    p->bar->VisibilityOff();
-    scene->AddViewProp(p->bar);
+    fillSequential(p->lut);
 }
 
 DetailOverlay::~DetailOverlay() = default;
@@ -97,8 +77,7 @@ bool DetailOverlay::setGhost(const std::vector<Eigen::Vector3d>& positions) {
     return true;
 }
 
-bool DetailOverlay::setHeatMap(const std::vector<double>& values, double maximum,
-                               const std::string& title) {
+bool DetailOverlay::setHeatMap(const std::vector<double>& values, double maximum) {
     if (vtkIdType(values.size()) != p->skin->GetNumberOfPoints() || values.empty())
         return false;
     p->heat->SetNumberOfTuples(vtkIdType(values.size()));
@@ -113,8 +92,7 @@ bool DetailOverlay::setHeatMap(const std::vector<double>& values, double maximum
     p->skinMapper->SelectColorArray(kHeatArray);
     p->skinMapper->SetScalarRange(0.0, top);
     p->skinMapper->ScalarVisibilityOn();
-    p->bar->SetTitle(title.c_str());
-    p->bar->VisibilityOn();
+    p->heatShown = true;
     return true;
 }
 
@@ -122,7 +100,7 @@ void DetailOverlay::clear() {
     p->ghostActor->VisibilityOff();
     p->skinMapper->ScalarVisibilityOff();
     p->skin->GetPointData()->RemoveArray(kHeatArray);
-    p->bar->VisibilityOff();
+    p->heatShown = false;
 }
 
 bool DetailOverlay::ghostShown() const {
@@ -130,7 +108,7 @@ bool DetailOverlay::ghostShown() const {
 }
 
 bool DetailOverlay::heatMapShown() const {
-    return p->bar->GetVisibility() != 0;
+    return p->heatShown;
 }
 
 } // namespace sf::widgets

@@ -266,6 +266,7 @@ void Viewport::Impl::updateSkinActor() {
 // ---------------------------------------------------------------------------------------
 
 Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent), d(std::make_unique<Impl>(this)) {
+    d->legend = new ColourLegend(this);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(false);
     setMinimumSize(64, 64);
@@ -293,6 +294,7 @@ void Viewport::setSkin(const IndexedMesh& mesh) {
         return;
     }
     d->detail.clear();
+    d->legend->hide();
     d->skinTopology = writeSkinGeometry(mesh, d->skin);
     if (!d->renderer->HasViewProp(d->skinActor))
         d->renderer->AddActor(d->skinActor);
@@ -308,12 +310,15 @@ void Viewport::setGhostSkin(const std::vector<Eigen::Vector3d>& positions) {
 
 void Viewport::setSkinHeatMap(const std::vector<double>& values, double maximum,
                               const QString& title) {
-    if (d->detail.setHeatMap(values, maximum, title.toStdString()))
-        update();
+    if (!d->detail.setHeatMap(values, maximum))
+        return;
+    d->legend->showRange(maximum, title);
+    update();
 }
 
 void Viewport::clearDetail() {
     d->detail.clear();
+    d->legend->hide();
     update();
 }
 
@@ -325,8 +330,13 @@ bool Viewport::heatMapShown() const {
     return d->detail.heatMapShown();
 }
 
+const ColourLegend* Viewport::legend() const {
+    return d->legend;
+}
+
 void Viewport::clearSkin() {
     d->detail.clear();
+    d->legend->hide();
     d->renderer->RemoveActor(d->skinActor);
     d->skin->Initialize();
     d->skinTopology = {};
@@ -467,6 +477,7 @@ void Viewport::initializeGL() {
 
 void Viewport::resizeGL(int, int) {
     d->syncSize();
+    d->legend->place();
 }
 
 void Viewport::paintGL() {

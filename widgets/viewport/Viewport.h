@@ -22,6 +22,8 @@ struct IndexedMesh;
 
 namespace sf::widgets {
 
+class ColourLegend;
+
 // A point picked on the skin.
 struct SurfacePick {
     Eigen::Vector3d point;  // world coordinates
@@ -84,13 +86,15 @@ public:
     void setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible);
 
     // The accurate skin sa as a translucent ghost over the skin (one position per skin vertex;
-    // other sizes are ignored), and a heat map of one value per skin vertex (0 to `maximum`)
-    // with a colour bar titled `title`. Cleared by clearDetail and by setSkin.
+    // other sizes are ignored), and a heat map of one value per skin vertex (0 to `maximum`,
+    // the sequential map) with its legend titled `title` (a ColourLegend over the scene).
+    // Cleared by clearDetail and by setSkin.
     void setGhostSkin(const std::vector<Eigen::Vector3d>& positions);
     void setSkinHeatMap(const std::vector<double>& values, double maximum, const QString& title);
     void clearDetail();
     bool ghostSkinShown() const;
     bool heatMapShown() const;
+    const ColourLegend* legend() const;
 
     // The skin under `widgetPos` (logical pixels), or nullopt where no skin shows.
     std::optional<SurfacePick> pickSkin(const QPoint& widgetPos) const;

@@ -3,6 +3,7 @@
 // ViewportEvents.cpp (mouse and keys). Nothing outside viewport/ includes it.
 
 #include "viewport/CameraFit.h"
+#include "viewport/ColourLegend.h"
 #include "viewport/DetailOverlay.h"
 #include "viewport/GridOverlay.h"
 #include "viewport/SkinGeometry.h"
@@ -71,6 +72,7 @@ struct Viewport::Impl {
     GridOverlay grid{renderer, xrayRenderer};
     ToolSphere tool{renderer};
     DetailOverlay detail{renderer, skin, mapper};
+    ColourLegend* legend; // the heat map's, a child widget over the scene
     vtkNew<vtkRenderer> axesRenderer;
     vtkNew<vtkAxesActor> axes;
     vtkNew<vtkTextActor> frameTimeText;
