@@ -267,6 +267,15 @@ void MainWindow::createMenus() {
     toggle(tr("Show &Axes"), true, &widgets::Viewport::setAxesVisible);
     toggle(tr("Show Frame &Time"), false, &widgets::Viewport::setFrameTimeVisible);
     viewMenu_->addSeparator();
+    toggle(tr("Show Coarse &Grid"), true, &widgets::Viewport::setGridVisible)
+        ->setShortcut(Qt::Key_G);
+    toggle(tr("Show Fixed &Nodes"), true, &widgets::Viewport::setFixedNodesVisible);
+    toggle(tr("Show Stiffness &Regions"), true, &widgets::Viewport::setStiffnessRegionsVisible);
+    toggle(tr("Show A&ccurate Grid"), false, &widgets::Viewport::setAccurateGridVisible);
+    viewport_->setAccurateGridVisible(false); // dense: on request
+    toggle(tr("Show &Heat Map"), true, &widgets::Viewport::setHeatMapVisible)
+        ->setShortcut(Qt::Key_H);
+    viewMenu_->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         viewMenu_->addAction(dock->toggleViewAction());
 
@@ -420,10 +429,17 @@ void MainWindow::refreshCoarse() {
     // First, while the viewport still shows the grid the probe ran on.
     coarseTools_->refresh();
     gridPreview_->cancel();
-    if (has && coarse)
+    if (has && coarse) {
         viewport_->setGrid(coarse->grid, coarse->settings.fixedNodes);
-    else
+        std::vector<int> ownModulus;
+        const CoarseSettings& s = coarse->settings;
+        for (std::size_t e = 0; e < s.youngsModuli.size(); ++e)
+            if (s.youngsModuli[e] != s.material.youngsModulus)
+                ownModulus.push_back(int(e));
+        viewport_->setStiffnessRegions(coarse->grid, ownModulus);
+    } else {
         viewport_->clearGrid();
+    }
     coarsePanel_->showSetup(has && coarse ? &*coarse : nullptr, document_->project().up);
     coarsePanel_->setEnabled(has);
     if (!coarseTools_->probe()->running())
@@ -438,6 +454,10 @@ void MainWindow::refreshAccurate() {
     const auto& accurate = document_->project().accurate;
     const bool has = document_->hasProject() && accurate;
     accurateTools_->refresh();
+    if (has)
+        viewport_->setAccurateGrid(accurate->grid);
+    else
+        viewport_->clearAccurateGrid();
     workflow_->setState(widgets::WorkflowPanel::Stage::Accurate, stageState(has),
                         has ? tr("%1 elements").arg(accurate->grid.elementCount())
                             : stageDetail());

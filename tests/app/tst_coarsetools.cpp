@@ -265,6 +265,8 @@ void TestCoarseTools::stiffnessInBoxIsUndoable() {
         QCOMPARE(isStiff, c.x() > 0.0); // right half of the front view
     }
     QVERIFY(stiff > 0);
+    QVERIFY(viewport()->stiffnessRegionsShown()); // outlined in the view
+    saveShot("stiffness-regions");
     // Saved and reopened exactly.
     const QString path = dir_.filePath("stiff.sfproj");
     QVERIFY(window_->saveProjectAs(path));

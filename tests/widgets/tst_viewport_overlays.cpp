@@ -112,6 +112,11 @@ bool reddish(QRgb p) {
     return qRed(p) - qGreen(p) > 60 && qRed(p) - qBlue(p) > 60;
 }
 
+// The stiffness regions' magenta.
+bool magenta(QRgb p) {
+    return qRed(p) - qGreen(p) > 60 && qBlue(p) - qGreen(p) > 60;
+}
+
 double fractionOf(const QImage& image, bool (*test)(QRgb)) {
     int count = 0;
     for (int y = 0; y < image.height(); ++y)
@@ -170,6 +175,8 @@ private slots:
     void testGhostSkin();
     void testHeatMap();
     void testLegendIsReadable();
+    void testViewToggles();
+    void testFitFramesTheGrids();
 
 private:
     QImage grab() { return harness->grab(); }
@@ -529,6 +536,72 @@ void TestViewportOverlays::testLegendIsReadable() {
     VERIFY_IMAGE(pixelDifference(withGrid, withoutGrid) == 0.0, withGrid, "legend-over-grid");
     viewport->clearDetail();
     QVERIFY(!legend->isVisible());
+}
+
+// Each overlay has its toggle, and a toggle hides what it names only: the
+// fixed nodes without the grid, the stiffness regions (outlined in magenta),
+// the accurate grid, the heat map's colours and its legend (kept, not cleared).
+void TestViewportOverlays::testViewToggles() {
+    const sf::IndexedMesh mesh = defaultMesh();
+    viewport->setSkin(mesh);
+    const QImage skinOnly = grab();
+    const sf::HexGrid grid = ellipsoidGrid();
+    viewport->setGrid(grid, bottomNodes(grid));
+    const QImage withGrid = grab();
+    viewport->setFixedNodesVisible(false);
+    const QImage noDots = grab();
+    VERIFY_IMAGE(fractionOf(withGrid, reddish) > 5 * fractionOf(noDots, reddish) + 1e-4, noDots,
+                 "toggle-fixed");
+    VERIFY_IMAGE(fractionOf(noDots, gridColoured) > 0.01, noDots, "toggle-fixed-grid-stays");
+    viewport->setFixedNodesVisible(true);
+    // A region of a third of the cells.
+    std::vector<int> region;
+    for (int e = 0; e < grid.elementCount(); e += 3)
+        region.push_back(e);
+    QVERIFY(fractionOf(withGrid, magenta) < 1e-4);
+    viewport->setStiffnessRegions(grid, region);
+    QVERIFY(viewport->stiffnessRegionsShown());
+    const QImage regions = grab();
+    VERIFY_IMAGE(fractionOf(regions, magenta) > 0.003, regions, "toggle-regions");
+    viewport->setStiffnessRegionsVisible(false);
+    VERIFY_IMAGE(pixelDifference(withGrid, grab()) < 0.001, grab(), "toggle-regions-off");
+    // The accurate grid: a lattice twice as fine.
+    viewport->setGridVisible(false);
+    viewport->setAccurateGrid(boxGrid(18, 12, 8, 0.2, kCentre - Eigen::Vector3d(1.8, 1.2, 0.8)));
+    QVERIFY(viewport->accurateGridShown());
+    const QImage accurate = grab();
+    VERIFY_IMAGE(pixelDifference(skinOnly, accurate) > 0.02, accurate, "toggle-accurate");
+    viewport->setAccurateGridVisible(false);
+    QVERIFY(!viewport->accurateGridShown());
+    VERIFY_IMAGE(pixelDifference(skinOnly, grab()) < 0.001, grab(), "toggle-accurate-off");
+    // The heat map hidden and shown again.
+    std::vector<double> values(mesh.positions.size(), 1.0);
+    viewport->setSkinHeatMap(values, 1.0, "|sa - sc| (m)");
+    const QImage heat = grab();
+    VERIFY_IMAGE(pixelDifference(skinOnly, heat) > 0.05, heat, "toggle-heat");
+    viewport->setHeatMapVisible(false);
+    QVERIFY(viewport->heatMapShown());
+    QVERIFY(!viewport->legend()->isVisible());
+    VERIFY_IMAGE(pixelDifference(skinOnly, grab()) < 0.001, grab(), "toggle-heat-off");
+    viewport->setHeatMapVisible(true);
+    QVERIFY(viewport->legend()->isVisible());
+    VERIFY_IMAGE(pixelDifference(heat, grab()) < 0.001, grab(), "toggle-heat-on");
+}
+
+// Fit frames everything shown: a grid reaching far past the skin ends up
+// inside the view, every node of it.
+void TestViewportOverlays::testFitFramesTheGrids() {
+    viewport->setSkin(defaultMesh());
+    const sf::HexGrid wide = boxGrid(4, 2, 2, 2.0, kCentre - Eigen::Vector3d(4.0, 2.0, 2.0));
+    viewport->setGrid(wide, {});
+    viewport->fitView();
+    grab();
+    for (const Eigen::Vector3d& node : wide.nodes) {
+        const std::optional<QPointF> at = viewport->projectToWidget(node);
+        QVERIFY(at);
+        QVERIFY2(QRectF(viewport->rect()).contains(*at),
+                 qPrintable(QString("%1 %2").arg(at->x()).arg(at->y())));
+    }
 }
 
 int main(int argc, char** argv) {

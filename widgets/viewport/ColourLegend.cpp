@@ -79,7 +79,7 @@ void ColourLegend::paintEvent(QPaintEvent*) {
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setPen(Qt::NoPen);
     painter.setBrush(QColor(20, 24, 30)); // opaque: the scene never shows through the text
-    painter.drawRoundedRect(rect(), 6, 6);
+    painter.drawRect(rect());
     const Layout& l = layout_;
     QLinearGradient gradient(l.bar.bottomLeft(), l.bar.topLeft());
     for (int i = 0; i <= 16; ++i)

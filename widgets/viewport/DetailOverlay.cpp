@@ -103,6 +103,10 @@ void DetailOverlay::clear() {
     p->heatShown = false;
 }
 
+void DetailOverlay::setHeatMapVisible(bool visible) {
+    p->skinMapper->SetScalarVisibility(visible && p->heatShown);
+}
+
 bool DetailOverlay::ghostShown() const {
     return p->ghostActor->GetVisibility() != 0;
 }

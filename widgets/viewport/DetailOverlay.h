@@ -27,6 +27,8 @@ public:
     // Values per skin vertex coloured from 0 to `maximum` (sequentialColour).
     bool setHeatMap(const std::vector<double>& values, double maximum);
     void clear();
+    // Hides the heat map's colours (the skin's own show) without forgetting them.
+    void setHeatMapVisible(bool visible);
     bool ghostShown() const;
     bool heatMapShown() const;
 

@@ -21,17 +21,13 @@ namespace sf::widgets {
 
 namespace {
 
-// Light cyan: far in hue from the clay skin and lighter than the blue-grey background.
-constexpr double kEdgeColour[3] = {0.42, 0.90, 0.98};
 // Warm red-orange: reads as "held in place" and stands out against both as well.
 constexpr double kFixedColour[3] = {1.0, 0.34, 0.14};
 // In logical pixels.
-constexpr double kLineWidth = 1.5;
 constexpr double kDotSize = 9.0;
 // Edges hidden by the skin show through it faintly. Hidden fixed nodes show as smaller
 // opaque dots instead: translucent ones would let the x-ray edges (which meet at every node)
 // streak across the visible dots; opaque ones hide them there, and keep their colour.
-constexpr double kEdgeXrayOpacity = 0.3;
 constexpr double kXrayDotSize = 5.0;
 
 // The 12 edges of a hex as pairs of kHexCorners indices: corners one lattice step apart.
@@ -71,8 +67,8 @@ std::vector<int> validFixedNodes(std::vector<int> fixed, int nodeCount) {
     return fixed;
 }
 
-void styleLines(vtkProperty* property, double opacity) {
-    property->SetColor(kEdgeColour[0], kEdgeColour[1], kEdgeColour[2]);
+void styleLines(vtkProperty* property, const std::array<double, 3>& colour, double opacity) {
+    property->SetColor(colour[0], colour[1], colour[2]);
     // Flat colour: lit lines without normals only get darker, and dimmer lines read worse.
     property->LightingOff();
     property->SetOpacity(opacity);
@@ -86,6 +82,13 @@ void styleDots(vtkProperty* property) {
 }
 
 } // namespace
+
+// Light cyan: far in hue from the clay skin and lighter than the blue-grey background.
+const GridOverlay::Look GridOverlay::kCoarse{{0.42, 0.90, 0.98}, 1.5, 0.3};
+// The accurate lattice is several times denser: thin and faint, so the coarse one reads over it.
+const GridOverlay::Look GridOverlay::kAccurate{{0.92, 0.92, 0.92}, 1.0, 0.12};
+// Magenta: apart from the cyan grid, the orange supports and the clay.
+const GridOverlay::Look GridOverlay::kStiffnessRegions{{0.95, 0.25, 0.85}, 2.5, 0.55};
 
 std::vector<std::array<int, 2>> uniqueCellEdges(const HexGrid& grid) {
     static const std::vector<std::array<int, 2>> corners = hexEdgeCorners();
@@ -112,11 +115,13 @@ struct GridOverlay::Parts {
     vtkNew<vtkActor> fixedXray;
     bool loaded = false;
     bool visible = true;
-
-    std::array<vtkActor*, 4> actors() { return {edgeActor, fixedActor, edgeXray, fixedXray}; }
+    bool fixedVisible = true;
+    Look look;
 };
 
-GridOverlay::GridOverlay(vtkRenderer* scene, vtkRenderer* xray) : p(std::make_unique<Parts>()) {
+GridOverlay::GridOverlay(vtkRenderer* scene, vtkRenderer* xray, const Look& look)
+    : p(std::make_unique<Parts>()) {
+    p->look = look;
     p->nodes->SetDataTypeToDouble(); // the layout moveNodes copies into
     p->edges->SetPoints(p->nodes);
     p->fixed->SetPoints(p->nodes);
@@ -126,8 +131,8 @@ GridOverlay::GridOverlay(vtkRenderer* scene, vtkRenderer* xray) : p(std::make_un
     p->edgeXray->SetMapper(p->edgeMapper);
     p->fixedActor->SetMapper(p->fixedMapper);
     p->fixedXray->SetMapper(p->fixedMapper);
-    styleLines(p->edgeActor->GetProperty(), 1.0);
-    styleLines(p->edgeXray->GetProperty(), kEdgeXrayOpacity);
+    styleLines(p->edgeActor->GetProperty(), look.colour, 1.0);
+    styleLines(p->edgeXray->GetProperty(), look.colour, look.xrayOpacity);
     styleDots(p->fixedActor->GetProperty());
     styleDots(p->fixedXray->GetProperty());
     // The x-ray copies are not pickable: picks are meant for what is in the scene.
@@ -175,6 +180,22 @@ void GridOverlay::setVisible(bool visible) {
     updateVisibility();
 }
 
+bool GridOverlay::shown() const {
+    return p->loaded && p->visible;
+}
+
+void GridOverlay::setFixedNodesVisible(bool visible) {
+    p->fixedVisible = visible;
+    updateVisibility();
+}
+
+Eigen::Matrix3Xd GridOverlay::nodePositions() const {
+    Eigen::Matrix3Xd nodes(3, p->nodes->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < p->nodes->GetNumberOfPoints(); ++i)
+        p->nodes->GetPoint(i, nodes.col(i).data());
+    return nodes;
+}
+
 bool GridOverlay::moveNodes(const Eigen::VectorXd& positions) {
     if (!p->loaded || positions.size() != 3 * p->nodes->GetNumberOfPoints())
         return false;
@@ -189,14 +210,17 @@ bool GridOverlay::moveNodes(const Eigen::VectorXd& positions) {
 
 void GridOverlay::setPixelRatio(double ratio) {
     for (vtkActor* actor : {p->edgeActor.Get(), p->edgeXray.Get()})
-        actor->GetProperty()->SetLineWidth(static_cast<float>(kLineWidth * ratio));
+        actor->GetProperty()->SetLineWidth(static_cast<float>(p->look.lineWidth * ratio));
     p->fixedActor->GetProperty()->SetPointSize(static_cast<float>(kDotSize * ratio));
     p->fixedXray->GetProperty()->SetPointSize(static_cast<float>(kXrayDotSize * ratio));
 }
 
 void GridOverlay::updateVisibility() {
-    for (vtkActor* actor : p->actors())
-        actor->SetVisibility(p->loaded && p->visible);
+    const bool on = p->loaded && p->visible;
+    for (vtkActor* actor : {p->edgeActor.Get(), p->edgeXray.Get()})
+        actor->SetVisibility(on);
+    for (vtkActor* actor : {p->fixedActor.Get(), p->fixedXray.Get()})
+        actor->SetVisibility(on && p->fixedVisible);
 }
 
 } // namespace sf::widgets

@@ -21,8 +21,19 @@ std::vector<std::array<int, 2>> uniqueCellEdges(const HexGrid& grid);
 
 class GridOverlay {
 public:
+    // How its edges are drawn: colour, width in logical pixels, and the opacity of the
+    // parts seen through the skin.
+    struct Look {
+        std::array<double, 3> colour;
+        double lineWidth;
+        double xrayOpacity;
+    };
+    static const Look kCoarse;            // light cyan
+    static const Look kAccurate;          // thin, faint white: the fine lattice inside
+    static const Look kStiffnessRegions;  // magenta, wider: cells of their own modulus
+
     // Adds its (hidden) actors to `scene` and to `xray`, the renderer layered on top of it.
-    GridOverlay(vtkRenderer* scene, vtkRenderer* xray);
+    GridOverlay(vtkRenderer* scene, vtkRenderer* xray, const Look& look = kCoarse);
     ~GridOverlay();
     GridOverlay(const GridOverlay&) = delete;
     GridOverlay& operator=(const GridOverlay&) = delete;
@@ -32,6 +43,10 @@ public:
     void clear();
     bool loaded() const;
     void setVisible(bool visible);
+    bool shown() const; // loaded and visible
+    void setFixedNodesVisible(bool visible);
+    // The nodes as drawn (3 x nodes), for framing the view.
+    Eigen::Matrix3Xd nodePositions() const;
     // Writes `positions` (x, y, z per node) into the points VTK already has. False, and
     // nothing moves, unless there are three per node.
     bool moveNodes(const Eigen::VectorXd& positions);

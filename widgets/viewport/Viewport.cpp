@@ -1,5 +1,6 @@
 #include "viewport/Viewport.h"
 
+#include "mesh/HexGrid.h"
 #include "mesh/IndexedMesh.h"
 #include "viewport/GlSurface.h"
 #include "viewport/SceneStyle.h"
@@ -164,7 +165,8 @@ void Viewport::Impl::syncSize() {
     interactor->SetSize(w, h);
     fitPending = fitPending || (fitted && skinLoaded);
     frameTimeText->GetTextProperty()->SetFontSize(static_cast<int>(13 * ratio));
-    grid.setPixelRatio(ratio);
+    for (GridOverlay* overlay : {&grid, &accurateGrid, &stiffnessRegions})
+        overlay->setPixelRatio(ratio);
     // A square corner of fixed size in logical pixels, whatever the window's size.
     const double side = kAxesSide * ratio;
     axesRenderer->SetViewport(0.0, 0.0, std::min(1.0, side / w), std::min(1.0, side / h));
@@ -225,7 +227,19 @@ void Viewport::Impl::applyPendingFit() {
         return;
     fitPending = false;
     fitted = true;
-    const CameraPose pose = fitCamera(skinPositions(skin), skinBounds(skin), viewFrame());
+    // Everything shown is framed: the skin and the grids drawn with it.
+    Eigen::Matrix3Xd points = skinPositions(skin);
+    Eigen::AlignedBox3d bounds = skinBounds(skin);
+    for (const GridOverlay* overlay : {&grid, &accurateGrid})
+        if (overlay->shown()) {
+            const Eigen::Matrix3Xd nodes = overlay->nodePositions();
+            Eigen::Matrix3Xd both(3, points.cols() + nodes.cols());
+            both << points, nodes;
+            points.swap(both);
+            for (Eigen::Index i = 0; i < nodes.cols(); ++i)
+                bounds.extend(nodes.col(i));
+        }
+    const CameraPose pose = fitCamera(points, bounds, viewFrame());
     vtkCamera* camera = renderer->GetActiveCamera();
     camera->SetFocalPoint(pose.focalPoint.data());
     camera->SetPosition(pose.position.data());
@@ -312,7 +326,9 @@ void Viewport::setSkinHeatMap(const std::vector<double>& values, double maximum,
                               const QString& title) {
     if (!d->detail.setHeatMap(values, maximum))
         return;
+    d->detail.setHeatMapVisible(d->heatVisible);
     d->legend->showRange(maximum, title);
+    d->legend->setVisible(d->heatVisible);
     update();
 }
 
@@ -361,6 +377,7 @@ void Viewport::setGrid(const HexGrid& grid, const std::vector<int>& fixedNodes) 
 
 void Viewport::clearGrid() {
     d->grid.clear();
+    d->stiffnessRegions.clear();
     update();
 }
 
@@ -374,8 +391,63 @@ void Viewport::setGridVisible(bool visible) {
 }
 
 void Viewport::updateGridNodes(const Eigen::VectorXd& positions) {
+    d->stiffnessRegions.moveNodes(positions); // the same nodes
     if (d->grid.moveNodes(positions))
         update();
+}
+
+void Viewport::setFixedNodesVisible(bool visible) {
+    d->grid.setFixedNodesVisible(visible);
+    update();
+}
+
+void Viewport::setAccurateGrid(const HexGrid& grid) {
+    d->accurateGrid.set(grid, {});
+    update();
+}
+
+void Viewport::clearAccurateGrid() {
+    d->accurateGrid.clear();
+    update();
+}
+
+void Viewport::setAccurateGridVisible(bool visible) {
+    d->accurateGrid.setVisible(visible);
+    update();
+}
+
+bool Viewport::accurateGridShown() const {
+    return d->accurateGrid.shown();
+}
+
+// The regions' cells over all of the grid's nodes, so that they move with it.
+void Viewport::setStiffnessRegions(const HexGrid& grid, const std::vector<int>& elements) {
+    HexGrid cells = grid;
+    cells.elements.clear();
+    for (int e : elements)
+        if (e >= 0 && e < grid.elementCount())
+            cells.elements.push_back(grid.elements[std::size_t(e)]);
+    if (cells.elements.empty())
+        d->stiffnessRegions.clear();
+    else
+        d->stiffnessRegions.set(cells, {});
+    update();
+}
+
+void Viewport::setStiffnessRegionsVisible(bool visible) {
+    d->stiffnessRegions.setVisible(visible);
+    update();
+}
+
+bool Viewport::stiffnessRegionsShown() const {
+    return d->stiffnessRegions.shown();
+}
+
+void Viewport::setHeatMapVisible(bool visible) {
+    d->heatVisible = visible;
+    d->detail.setHeatMapVisible(visible);
+    d->legend->setVisible(visible && d->detail.heatMapShown());
+    update();
 }
 
 void Viewport::setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible) {

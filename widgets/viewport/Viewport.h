@@ -81,6 +81,17 @@ public:
     // Moves the grid's nodes: x, y, z per node, in node order (other sizes are ignored). Like
     // updateSkinPositions, it allocates nothing.
     void updateGridNodes(const Eigen::VectorXd& positions);
+    void setFixedNodesVisible(bool visible);
+    // The elements of `grid` (the coarse one) with a modulus of their own, outlined in
+    // magenta; they move with the grid (updateGridNodes) and go with clearGrid.
+    void setStiffnessRegions(const sf::HexGrid& grid, const std::vector<int>& elements);
+    void setStiffnessRegionsVisible(bool visible);
+    bool stiffnessRegionsShown() const;
+    // The accurate grid's cells at rest, thin and faint over the coarse grid.
+    void setAccurateGrid(const sf::HexGrid& grid);
+    void clearAccurateGrid();
+    void setAccurateGridVisible(bool visible);
+    bool accurateGridShown() const;
 
     // The probe, drawn as a translucent sphere (hidden when `radius` is not positive).
     void setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible);
@@ -94,6 +105,8 @@ public:
     void clearDetail();
     bool ghostSkinShown() const;
     bool heatMapShown() const;
+    // The View menu's toggle: the heat map and its legend hidden, not cleared.
+    void setHeatMapVisible(bool visible);
     const ColourLegend* legend() const;
 
     // The skin under `widgetPos` (logical pixels), or nullopt where no skin shows.

@@ -70,6 +70,9 @@ struct Viewport::Impl {
     // Layered over `renderer`, sharing its camera: overlays that show through the skin.
     vtkNew<vtkRenderer> xrayRenderer;
     GridOverlay grid{renderer, xrayRenderer};
+    GridOverlay accurateGrid{renderer, xrayRenderer, GridOverlay::kAccurate};
+    GridOverlay stiffnessRegions{renderer, xrayRenderer, GridOverlay::kStiffnessRegions};
+    bool heatVisible = true; // the View menu's toggle; a heat map set while off stays hidden
     ToolSphere tool{renderer};
     DetailOverlay detail{renderer, skin, mapper};
     ColourLegend* legend; // the heat map's, a child widget over the scene
