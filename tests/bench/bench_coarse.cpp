@@ -10,7 +10,9 @@
 // contact alone (ProbeContact::resolve) on a meniscus-sized grid (80 coarse
 // elements) as the skin grows from 3.2K to 29K vertices, the tool pressed into
 // the top and away from the object: a 2 cm tool (its contact grows with the
-// skin), then a tool sized to touch about 100 vertices at every skin size.
+// skin), then a tool sized to touch about 100 vertices at every skin size;
+// "of it: answer" is what the body's answer to the corrections (StepResponse,
+// as ProbeSimulation sets it) adds to the press.
 // Usage: bench_coarse [steps [elements [sag]]] (one case only if given), or
 // bench_coarse contact [frames] for the contact table alone.
 #include "../core/BoxGrid.h"
@@ -215,13 +217,22 @@ public:
             x = rest_;
             contact_.resolve(x, tool, tool.pose, settings_.timeStep);
         });
+        // The same without the body's answer (StepResponse): what the answer costs.
+        const ProbeContact::Response answer = contact_.response();
+        contact_.setResponse({});
+        const double withoutAnswerUs = medianMicroseconds(frames, [&] {
+            x = rest_;
+            contact_.resolve(x, tool, tool.pose, settings_.timeStep);
+        });
+        contact_.setResponse(answer);
         const double awayUs = medianMicroseconds(frames, [&] {
             x = rest_;
             contact_.resolve(x, away, away.pose, settings_.timeStep);
         });
-        std::printf("%-12s %6d %7zu %9zu %8d %7.2f %8d %10.2f %10.2f\n", label,
+        std::printf("%-12s %6d %7zu %9zu %8d %7.2f %8d %10.2f %10.2f %10.2f\n", label,
                     grid_.elementCount(), skin_.positions.size(), skin_.triangles.size(),
-                    contact_.index().clusterCount(), 1e3 * radius, touched, pressUs, awayUs);
+                    contact_.index().clusterCount(), 1e3 * radius, touched, pressUs,
+                    pressUs - withoutAnswerUs, awayUs);
     }
 
     // The contact's cost in a simulation: the tool enters the top's centre,
@@ -310,8 +321,8 @@ void runContact(int frames) {
     std::printf("\nContact alone (ProbeContact::resolve, 4 sweeps), median us of %d frames from "
                 "rest: the tool pressed 3/8 of its radius into the top's centre (touching the "
                 "vertices shown) and away\n", frames);
-    std::printf("%-12s %6s %7s %9s %8s %7s %8s %10s %10s\n", "tool", "elems", "skin v",
-                "triangles", "clusters", "r mm", "touched", "press us", "away us");
+    std::printf("%-12s %6s %7s %9s %8s %7s %8s %10s %10s %10s\n", "tool", "elems", "skin v",
+                "triangles", "clusters", "r mm", "touched", "press us", "of it: answer", "away us");
     for (int quads : {23, 40, 70})
         ContactBench(quads).print("2 cm", 0.02, frames);
     for (int quads : {23, 40, 70}) {

@@ -45,26 +45,31 @@ Eigen::Index pivotedCholesky(Eigen::Ref<Eigen::MatrixXd> G, Eigen::Ref<Eigen::Ma
 }
 
 // In-place Cholesky factor S = L L^T (lower triangle); false if S is not
-// positive definite.
+// positive definite. By columns (left-looking), so every access runs down a
+// column of the column-major storage.
 bool cholesky(Eigen::Ref<Eigen::MatrixXd> S) {
-    for (Eigen::Index j = 0; j < S.rows(); ++j) {
-        double d = S(j, j) - S.row(j).head(j).squaredNorm();
+    const Eigen::Index n = S.rows();
+    for (Eigen::Index j = 0; j < n; ++j) {
+        if (j > 0)
+            S.col(j).tail(n - j).noalias() -=
+                S.block(j, 0, n - j, j) * S.row(j).head(j).transpose();
+        const double d = S(j, j);
         if (!(d > 0.0))
             return false;
-        d = std::sqrt(d);
-        S(j, j) = d;
-        for (Eigen::Index i = j + 1; i < S.rows(); ++i)
-            S(i, j) = (S(i, j) - S.row(i).head(j).dot(S.row(j).head(j))) / d;
+        S(j, j) = std::sqrt(d);
+        S.col(j).tail(n - j - 1) /= S(j, j);
     }
     return true;
 }
 
-// y = S^-1 y with S's Cholesky factor (lower triangle).
+// y = S^-1 y with S's Cholesky factor (lower triangle), by columns.
 void choleskySolve(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::VectorXd> y) {
     const Eigen::Index n = L.rows();
-    for (Eigen::Index i = 0; i < n; ++i)
-        y[i] = (y[i] - L.row(i).head(i).dot(y.head(i))) / L(i, i);
-    for (Eigen::Index i = n - 1; i >= 0; --i)
+    for (Eigen::Index i = 0; i < n; ++i) { // L z = y
+        y[i] /= L(i, i);
+        y.tail(n - 1 - i) -= y[i] * L.col(i).tail(n - 1 - i);
+    }
+    for (Eigen::Index i = n - 1; i >= 0; --i) // L^T y = z
         y[i] = (y[i] - L.col(i).tail(n - 1 - i).dot(y.tail(n - 1 - i))) / L(i, i);
 }
 
@@ -168,6 +173,15 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
         return;
     factoredNodes_ = nodes_;
     factoredFull_ = full;
+    // C_:K in K's order, contiguous: the frame's move is then one product.
+    if (gathered_.rows() != 3 * Eigen::Index(nodeCount_) || gathered_.cols() < 3 * k)
+        gathered_.resize(3 * Eigen::Index(nodeCount_), std::max(3 * k, gathered_.cols()));
+    for (Eigen::Index j = 0; j < k; ++j)
+        gathered_.middleCols(3 * j, 3) =
+            columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(j)])], 3).cast<float>();
+    if (nuFloat_.size() < 3 * k)
+        nuFloat_.resize(3 * k);
+    combinedFloat_.resize(3 * Eigen::Index(nodeCount_));
     reserve(system_, 3 * rank_, 3 * rank_);
     auto S = system_.topLeftCorner(3 * rank_, 3 * rank_);
     if (full) {
@@ -221,30 +235,36 @@ std::optional<Eigen::Vector3d> StepResponse::spread(
     const Eigen::Index k = Eigen::Index(nodes_.size());
     for (Eigen::Index i = 0; i < k; ++i)
         local_.segment<3>(3 * i) = R.transpose() * dx.segment<3>(3 * nodes_[std::size_t(i)]);
-    // alpha = S^-1 (Q x I3)^T local, nu = (Q x I3) alpha.
+    // alpha = S^-1 (Q x I3)^T local, nu = (Q x I3) alpha; Q = I at full rank.
     const auto Q = basis_.topLeftCorner(k, rank_);
+    const bool full = rank_ == k;
     auto alpha = rhs_.head(3 * rank_);
-    for (Eigen::Index j = 0; j < rank_; ++j) {
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        for (Eigen::Index i = 0; i < k; ++i)
-            sum += Q(i, j) * local_.segment<3>(3 * i);
-        alpha.segment<3>(3 * j) = sum;
-    }
+    if (full)
+        alpha = local_.head(3 * k);
+    else
+        for (Eigen::Index j = 0; j < rank_; ++j) {
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            for (Eigen::Index i = 0; i < k; ++i)
+                sum += Q(i, j) * local_.segment<3>(3 * i);
+            alpha.segment<3>(3 * j) = sum;
+        }
     choleskySolve(system_.topLeftCorner(3 * rank_, 3 * rank_), alpha);
-    for (Eigen::Index i = 0; i < k; ++i) {
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        for (Eigen::Index j = 0; j < rank_; ++j)
-            sum += Q(i, j) * alpha.segment<3>(3 * j);
-        nu_.segment<3>(3 * i) = sum;
-    }
+    if (full)
+        nu_.head(3 * k) = alpha;
+    else
+        for (Eigen::Index i = 0; i < k; ++i) {
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            for (Eigen::Index j = 0; j < rank_; ++j)
+                sum += Q(i, j) * alpha.segment<3>(3 * j);
+            nu_.segment<3>(3 * i) = sum;
+        }
     // move = R C_:K nu; the force on K, R nu / h^2.
-    combined_.setZero();
+    nuFloat_.head(3 * k) = nu_.head(3 * k).cast<float>();
+    combinedFloat_.noalias() = gathered_.leftCols(3 * k) * nuFloat_.head(3 * k);
+    combined_ = combinedFloat_.cast<double>();
     Eigen::Vector3d force = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-        const Eigen::Vector3d nu = nu_.segment<3>(3 * Eigen::Index(i));
-        combined_.noalias() += columns_.middleCols(3 * slot_[std::size_t(nodes_[i])], 3) * nu;
-        force += nu;
-    }
+    for (Eigen::Index i = 0; i < k; ++i)
+        force += nu_.segment<3>(3 * i);
     for (int node = 0; node < nodeCount_; ++node)
         move.segment<3>(3 * node) = R * combined_.segment<3>(3 * node);
     return R * force / (h * h);

@@ -79,6 +79,11 @@ private:
     std::vector<int> factoredNodes_; // the K of system_'s factor
     bool factoredFull_ = false;      // ... factored as C_KK itself
     Eigen::MatrixXd gram_, basis_, product_, system_;
+    // C_:K, contiguous (3 N x 3 k), in float: the frame's one pass over it is
+    // memory bound (0.5 MB at 40 nodes of a 160-node grid in double), and its
+    // columns come from a factor that is itself float where well conditioned.
+    Eigen::MatrixXf gathered_;
+    Eigen::VectorXf nuFloat_, combinedFloat_;
     Eigen::VectorXd local_, rhs_, nu_, combined_;
 };
 

@@ -119,6 +119,7 @@ public:
     using Response = std::function<std::optional<Eigen::Vector3d>(
         const Eigen::VectorXd& dx, const std::vector<int>& vertices, Eigen::VectorXd& move)>;
     void setResponse(Response response) { response_ = std::move(response); }
+    Response response() const { return response_; }
 
     // Forget the skin's previous positions (after a reset or a teleport).
     void reset() {
