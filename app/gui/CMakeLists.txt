@@ -18,11 +18,17 @@ add_library(stampforge_gui STATIC
   RecoveryStore.cpp
   Settings.cpp
   PreferencesDialog.cpp
+  HelpDialogs.cpp
+  ToolIcons.cpp
 )
 target_include_directories(stampforge_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_gui PUBLIC stampforge_widgets stampforge_io Qt6::Widgets Qt6::Concurrent)
 set_target_properties(stampforge_gui PROPERTIES AUTOMOC ON)
 stampforge_target_defaults(stampforge_gui)
+qt_add_resources(stampforge_gui "help"
+  PREFIX "/help"
+  BASE ${PROJECT_SOURCE_DIR}/resources/help
+  FILES ${PROJECT_SOURCE_DIR}/resources/help/getting-started.html)
 
 add_executable(stampforge main.cpp)
 target_link_libraries(stampforge PRIVATE stampforge_gui)

@@ -1,5 +1,8 @@
 #include "MainWindow.h"
 
+#include "HelpDialogs.h"
+#include "ToolIcons.h"
+
 #include "AccurateTools.h"
 #include "ActionHint.h"
 #include "CoarseTools.h"
@@ -24,6 +27,7 @@
 #include "viewport/Viewport.h"
 
 #include <QAction>
+#include <QStyle>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
@@ -287,6 +291,11 @@ void MainWindow::createMenus() {
     toolsMenu->addAction(accurateTools_->solveAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Getting Started"), this, [this] { showGettingStarted(this); })
+        ->setShortcut(QKeySequence::HelpContents);
+    help->addAction(tr("&Keyboard Shortcuts"), this,
+                    [this] { showShortcuts(this, findChildren<QAction*>()); });
+    help->addSeparator();
     help->addAction(tr("&About StampForge"), this, [this] {
         QMessageBox::about(this, tr("About StampForge"),
                            tr("<b>StampForge %1</b><p>Data-driven deformation detail for coarse "
@@ -297,6 +306,16 @@ void MainWindow::createMenus() {
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName("mainToolBar");
+    tools->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    newAction->setIcon(style()->standardIcon(QStyle::SP_FileIcon));
+    openAction->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
+    saveAction_->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
+    reset->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
+    fit->setIcon(fitIcon());
+    coarseTools_->probeAction()->setIcon(probeIcon());
+    coarseTools_->fixBoxAction()->setIcon(fixNodesIcon());
+    coarseTools_->stiffnessBoxAction()->setIcon(stiffnessIcon());
+    accurateTools_->solveAction()->setIcon(solveIcon());
     tools->addActions({newAction, openAction, saveAction_});
     tools->addSeparator();
     tools->addActions({reset, fit});

@@ -4,6 +4,7 @@
 
 #include "AccurateTools.h"
 #include "CoarseTools.h"
+#include "HelpDialogs.h"
 #include "MainWindow.h"
 #include "ProjectDocument.h"
 #include "RecoveryStore.h"
@@ -25,6 +26,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QToolBar>
 #include <QtTest>
 
 #include <sys/wait.h>
@@ -102,6 +104,7 @@ private slots:
     void importUpAxisQuestion();
     void firstLaunchShowsTheFirstOpenStage();
     void wordsFitTheSituation();
+    void helpListsShortcutsAndGetsOneStarted();
     void openOnAMeshImportsIt();
     void disabledActionsSayWhy();
     void saveAsStartsInAWritableProjectFolder();
@@ -430,6 +433,32 @@ void TestMainWindow::wordsFitTheSituation() {
     window_->document()->reset(fresh, {});
     QCOMPARE(window_->unsavedChangesQuestion(),
              QString("The new project “fresh” has not been saved. Save it first?"));
+}
+
+// Help: a getting-started page (compiled in from resources/help) and the list
+// of shortcuts made from the window's own actions; the toolbar's actions have
+// icons beside their text.
+void TestMainWindow::helpListsShortcutsAndGetsOneStarted() {
+    const QString page = gui::gettingStartedHtml();
+    QVERIFY(page.contains("Getting started with StampForge"));
+    QVERIFY(page.contains("Solve Accurate"));
+    const auto rows = gui::shortcutRows(window_->findChildren<QAction*>());
+    const auto has = [&](const QString& action, const QString& keys) {
+        return rows.contains({action, keys});
+    };
+    QVERIFY(has("Probe", "P"));
+    QVERIFY(has("Fix Nodes in Box", "B"));
+    QVERIFY(has("Set Stiffness in Box", "K"));
+    QVERIFY(has("Solve Accurate", "A"));
+    QVERIFY(has("Save As", "Ctrl+Shift+S"));
+    QVERIFY(has("Show Coarse Grid", "G"));
+    QVERIFY(has("Show Heat Map", "H"));
+    for (const auto& row : rows)
+        QVERIFY2(!row.first.isEmpty() && !row.second.isEmpty(), qPrintable(row.first));
+    auto* toolbar = window_->findChild<QToolBar*>("mainToolBar");
+    QCOMPARE(toolbar->toolButtonStyle(), Qt::ToolButtonTextBesideIcon);
+    for (QAction* action : toolbar->actions())
+        QVERIFY2(action->isSeparator() || !action->icon().isNull(), qPrintable(action->text()));
 }
 
 // File > Open on a mesh imports it as a new project (the question is asked
