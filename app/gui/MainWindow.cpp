@@ -365,6 +365,20 @@ void MainWindow::createDocks() {
     tabifyDockWidget(findChild<QDockWidget*>("skinDock"), findChild<QDockWidget*>("coarseDock"));
     tabifyDockWidget(findChild<QDockWidget*>("coarseDock"), findChild<QDockWidget*>("accurateDock"));
     connect(coarsePanel_, &widgets::CoarsePanel::buildRequested, this, &MainWindow::buildCoarse);
+    // A support picked in the list shows its nodes in the view.
+    connect(coarsePanel_, &widgets::CoarsePanel::supportSelected, this, [this](int index) {
+        const auto& coarse = document_->project().coarse;
+        if (!coarse || index < 0 || index >= int(coarse->supports.size())) {
+            viewport_->highlightGridNodes({});
+            return;
+        }
+        try {
+            viewport_->highlightGridNodes(heldNodes(coarse->grid, {coarse->supports[std::size_t(index)]},
+                                                    coarse->grid, document_->project().up));
+        } catch (const Error&) {
+            viewport_->highlightGridNodes({});
+        }
+    });
     connect(workflow_, &widgets::WorkflowPanel::stageSelected, this,
             [this](widgets::WorkflowPanel::Stage stage) {
                 using Stage = widgets::WorkflowPanel::Stage;

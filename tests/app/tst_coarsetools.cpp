@@ -281,6 +281,16 @@ void TestCoarseTools::rebuildKeepsTheSupports() {
     const std::vector<SupportRegion> supports = coarse().supports;
     QCOMPARE(supports.size(), std::size_t(2)); // the bottom slab and the box
     QCOMPARE(supports[0].kind, SupportRegion::Kind::Bottom);
+    // Selecting a support highlights its nodes in the view, and only its.
+    auto* list = window_->findChild<QListWidget*>("supports");
+    QCOMPARE(viewport()->highlightedGridNodes(), 0);
+    list->setCurrentRow(1);
+    QCOMPARE(viewport()->highlightedGridNodes(),
+             int(heldNodes(coarse().grid, {supports[1]}, coarse().grid, UpAxis::PlusZ).size()));
+    list->setCurrentRow(0);
+    QCOMPARE(viewport()->highlightedGridNodes(),
+             int(heldNodes(coarse().grid, {supports[0]}, coarse().grid, UpAxis::PlusZ).size()));
+    saveShot("support-selected");
     QSignalSpy built(window_.get(), &gui::MainWindow::coarseBuilt);
     window_->buildCoarse();
     QVERIFY(built.wait(30000));

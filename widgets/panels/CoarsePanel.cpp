@@ -137,6 +137,7 @@ void CoarsePanel::addSupportRows(QFormLayout* form) {
     removeSupport_->setObjectName("removeSupport");
     removeSupport_->setToolTip(tr("Remove the selected support (undoable)"));
     form->addRow(buttonRow({fixBox_, removeSupport_}, this));
+    connect(supports_, &QListWidget::currentRowChanged, this, &CoarsePanel::supportSelected);
     connect(removeSupport_, &QPushButton::clicked, this, [this] {
         if (selectedSupport() >= 0)
             emit removeSupportRequested(selectedSupport());

@@ -71,6 +71,8 @@ signals:
     void resetStiffnessRequested();
     void pressDepthChanged(double fraction);
     void pendingEditsChanged(const QStringList& names);
+    // The support picked in the list (-1: none), for the view to highlight.
+    void supportSelected(int index);
 
 private:
     void addSupportRows(QFormLayout* form);

@@ -23,8 +23,11 @@ namespace {
 
 // Warm red-orange: reads as "held in place" and stands out against both as well.
 constexpr double kFixedColour[3] = {1.0, 0.34, 0.14};
+// Bright yellow, larger: the nodes of the support selected in the panel.
+constexpr double kHighlightColour[3] = {1.0, 0.92, 0.2};
 // In logical pixels.
 constexpr double kDotSize = 9.0;
+constexpr double kHighlightSize = 13.0;
 // Edges hidden by the skin show through it faintly. Hidden fixed nodes show as smaller
 // opaque dots instead: translucent ones would let the x-ray edges (which meet at every node)
 // streak across the visible dots; opaque ones hide them there, and keep their colour.
@@ -74,8 +77,8 @@ void styleLines(vtkProperty* property, const std::array<double, 3>& colour, doub
     property->SetOpacity(opacity);
 }
 
-void styleDots(vtkProperty* property) {
-    property->SetColor(kFixedColour[0], kFixedColour[1], kFixedColour[2]);
+void styleDots(vtkProperty* property, const double (&colour)[3] = kFixedColour) {
+    property->SetColor(colour[0], colour[1], colour[2]);
     property->RenderPointsAsSpheresOn();
     property->SetAmbient(0.35);
     property->SetDiffuse(0.75);
@@ -113,6 +116,11 @@ struct GridOverlay::Parts {
     vtkNew<vtkActor> fixedActor;
     vtkNew<vtkActor> edgeXray;
     vtkNew<vtkActor> fixedXray;
+    vtkNew<vtkPolyData> highlighted;
+    vtkNew<vtkPolyDataMapper> highlightMapper;
+    vtkNew<vtkActor> highlightActor;
+    vtkNew<vtkActor> highlightXray;
+    vtkIdType highlightedCount = 0;
     bool loaded = false;
     bool visible = true;
     bool fixedVisible = true;
@@ -138,10 +146,19 @@ GridOverlay::GridOverlay(vtkRenderer* scene, vtkRenderer* xray, const Look& look
     // The x-ray copies are not pickable: picks are meant for what is in the scene.
     p->edgeXray->PickableOff();
     p->fixedXray->PickableOff();
+    p->highlighted->SetPoints(p->nodes);
+    p->highlightMapper->SetInputData(p->highlighted);
+    for (vtkActor* actor : {p->highlightActor.Get(), p->highlightXray.Get()}) {
+        actor->SetMapper(p->highlightMapper);
+        styleDots(actor->GetProperty(), kHighlightColour);
+    }
+    p->highlightXray->PickableOff();
     scene->AddActor(p->edgeActor);
     scene->AddActor(p->fixedActor);
+    scene->AddActor(p->highlightActor);
     xray->AddActor(p->edgeXray);
     xray->AddActor(p->fixedXray);
+    xray->AddActor(p->highlightXray);
     setPixelRatio(1.0);
     updateVisibility();
 }
@@ -158,6 +175,8 @@ void GridOverlay::set(const HexGrid& grid, const std::vector<int>& fixedNodes) {
         edgeIds.insert(edgeIds.end(), {a, b});
     p->edges->SetLines(makeCells(edgeIds, 2));
     p->fixed->SetVerts(makeCells(validFixedNodes(fixedNodes, grid.nodeCount()), 1));
+    p->highlighted->SetVerts(vtkNew<vtkCellArray>());
+    p->highlightedCount = 0;
     p->loaded = !grid.empty();
     updateVisibility();
 }
@@ -165,6 +184,8 @@ void GridOverlay::set(const HexGrid& grid, const std::vector<int>& fixedNodes) {
 void GridOverlay::clear() {
     p->edges->SetLines(vtkNew<vtkCellArray>());
     p->fixed->SetVerts(vtkNew<vtkCellArray>());
+    p->highlighted->SetVerts(vtkNew<vtkCellArray>());
+    p->highlightedCount = 0;
     p->nodes->SetNumberOfPoints(0);
     p->nodes->Modified();
     p->loaded = false;
@@ -178,6 +199,17 @@ bool GridOverlay::loaded() const {
 void GridOverlay::setVisible(bool visible) {
     p->visible = visible;
     updateVisibility();
+}
+
+void GridOverlay::highlightNodes(const std::vector<int>& nodes) {
+    const std::vector<int> valid = validFixedNodes(nodes, int(p->nodes->GetNumberOfPoints()));
+    p->highlighted->SetVerts(makeCells(valid, 1));
+    p->highlightedCount = vtkIdType(valid.size());
+    updateVisibility();
+}
+
+int GridOverlay::highlightedCount() const {
+    return int(p->highlightedCount);
 }
 
 bool GridOverlay::shown() const {
@@ -213,6 +245,8 @@ void GridOverlay::setPixelRatio(double ratio) {
         actor->GetProperty()->SetLineWidth(static_cast<float>(p->look.lineWidth * ratio));
     p->fixedActor->GetProperty()->SetPointSize(static_cast<float>(kDotSize * ratio));
     p->fixedXray->GetProperty()->SetPointSize(static_cast<float>(kXrayDotSize * ratio));
+    for (vtkActor* actor : {p->highlightActor.Get(), p->highlightXray.Get()})
+        actor->GetProperty()->SetPointSize(static_cast<float>(kHighlightSize * ratio));
 }
 
 void GridOverlay::updateVisibility() {
@@ -221,6 +255,8 @@ void GridOverlay::updateVisibility() {
         actor->SetVisibility(on);
     for (vtkActor* actor : {p->fixedActor.Get(), p->fixedXray.Get()})
         actor->SetVisibility(on && p->fixedVisible);
+    for (vtkActor* actor : {p->highlightActor.Get(), p->highlightXray.Get()})
+        actor->SetVisibility(on && p->highlightedCount > 0);
 }
 
 } // namespace sf::widgets

@@ -45,6 +45,9 @@ public:
     void setVisible(bool visible);
     bool shown() const; // loaded and visible
     void setFixedNodesVisible(bool visible);
+    // Larger yellow dots on `nodes` (a selected support's), until the next set or clear.
+    void highlightNodes(const std::vector<int>& nodes);
+    int highlightedCount() const;
     // The nodes as drawn (3 x nodes), for framing the view.
     Eigen::Matrix3Xd nodePositions() const;
     // Writes `positions` (x, y, z per node) into the points VTK already has. False, and

@@ -396,6 +396,15 @@ void Viewport::updateGridNodes(const Eigen::VectorXd& positions) {
         update();
 }
 
+void Viewport::highlightGridNodes(const std::vector<int>& nodes) {
+    d->grid.highlightNodes(nodes);
+    update();
+}
+
+int Viewport::highlightedGridNodes() const {
+    return d->grid.highlightedCount();
+}
+
 void Viewport::setFixedNodesVisible(bool visible) {
     d->grid.setFixedNodesVisible(visible);
     update();

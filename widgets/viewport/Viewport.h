@@ -82,6 +82,9 @@ public:
     // updateSkinPositions, it allocates nothing.
     void updateGridNodes(const Eigen::VectorXd& positions);
     void setFixedNodesVisible(bool visible);
+    // The grid's `nodes` (say, a support's) as larger yellow dots; empty: none.
+    void highlightGridNodes(const std::vector<int>& nodes);
+    int highlightedGridNodes() const;
     // The elements of `grid` (the coarse one) with a modulus of their own, outlined in
     // magenta; they move with the grid (updateGridNodes) and go with clearGrid.
     void setStiffnessRegions(const sf::HexGrid& grid, const std::vector<int>& elements);
