@@ -21,6 +21,7 @@ add_library(stampforge_widgets STATIC
   panels/ParameterSpinBox.cpp
   panels/FieldGuard.cpp
   panels/PendingEdits.cpp
+  panels/CollapsibleGroup.cpp
 )
 target_include_directories(stampforge_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_widgets

@@ -26,6 +26,7 @@
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QElapsedTimer>
@@ -103,6 +104,7 @@ private slots:
     void volumeIntegrationIsBuiltAndShown();
     void toolShortcutsWorkWhileAFieldHasFocus();
     void fieldEditsArePendingUntilBuilt();
+    void coarseDockFitsASmallScreen();
 };
 
 void TestCoarseTools::init() {
@@ -445,6 +447,33 @@ void TestCoarseTools::fieldEditsArePendingUntilBuilt() {
     QVERIFY(!panel->pendingEdits().isEmpty());
     window_->document()->close();
     QVERIFY(panel->pendingEdits().isEmpty());
+}
+
+// At 1280 x 800, the Coarse dock shows its main controls without scrolling:
+// the grid's resolution, Build, the supports and the probe (the material folds
+// into its header, which shows its values).
+void TestCoarseTools::coarseDockFitsASmallScreen() {
+    window_->resize(1280, 800);
+    window_->findChild<QDockWidget*>("coarseDock")->raise();
+    QTest::qWait(50);
+    auto* panel = window_->findChild<widgets::CoarsePanel*>();
+    auto* scroll = qobject_cast<QScrollArea*>(panel->parentWidget()->parentWidget());
+    QVERIFY(scroll);
+    const auto inView = [&](QWidget* w) {
+        const QRect shown(w->mapTo(scroll->viewport(), QPoint(0, 0)), w->size());
+        return scroll->viewport()->rect().contains(shown);
+    };
+    for (const char* name : {"cells", "buildGrid", "supports", "removeSupport"})
+        QVERIFY2(inView(panel->findChild<QWidget*>(name)), name);
+    QPushButton* probe = nullptr;
+    for (QPushButton* b : panel->findChildren<QPushButton*>())
+        if (b->text() == tools()->probeAction()->text().remove('&'))
+            probe = b;
+    QVERIFY(probe && inView(probe));
+    auto* header = panel->findChild<QToolButton*>("coarseMaterialGroupHeader");
+    QVERIFY(header && !header->isChecked());
+    QVERIFY2(header->text().contains("30 kPa, ν 0.45, h 0.01 s"), qPrintable(header->text()));
+    saveShot("coarse-dock-1280x800");
 }
 
 int main(int argc, char** argv) {

@@ -47,7 +47,7 @@ AccuratePanel::AccuratePanel(QWidget* parent) : QWidget(parent) {
                                   "nearly incompressible material (Poisson ratio near 0.5) does "
                                   "not lock"));
     form->addRow(reducedVolume_);
-    pending_ = new PendingEdits(form, tr("Build"), this);
+    pending_ = new PendingEdits(this, tr("Build"));
     pending_->watch(cells_, tr("Cells along longest axis"));
     for (std::size_t i = 0; i < parameters_.size(); ++i)
         pending_->watch(parameters_[i], tr(kPanelParameters[i]->label));

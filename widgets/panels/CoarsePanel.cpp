@@ -1,5 +1,6 @@
 #include "CoarsePanel.h"
 
+#include "CollapsibleGroup.h"
 #include "ParameterSpinBox.h"
 #include "PendingEdits.h"
 
@@ -16,6 +17,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QVBoxLayout>
 
 #include <algorithm>
 
@@ -25,12 +27,6 @@ namespace {
 const ParameterInfo* const kPanelParameters[] = {&kYoungsModulus,    &kPoissonRatio, &kDensity,
                                                  &kMassDamping,      &kStiffnessDamping,
                                                  &kTimeStep};
-
-QLabel* sectionLabel(const QString& text, QWidget* parent) {
-    auto* label = new QLabel("<b>" + text + "</b>", parent);
-    label->setContentsMargins(0, 8, 0, 0);
-    return label;
-}
 
 QWidget* buttonRow(std::initializer_list<QPushButton*> buttons, QWidget* parent) {
     auto* row = new QWidget(parent);
@@ -50,9 +46,17 @@ QCheckBox* checkBox(const QString& text, const QString& tooltip, bool on, QWidge
 
 } // namespace
 
+// Groups that fold away (CollapsibleGroup), so that the dock fits 1280 x 800:
+// the grid, the material with damping, time step and gravity (folded by
+// default, its values in the header), then Build and the pending edits, always in view, then the
+// supports, the stiffness regions (folded, their count in the header) and the
+// probe.
 CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
     setObjectName("coarsePanel");
-    auto* form = new QFormLayout(this);
+    auto* column = new QVBoxLayout(this);
+    auto* gridGroup = new CollapsibleGroup(tr("Grid"), "coarseGridGroup", true, this);
+    column->addWidget(gridGroup);
+    QFormLayout* form = gridGroup->form();
     cells_ = new QSpinBox(this);
     cells_->setObjectName("cells");
     cells_->setRange(int(kCellsAlongLongestAxis.minimum), 200);
@@ -86,6 +90,9 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
     connect(surfaceCells_, &QCheckBox::toggled, this, optionsChanged);
     connect(dropWeak_, &QCheckBox::toggled, this, optionsChanged);
     form->addRow(fixBottom_);
+    material_ = new CollapsibleGroup(tr("Material"), "coarseMaterialGroup", false, this);
+    column->addWidget(material_);
+    form = material_->form();
     for (const ParameterInfo* p : kPanelParameters) {
         auto* box = new ParameterSpinBox(*p, this);
         parameters_.push_back(box);
@@ -99,7 +106,7 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr(kVolumeIntegration.label), volumeIntegration_);
     gravity_ = checkBox(tr("Gravity"), tr("9.81 m/s² against the project's up axis"), false, this);
     form->addRow(gravity_);
-    pending_ = new PendingEdits(form, tr("Build"), this);
+    pending_ = new PendingEdits(this, tr("Build"));
     pending_->watch(cells_, tr(kCellsAlongLongestAxis.label));
     pending_->watch(surfaceCells_, surfaceCells_->text());
     pending_->watch(dropWeak_, dropWeak_->text());
@@ -108,29 +115,48 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
         pending_->watch(parameters_[i], tr(kPanelParameters[i]->label));
     pending_->watch(volumeIntegration_, tr(kVolumeIntegration.label));
     pending_->watch(gravity_, gravity_->text());
-    form->addRow(pending_->bar());
+    column->addWidget(pending_->bar());
     connect(pending_, &PendingEdits::pendingChanged, this, &CoarsePanel::pendingEditsChanged);
+    connect(pending_, &PendingEdits::pendingChanged, this, &CoarsePanel::summariseMaterial);
     build_ = new QPushButton(tr("Build Coarse Grid"), this);
     build_->setObjectName("buildGrid");
     build_->setToolTip(tr("Voxelise the skin, embed it and apply supports and material "
                           "(undoable)"));
-    form->addRow(build_);
+    column->addWidget(build_);
     summary_ = new QLabel(this);
     summary_->setWordWrap(true);
-    form->addRow(summary_);
+    column->addWidget(summary_);
     connect(build_, &QPushButton::clicked, this, &CoarsePanel::buildRequested);
-    addSupportRows(form);
-    addStiffnessRows(form);
-    addProbeRows(form);
+    auto* supports = new CollapsibleGroup(tr("Supports"), "coarseSupportsGroup", true, this);
+    column->addWidget(supports);
+    addSupportRows(supports->form());
+    stiffness_ = new CollapsibleGroup(tr("Stiffness regions"), "coarseStiffnessGroup", false, this);
+    column->addWidget(stiffness_);
+    addStiffnessRows(stiffness_->form());
+    auto* probe = new CollapsibleGroup(tr("Interactive probe"), "coarseProbeGroup", true, this);
+    column->addWidget(probe);
+    addProbeRows(probe->form());
+    column->addStretch();
     showSetup(nullptr);
 }
 
+// The folded material group's header: its values, short ("30 kPa, ν 0.45, h 0.01 s").
+void CoarsePanel::summariseMaterial() {
+    const double E = parameters_[0]->value();
+    const QString modulus = E < 1e6   ? tr("%1 kPa").arg(E / 1e3, 0, 'g', 3)
+                            : E < 1e9 ? tr("%1 MPa").arg(E / 1e6, 0, 'g', 3)
+                                      : tr("%1 GPa").arg(E / 1e9, 0, 'g', 3);
+    material_->setSummary(tr("%1, ν %2, h %3 s")
+                              .arg(modulus)
+                              .arg(parameters_[1]->value(), 0, 'g', 3)
+                              .arg(parameters_[5]->value(), 0, 'g', 3));
+}
+
 void CoarsePanel::addSupportRows(QFormLayout* form) {
-    form->addRow(sectionLabel(tr("Supports"), this));
     supports_ = new QListWidget(this);
     supports_->setObjectName("supports");
     supports_->setToolTip(tr("The regions whose grid nodes are held in place"));
-    supports_->setMaximumHeight(90);
+    supports_->setMaximumHeight(72);
     form->addRow(supports_);
     fixBox_ = new QPushButton(this);
     removeSupport_ = new QPushButton(tr("Remove"), this);
@@ -145,7 +171,6 @@ void CoarsePanel::addSupportRows(QFormLayout* form) {
 }
 
 void CoarsePanel::addStiffnessRows(QFormLayout* form) {
-    form->addRow(sectionLabel(tr("Stiffness regions"), this));
     regionModulus_ = new ParameterSpinBox(kYoungsModulus, this);
     regionModulus_->setObjectName("regionModulus");
     regionModulus_->setValue(10.0 * kYoungsModulus.defaultValue);
@@ -164,7 +189,6 @@ void CoarsePanel::addStiffnessRows(QFormLayout* form) {
 }
 
 void CoarsePanel::addProbeRows(QFormLayout* form) {
-    form->addRow(sectionLabel(tr("Interactive probe"), this));
     pressDepth_ = new ParameterSpinBox(kPressDepth, this);
     pressDepth_->setObjectName("pressDepth");
     form->addRow(tr(kPressDepth.label), pressDepth_);
@@ -225,6 +249,7 @@ void CoarsePanel::showSetup(const CoarseSetup* setup, UpAxis up) {
     volumeIntegration_->setCurrentIndex(int(s.settings.volumeIntegration));
     gravity_->setChecked(s.settings.gravityEnabled);
     pending_->endRefresh();
+    summariseMaterial();
     summary_->setText(setup ? tr("%1 elements, %2 nodes, %3 fixed")
                                   .arg(s.grid.elementCount())
                                   .arg(s.grid.nodeCount())
@@ -248,6 +273,7 @@ void CoarsePanel::showSetup(const CoarseSetup* setup, UpAxis up) {
                                    [&](double e) { return e != s.settings.material.youngsModulus; });
     stiffnessSummary_->setText(setup ? tr("%1 elements with their own modulus").arg(own)
                                      : QString());
+    stiffness_->setSummary(setup ? tr("%1 elements").arg(own) : QString());
     resetStiffness_->setEnabled(setup && !s.settings.youngsModuli.empty());
 }
 

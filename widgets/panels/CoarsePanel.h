@@ -31,6 +31,7 @@ namespace sf::widgets {
 
 class ParameterSpinBox;
 class PendingEdits;
+class CollapsibleGroup;
 
 class CoarsePanel : public QWidget {
     Q_OBJECT
@@ -78,6 +79,7 @@ private:
     void addSupportRows(QFormLayout* form);
     void addStiffnessRows(QFormLayout* form);
     void addProbeRows(QFormLayout* form);
+    void summariseMaterial();
 
     QSpinBox* cells_;
     QCheckBox* surfaceCells_;
@@ -87,6 +89,8 @@ private:
     std::vector<ParameterSpinBox*> parameters_;
     QComboBox* volumeIntegration_;
     PendingEdits* pending_;
+    CollapsibleGroup* material_;
+    CollapsibleGroup* stiffness_;
     QPushButton* build_;
     QLabel* summary_;
     QLabel* preview_;

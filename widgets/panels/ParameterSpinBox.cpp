@@ -1,5 +1,6 @@
 #include "ParameterSpinBox.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,6 +21,21 @@ ParameterSpinBox::ParameterSpinBox(const ParameterInfo& info, QWidget* parent)
         setSuffix(QString(" ") + info.unit);
     setToolTip(QString("%1\n(%2)").arg(tr(info.tooltip), info.key));
     setKeyboardTracking(false);
+}
+
+// The range's longest text ("1000000000000 Pa") would make the box, and the
+// dock, far wider than any value it shows: a width for 12 characters is
+// asked for, and the form widens the box when the dock is wider.
+QSize ParameterSpinBox::sizeHint() const {
+    QSize size = QDoubleSpinBox::sizeHint();
+    size.setWidth(std::min(size.width(), fontMetrics().horizontalAdvance(QString(12, '0')) + 40));
+    return size;
+}
+
+QSize ParameterSpinBox::minimumSizeHint() const {
+    QSize size = QDoubleSpinBox::minimumSizeHint();
+    size.setWidth(std::min(size.width(), sizeHint().width()));
+    return size;
 }
 
 void ParameterSpinBox::stepBy(int steps) {

@@ -15,6 +15,8 @@ public:
     ParameterSpinBox(const ParameterInfo& info, QWidget* parent = nullptr);
     const ParameterInfo& info() const { return info_; }
     void stepBy(int steps) override;
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
 
 private:
     ParameterInfo info_;

@@ -11,9 +11,9 @@
 
 namespace sf::widgets {
 
-PendingEdits::PendingEdits(QFormLayout* form, const QString& applyWord, QWidget* parent)
-    : QObject(parent), form_(form), applyWord_(applyWord) {
-    bar_ = new QWidget(parent);
+PendingEdits::PendingEdits(QWidget* panel, const QString& applyWord)
+    : QObject(panel), panel_(panel), applyWord_(applyWord) {
+    bar_ = new QWidget(panel);
     bar_->setObjectName("pendingEdits");
     auto* layout = new QHBoxLayout(bar_);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -29,7 +29,10 @@ PendingEdits::PendingEdits(QFormLayout* form, const QString& applyWord, QWidget*
 }
 
 void PendingEdits::watch(QWidget* field, const QString& name) {
-    auto* label = qobject_cast<QLabel*>(form_->labelForField(field));
+    QLabel* label = nullptr;
+    for (const QFormLayout* form : panel_->findChildren<QFormLayout*>())
+        if (!label)
+            label = qobject_cast<QLabel*>(form->labelForField(field));
     fields_.push_back({field, name, valueOf(field), {}, label, label ? label->text() : QString(),
                        field->toolTip()});
     const auto changed = [this] {

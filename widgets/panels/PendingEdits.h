@@ -29,11 +29,11 @@ namespace sf::widgets {
 class PendingEdits : public QObject {
     Q_OBJECT
 public:
-    // `form` holds the watched fields' labels; `applyWord` names the button
-    // that applies them ("Build").
-    PendingEdits(QFormLayout* form, const QString& applyWord, QWidget* parent);
+    // `panel` holds the watched fields (their labels in its form layouts);
+    // `applyWord` names the button that applies them ("Build").
+    PendingEdits(QWidget* panel, const QString& applyWord);
 
-    // Watches a QSpinBox, QDoubleSpinBox, QCheckBox or QComboBox of the form.
+    // Watches a QSpinBox, QDoubleSpinBox, QCheckBox or QComboBox of the panel.
     void watch(QWidget* field, const QString& name);
     // The line and the Revert button, to be placed under the fields.
     QWidget* bar() const { return bar_; }
@@ -65,7 +65,7 @@ private:
     static void setValue(QWidget* field, const QVariant& value);
     void update();
 
-    QFormLayout* form_;
+    QWidget* panel_;
     QString applyWord_;
     std::vector<Field> fields_;
     QWidget* bar_;
