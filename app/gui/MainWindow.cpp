@@ -89,7 +89,8 @@ MainWindow::MainWindow(QWidget* parent)
     connect(coarseTools_, &CoarseTools::logged, this, &MainWindow::log);
     connect(accurateTools_, &AccurateTools::logged, this, &MainWindow::log);
     connect(accurateTools_, &AccurateTools::failed, this, [this](const QString& t, const QString& m) {
-        showError(t, m, tr("The project is unchanged."));
+        showError(t, m, tr("The project is unchanged. Change what the message names in the "
+                           "Accurate Model dock and try again."));
     });
     connect(accurateTools_, &AccurateTools::solved, this,
             [this](const QString& summary) { statusBar()->showMessage(summary, 15000); });
@@ -100,7 +101,8 @@ MainWindow::MainWindow(QWidget* parent)
         showError(t, m, tr("The project is unchanged. Change the setting named in the message."));
     });
     connect(coarseTools_, &CoarseTools::failed, this, [this](const QString& title, const QString& m) {
-        showError(title, m, tr("The project is unchanged."));
+        showError(title, m, tr("The project is unchanged. Frame another region, or change what "
+                               "the message names in the Coarse Model dock, and try again."));
     });
     connect(coarseTools_->probe(), &InteractiveProbe::frameShown, this, [this](const ProbeFrame& f) {
         statusProbe_->setText(f.step.asleep ? tr("coarse: at rest")

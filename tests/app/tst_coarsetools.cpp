@@ -247,6 +247,10 @@ void TestCoarseTools::boxFramingEveryNodeIsRefused() {
     tools()->fixBoxAction()->trigger();
     tools()->fixNodesInBox(viewport()->rect());
     QVERIFY2(window_->lastError().contains("every grid node is fixed"), qPrintable(window_->lastError()));
+    // The dialog says what is kept and what to do.
+    QCOMPARE(window_->lastErrorAdvice(),
+             QString("The project is unchanged. Frame another region, or change what the message "
+                     "names in the Coarse Model dock, and try again."));
     QVERIFY(window_->document()->project() == before);
     QCOMPARE(window_->document()->undoStack()->count(), 0);
 }
