@@ -14,6 +14,7 @@
 
 #include "io/ProjectFile.h"
 #include "panels/AccuratePanel.h"
+#include "viewport/ColourLegend.h"
 #include "viewport/Viewport.h"
 
 #include <QAction>
@@ -248,6 +249,7 @@ void TestAccurateTools::solveWhilePressingShowsTheDetail() {
     QTest::mouseRelease(viewport(), Qt::LeftButton, {}, centre);
     QVERIFY(!viewport()->ghostSkinShown());
     QVERIFY(!viewport()->heatMapShown());
+    QVERIFY(!viewport()->legend()->isVisible());
     // Leaving the probe clears its status line; closing the project, the solve's line.
     auto* statusProbe = window_->findChild<QLabel*>("statusProbe");
     QTRY_VERIFY(!statusProbe->text().isEmpty());
