@@ -68,8 +68,10 @@ void GridPreview::start() {
     const auto& coarse = document_->project().coarse;
     if (coarse && coarse->gridOptions == panel_->gridOptions()) {
         // Back to what the project has: show its grid, not a preview.
-        if (showing_)
+        if (showing_) {
             viewport_->setGrid(coarse->grid, coarse->settings.fixedNodes);
+            viewport_->setStiffnessRegions(coarse->grid, coarse->settings.elementsWithOwnModulus());
+        }
         cancel();
         return;
     }
@@ -92,7 +94,7 @@ void GridPreview::finished() {
         emit previewed(false);
         return;
     }
-    viewport_->setGrid(*result.grid, {});
+    viewport_->setGrid(*result.grid, {}); // the project's stiffness regions go with its grid
     showing_ = true;
     panel_->showPreview(tr("Preview: %1 elements, %2 nodes; %3 skin vertices outside the grid. "
                            "Build to apply.")

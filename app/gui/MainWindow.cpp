@@ -466,12 +466,7 @@ void MainWindow::refreshCoarse() {
     gridPreview_->cancel();
     if (has && coarse) {
         viewport_->setGrid(coarse->grid, coarse->settings.fixedNodes);
-        std::vector<int> ownModulus;
-        const CoarseSettings& s = coarse->settings;
-        for (std::size_t e = 0; e < s.youngsModuli.size(); ++e)
-            if (s.youngsModuli[e] != s.material.youngsModulus)
-                ownModulus.push_back(int(e));
-        viewport_->setStiffnessRegions(coarse->grid, ownModulus);
+        viewport_->setStiffnessRegions(coarse->grid, coarse->settings.elementsWithOwnModulus());
     } else {
         viewport_->clearGrid();
     }

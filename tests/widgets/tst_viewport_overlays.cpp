@@ -565,6 +565,10 @@ void TestViewportOverlays::testViewToggles() {
     VERIFY_IMAGE(fractionOf(regions, magenta) > 0.003, regions, "toggle-regions");
     viewport->setStiffnessRegionsVisible(false);
     VERIFY_IMAGE(pixelDifference(withGrid, grab()) < 0.001, grab(), "toggle-regions-off");
+    // They are cells of that grid: another grid (a preview, say) drops them.
+    viewport->setStiffnessRegionsVisible(true);
+    viewport->setGrid(grid, bottomNodes(grid));
+    QVERIFY(!viewport->stiffnessRegionsShown());
     // The accurate grid: a lattice twice as fine.
     viewport->setGridVisible(false);
     viewport->setAccurateGrid(boxGrid(18, 12, 8, 0.2, kCentre - Eigen::Vector3d(1.8, 1.2, 0.8)));

@@ -269,8 +269,7 @@ void CoarsePanel::showSetup(const CoarseSetup* setup, UpAxis up) {
         item->setToolTip(QString::fromStdString(region.describe()));
     }
     removeSupport_->setEnabled(setup && !s.supports.empty());
-    const auto own = std::count_if(s.settings.youngsModuli.begin(), s.settings.youngsModuli.end(),
-                                   [&](double e) { return e != s.settings.material.youngsModulus; });
+    const std::size_t own = s.settings.elementsWithOwnModulus().size();
     stiffnessSummary_->setText(setup ? tr("%1 elements with their own modulus").arg(own)
                                      : QString());
     stiffness_->setSummary(setup ? tr("%1 elements").arg(own) : QString());

@@ -372,6 +372,7 @@ void Viewport::updateSkinPositions(const std::vector<Eigen::Vector3d>& positions
 
 void Viewport::setGrid(const HexGrid& grid, const std::vector<int>& fixedNodes) {
     d->grid.set(grid, fixedNodes);
+    d->stiffnessRegions.clear(); // they were cells of the grid replaced
     update();
 }
 

@@ -86,7 +86,7 @@ public:
     void highlightGridNodes(const std::vector<int>& nodes);
     int highlightedGridNodes() const;
     // The elements of `grid` (the coarse one) with a modulus of their own, outlined in
-    // magenta; they move with the grid (updateGridNodes) and go with clearGrid.
+    // magenta; they move with the grid (updateGridNodes) and go with setGrid and clearGrid.
     void setStiffnessRegions(const sf::HexGrid& grid, const std::vector<int>& elements);
     void setStiffnessRegionsVisible(bool visible);
     bool stiffnessRegionsShown() const;

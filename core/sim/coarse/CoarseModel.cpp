@@ -43,6 +43,14 @@ void checkVector(const char* what, const Eigen::VectorXd& y, int nodeCount) {
 
 } // namespace
 
+std::vector<int> CoarseSettings::elementsWithOwnModulus() const {
+    std::vector<int> own;
+    for (std::size_t e = 0; e < youngsModuli.size(); ++e)
+        if (youngsModuli[e] != material.youngsModulus)
+            own.push_back(int(e));
+    return own;
+}
+
 void CoarseSettings::validate(const HexGrid& grid) const {
     if (grid.empty())
         throw InvalidParameter("grid", "has no elements");

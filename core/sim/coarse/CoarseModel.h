@@ -106,6 +106,8 @@ struct CoarseSettings {
 
     // Throws InvalidParameter naming the first parameter out of range.
     void validate(const HexGrid& grid) const;
+    // The elements whose modulus differs from the material's (the stiffness regions).
+    std::vector<int> elementsWithOwnModulus() const;
     bool operator==(const CoarseSettings&) const = default;
 };
 
