@@ -410,6 +410,10 @@ void TestCoarseTools::fieldEditsArePendingUntilBuilt() {
     gravity->setChecked(!coarse().settings.gravityEnabled);
     QCOMPARE(panel->pendingEdits(),
              QStringList({"Cells along longest axis", "Mass damping (alpha)", "Gravity"}));
+    // The material group folded: its header still says that fields inside are pending.
+    auto* materialHeader = panel->findChild<QToolButton*>("coarseMaterialGroupHeader");
+    QVERIFY(!materialHeader->isChecked());
+    QVERIFY2(materialHeader->text().startsWith("Material •"), qPrintable(materialHeader->text()));
     QVERIFY(!bar->isHidden());
     window_->findChild<QDockWidget*>("coarseDock")->raise();
     if (auto* scroll = qobject_cast<QScrollArea*>(panel->parentWidget()->parentWidget()))
@@ -421,6 +425,7 @@ void TestCoarseTools::fieldEditsArePendingUntilBuilt() {
     revert->click();
     QVERIFY(panel->pendingEdits().isEmpty());
     QVERIFY(bar->isHidden());
+    QVERIFY2(!materialHeader->text().contains("•"), qPrintable(materialHeader->text()));
     QCOMPARE(damping->value(), alpha);
     QCOMPARE(cells->value(), resolution);
     QCOMPARE(gravity->isChecked(), coarse().settings.gravityEnabled);

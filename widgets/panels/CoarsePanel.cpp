@@ -118,6 +118,11 @@ CoarsePanel::CoarsePanel(QWidget* parent) : QWidget(parent) {
     column->addWidget(pending_->bar());
     connect(pending_, &PendingEdits::pendingChanged, this, &CoarsePanel::pendingEditsChanged);
     connect(pending_, &PendingEdits::pendingChanged, this, &CoarsePanel::summariseMaterial);
+    // A folded group says when fields inside it are pending.
+    connect(pending_, &PendingEdits::pendingChanged, this, [this, gridGroup] {
+        gridGroup->setPending(pending_->pendingWithin(gridGroup));
+        material_->setPending(pending_->pendingWithin(material_));
+    });
     build_ = new QPushButton(tr("Build Coarse Grid"), this);
     build_->setObjectName("buildGrid");
     build_->setToolTip(tr("Voxelise the skin, embed it and apply supports and material "

@@ -54,9 +54,15 @@ void CollapsibleGroup::setSummary(const QString& summary) {
     updateHeader();
 }
 
+void CollapsibleGroup::setPending(bool pending) {
+    pending_ = pending;
+    updateHeader();
+}
+
 void CollapsibleGroup::updateHeader() {
     header_->setArrowType(isOpen() ? Qt::DownArrow : Qt::RightArrow);
-    header_->setText(isOpen() || summary_.isEmpty() ? title_ : title_ + " — " + summary_);
+    const QString title = pending_ ? title_ + " •" : title_;
+    header_->setText(isOpen() || summary_.isEmpty() ? title : title + " — " + summary_);
 }
 
 } // namespace sf::widgets

@@ -23,11 +23,15 @@ public:
     void setOpen(bool open);
     // Shown after the title while the group is folded.
     void setSummary(const QString& summary);
+    // Marks the header (bold "•", as a pending field's label) while fields
+    // inside have edits not yet applied, so that folding does not hide them.
+    void setPending(bool pending);
 
 private:
     void updateHeader();
 
     QString title_, summary_, key_;
+    bool pending_ = false;
     QToolButton* header_;
     QWidget* body_;
     QFormLayout* form_;

@@ -99,6 +99,13 @@ QStringList PendingEdits::pending() const {
     return names;
 }
 
+bool PendingEdits::pendingWithin(const QWidget* container) const {
+    for (const Field& f : fields_)
+        if (valueOf(f.widget) != f.applied && container->isAncestorOf(f.widget))
+            return true;
+    return false;
+}
+
 void PendingEdits::revert() {
     refreshing_ = true;
     for (const Field& f : fields_)

@@ -45,6 +45,8 @@ public:
     void endRefresh();
 
     QStringList pending() const;
+    // Whether any field inside `container` is pending.
+    bool pendingWithin(const QWidget* container) const;
     void revert();  // every field back to the project's value
     void discard(); // the same, for a project that is going away
 
