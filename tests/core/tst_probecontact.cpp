@@ -19,6 +19,7 @@
 #include "sim/fem/Supports.h"
 #include "train/PressPoint.h"
 
+#include <Eigen/Geometry>
 #include <QtTest>
 
 #include <random>
@@ -150,6 +151,7 @@ private slots:
     void generatedPressOnACoarseMesh();
     void slowPressForceRises();
     void heldPressForceIsWhatTheSupportsHold();
+    void heldPressForceTurnsWithTheBody();
     void contactAllocatesNothingOnceGrown();
     void fastToolDoesNotEndInside();
     void contactPointOnTheReferenceSkin_data();
@@ -410,6 +412,50 @@ void TestProbeContact::heldPressForceIsWhatTheSupportsHold() {
     QVERIFY2((frame.toolForce - supports).norm() < 0.02 * supports.norm(),
              qPrintable(QString("%1 vs %2").arg(frame.toolForce.z()).arg(supports.z())));
     QVERIFY(frame.toolForce.z() > 0.5 * hertz && frame.toolForce.z() < 2.0 * hertz);
+}
+
+// The same press on the same ball turned a quarter turn about x (every node,
+// the held ones too, so that at rest it is the ball at rest, turned): the
+// body's answer works in the contact's rotated frame, so the tool force is
+// the upright one turned (within 2%) and still what the supports hold. A
+// rotation applied the wrong way round (R^T for R) would give the answer of
+// the upright body in the wrong directions.
+void TestProbeContact::heldPressForceTurnsWithTheBody() {
+    const IndexedMesh skin = test::icosphere(3, 0.05);
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 6;
+    const HexGrid grid = buildHexGrid(skin, options).grid;
+    CoarseSettings settings;
+    settings.fixedNodes = heldNodes(grid, {bottomSupport()}, grid, UpAxis::PlusZ);
+    settings.sleepSpeed = 0.0;
+    const double toolRadius = 0.02, depth = 0.002;
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const auto press = [&](const Eigen::Matrix3d& q, Eigen::Vector3d& supports) {
+        ProbeSimulation sim(grid, settings, skin, toolRadius);
+        Eigen::VectorXd x(3 * grid.nodeCount());
+        for (int n = 0; n < grid.nodeCount(); ++n)
+            x.segment<3>(3 * n) = q * grid.nodes[std::size_t(n)];
+        sim.setPositions(x);
+        const Eigen::Vector3d touching(0, 0, 0.05 + toolRadius);
+        const int in = 40, hold = int(3.0 / settings.timeStep);
+        ProbeFrame frame;
+        for (int f = 1; f <= in + hold; ++f)
+            frame = sim.advance(at(q * (touching - Eigen::Vector3d(0, 0, depth * std::min(1.0, double(f) / in)))));
+        supports.setZero();
+        for (int node : settings.fixedNodes)
+            supports -= sim.model().elasticForces().segment<3>(3 * node);
+        return frame.toolForce;
+    };
+    Eigen::Vector3d uprightSupports, turnedSupports;
+    const Eigen::Vector3d upright = press(Eigen::Matrix3d::Identity(), uprightSupports);
+    const Eigen::Vector3d turned = press(turn, turnedSupports);
+    qInfo("upright %.4f %.4f %.4f N, turned %.4f %.4f %.4f N (upright turned %.4f %.4f %.4f)",
+          upright.x(), upright.y(), upright.z(), turned.x(), turned.y(), turned.z(),
+          (turn * upright).x(), (turn * upright).y(), (turn * upright).z());
+    QVERIFY(upright.z() > 0.1);
+    QVERIFY2((turned - turn * upright).norm() < 0.02 * upright.norm(),
+             qPrintable(QString::number((turned - turn * upright).norm() / upright.norm())));
+    QVERIFY((turned - turnedSupports).norm() < 0.02 * turnedSupports.norm());
 }
 
 // A press, its hold and a slide, twice: the second time every buffer of the

@@ -104,6 +104,14 @@ void ProbeSimulation::reset() {
     quiet_ = false;
 }
 
+void ProbeSimulation::setPositions(const Eigen::VectorXd& x) {
+    model_.setPositions(x);
+    model_.setVelocities(Eigen::VectorXd::Zero(x.size()));
+    contact_.reset();
+    havePose_ = false;
+    quiet_ = false;
+}
+
 void ProbeSimulation::skinPositions(std::vector<Eigen::Vector3d>& out) const {
     embeddedPoints(embedding_.weights, model_.positions(), out);
 }

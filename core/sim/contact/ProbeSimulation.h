@@ -39,6 +39,9 @@ public:
     // One frame: a model step, then the probe at `pose` pushes the skin out.
     ProbeFrame advance(const ToolPose& pose);
     void reset();
+    // A teleport: the grid's nodes to `x` (3 N) at rest, the contact's record
+    // of the skin forgotten. Throws InvalidParameter for a wrong size.
+    void setPositions(const Eigen::VectorXd& x);
 
     const CoarseModel& model() const { return model_; }
     const Embedding& embedding() const { return embedding_; }
