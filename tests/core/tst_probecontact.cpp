@@ -373,89 +373,93 @@ void TestProbeContact::slowPressForceRises() {
     QVERIFY2(worstDrop <= 0.02 * peak, qPrintable(QString("drop %1 of peak %2").arg(worstDrop).arg(peak)));
 }
 
-// A 5 cm ball (E 30 kPa, nu 0.45) held on its bottom slab, pressed 2 mm at
-// its top by a 2 cm tool and held for 3 s. At rest, the elastic forces of the
-// free nodes balance the contact and those of the fixed nodes the supports,
-// so the tool force must equal the supports' reaction, minus the sum of the
-// fixed nodes' elastic forces (an independent figure: the model's own forces
-// at its rest state, not the contact's account of its pushes): within 2%.
-// And Hertz: two spheres, one rigid, F = 4/3 E* sqrt(R) d^1.5 with
-// E* = E / (1 - nu^2), 1/R = 1/0.05 + 1/0.02: 0.54 N. A ball on a bonded
-// slab, meshed by 6 coarse cells, is not Hertz's half-spaces, so the band is a
-// factor of 2 either way: it catches a force of the wrong scale (the
-// mass-weighted correction's m dx / h^2 reported 0.023 N here).
-void TestProbeContact::heldPressForceIsWhatTheSupportsHold() {
-    const IndexedMesh skin = test::icosphere(3, 0.05);
-    HexGridOptions options;
-    options.cellsAlongLongestAxis = 6;
-    const HexGrid grid = buildHexGrid(skin, options).grid;
-    CoarseSettings settings;
-    settings.fixedNodes = heldNodes(grid, {bottomSupport()}, grid, UpAxis::PlusZ);
-    settings.sleepSpeed = 0.0; // rest is measured, not assumed
-    QCOMPARE(settings.material.youngsModulus, 3e4);
-    QCOMPARE(settings.material.poissonRatio, 0.45);
-    const double toolRadius = 0.02, depth = 0.002;
-    ProbeSimulation sim(grid, settings, skin, toolRadius);
-    const Eigen::Vector3d touching(0, 0, 0.05 + toolRadius);
-    const int in = 40, hold = int(3.0 / settings.timeStep);
-    ProbeFrame frame;
-    for (int f = 1; f <= in + hold; ++f)
-        frame = sim.advance(at(touching - Eigen::Vector3d(0, 0, depth * std::min(1.0, double(f) / in))));
-    QVERIFY(frame.contactVertices > 0);
-    QVERIFY2(sim.model().kineticEnergy() < 1e-12, qPrintable(QString::number(sim.model().kineticEnergy())));
-    Eigen::Vector3d supports = Eigen::Vector3d::Zero();
-    for (int node : settings.fixedNodes)
-        supports -= sim.model().elasticForces().segment<3>(3 * node);
-    const double nu = 0.45, E = 3e4, R = 1.0 / (1.0 / 0.05 + 1.0 / toolRadius);
-    const double hertz = 4.0 / 3.0 * E / (1 - nu * nu) * std::sqrt(R) * std::pow(depth, 1.5);
-    qInfo("tool force %.4f N, supports %.4f N, Hertz %.4f N", frame.toolForce.z(), supports.z(), hertz);
-    QVERIFY2((frame.toolForce - supports).norm() < 0.02 * supports.norm(),
-             qPrintable(QString("%1 vs %2").arg(frame.toolForce.z()).arg(supports.z())));
-    QVERIFY(frame.toolForce.z() > 0.5 * hertz && frame.toolForce.z() < 2.0 * hertz);
-}
+namespace {
 
-// The same press on the same ball turned a quarter turn about x (every node,
-// the held ones too, so that at rest it is the ball at rest, turned): the
-// body's answer works in the contact's rotated frame, so the tool force is
-// the upright one turned (within 2%) and still what the supports hold. A
-// rotation applied the wrong way round (R^T for R) would give the answer of
-// the upright body in the wrong directions.
-void TestProbeContact::heldPressForceTurnsWithTheBody() {
-    const IndexedMesh skin = test::icosphere(3, 0.05);
-    HexGridOptions options;
-    options.cellsAlongLongestAxis = 6;
-    const HexGrid grid = buildHexGrid(skin, options).grid;
-    CoarseSettings settings;
-    settings.fixedNodes = heldNodes(grid, {bottomSupport()}, grid, UpAxis::PlusZ);
-    settings.sleepSpeed = 0.0;
-    const double toolRadius = 0.02, depth = 0.002;
-    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    const auto press = [&](const Eigen::Matrix3d& q, Eigen::Vector3d& supports) {
-        ProbeSimulation sim(grid, settings, skin, toolRadius);
+// A 5 cm ball (E 30 kPa, nu 0.45) on 6 coarse cells, held on its bottom slab,
+// pressed 2 mm at its top by a 2 cm tool and held for 3 s: all of it turned by
+// `q` (every node, the held ones too, so that at rest it is the ball at rest,
+// turned). What the held press leaves: the tool force, the supports'
+// reaction (minus the fixed nodes' elastic forces) and the state's motion.
+struct HeldBallPress {
+    static constexpr double kToolRadius = 0.02, kDepth = 0.002;
+    Eigen::Vector3d toolForce, supports;
+    int contactVertices = 0;
+    double kineticEnergy = 0.0;
+
+    explicit HeldBallPress(const Eigen::Matrix3d& q = Eigen::Matrix3d::Identity()) {
+        const IndexedMesh skin = test::icosphere(3, 0.05);
+        HexGridOptions options;
+        options.cellsAlongLongestAxis = 6;
+        const HexGrid grid = buildHexGrid(skin, options).grid;
+        CoarseSettings settings;
+        settings.fixedNodes = heldNodes(grid, {bottomSupport()}, grid, UpAxis::PlusZ);
+        settings.sleepSpeed = 0.0; // rest is measured, not assumed
+        ProbeSimulation sim(grid, settings, skin, kToolRadius);
         Eigen::VectorXd x(3 * grid.nodeCount());
         for (int n = 0; n < grid.nodeCount(); ++n)
             x.segment<3>(3 * n) = q * grid.nodes[std::size_t(n)];
         sim.setPositions(x);
-        const Eigen::Vector3d touching(0, 0, 0.05 + toolRadius);
+        const Eigen::Vector3d touching(0, 0, 0.05 + kToolRadius);
         const int in = 40, hold = int(3.0 / settings.timeStep);
         ProbeFrame frame;
         for (int f = 1; f <= in + hold; ++f)
-            frame = sim.advance(at(q * (touching - Eigen::Vector3d(0, 0, depth * std::min(1.0, double(f) / in)))));
+            frame = sim.advance(
+                at(q * (touching - Eigen::Vector3d(0, 0, kDepth * std::min(1.0, double(f) / in)))));
+        toolForce = frame.toolForce;
+        contactVertices = frame.contactVertices;
+        kineticEnergy = sim.model().kineticEnergy();
         supports.setZero();
         for (int node : settings.fixedNodes)
             supports -= sim.model().elasticForces().segment<3>(3 * node);
-        return frame.toolForce;
-    };
-    Eigen::Vector3d uprightSupports, turnedSupports;
-    const Eigen::Vector3d upright = press(Eigen::Matrix3d::Identity(), uprightSupports);
-    const Eigen::Vector3d turned = press(turn, turnedSupports);
+    }
+};
+
+} // namespace
+
+// The held ball press (HeldBallPress). At rest, the elastic forces of the free
+// nodes balance the contact and those of the fixed nodes the supports, so the
+// tool force must equal the supports' reaction (an independent figure: the
+// model's own forces at its rest state, not the contact's account of its
+// pushes): within 2%. And Hertz: two spheres, one rigid, F = 4/3 E* sqrt(R)
+// d^1.5 with E* = E / (1 - nu^2), 1/R = 1/0.05 + 1/0.02: 0.54 N. A ball on a
+// bonded slab, meshed by 6 coarse cells, is not Hertz's half-spaces, so the
+// band is a factor of 2 either way: it catches a force of the wrong scale (the
+// mass-weighted correction's m dx / h^2 reported 0.023 N here).
+void TestProbeContact::heldPressForceIsWhatTheSupportsHold() {
+    const CoarseSettings defaults;
+    QCOMPARE(defaults.material.youngsModulus, 3e4);
+    QCOMPARE(defaults.material.poissonRatio, 0.45);
+    const HeldBallPress held;
+    QVERIFY(held.contactVertices > 0);
+    QVERIFY2(held.kineticEnergy < 1e-12, qPrintable(QString::number(held.kineticEnergy)));
+    const double nu = 0.45, E = 3e4, R = 1.0 / (1.0 / 0.05 + 1.0 / HeldBallPress::kToolRadius);
+    const double hertz =
+        4.0 / 3.0 * E / (1 - nu * nu) * std::sqrt(R) * std::pow(HeldBallPress::kDepth, 1.5);
+    qInfo("tool force %.4f N, supports %.4f N, Hertz %.4f N", held.toolForce.z(), held.supports.z(),
+          hertz);
+    QVERIFY2((held.toolForce - held.supports).norm() < 0.02 * held.supports.norm(),
+             qPrintable(QString("%1 vs %2").arg(held.toolForce.z()).arg(held.supports.z())));
+    QVERIFY(held.toolForce.z() > 0.5 * hertz && held.toolForce.z() < 2.0 * hertz);
+}
+
+// The same press on the ball turned a quarter turn about x: the body's answer
+// works in the contact's rotated frame, so the tool force is the upright one
+// turned (within 2%) and still what the supports hold. A rotation applied the
+// wrong way round (R^T for R) fails the second (checked by hand).
+void TestProbeContact::heldPressForceTurnsWithTheBody() {
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const HeldBallPress upright, turned(turn);
+    const Eigen::Vector3d expected = turn * upright.toolForce;
     qInfo("upright %.4f %.4f %.4f N, turned %.4f %.4f %.4f N (upright turned %.4f %.4f %.4f)",
-          upright.x(), upright.y(), upright.z(), turned.x(), turned.y(), turned.z(),
-          (turn * upright).x(), (turn * upright).y(), (turn * upright).z());
-    QVERIFY(upright.z() > 0.1);
-    QVERIFY2((turned - turn * upright).norm() < 0.02 * upright.norm(),
-             qPrintable(QString::number((turned - turn * upright).norm() / upright.norm())));
-    QVERIFY((turned - turnedSupports).norm() < 0.02 * turnedSupports.norm());
+          upright.toolForce.x(), upright.toolForce.y(), upright.toolForce.z(),
+          turned.toolForce.x(), turned.toolForce.y(), turned.toolForce.z(), expected.x(),
+          expected.y(), expected.z());
+    QVERIFY(upright.toolForce.z() > 0.1);
+    QVERIFY2((turned.toolForce - expected).norm() < 0.02 * upright.toolForce.norm(),
+             qPrintable(QString::number((turned.toolForce - expected).norm() /
+                                        upright.toolForce.norm())));
+    QVERIFY((turned.toolForce - turned.supports).norm() < 0.02 * turned.supports.norm());
 }
 
 // A press, its hold and a slide, twice: the second time every buffer of the
