@@ -14,7 +14,8 @@
 // "of it: answer" is what the body's answer to the corrections (StepResponse,
 // as ProbeSimulation sets it) adds to the press.
 // Usage: bench_coarse [steps [elements [sag]]] (one case only if given), or
-// bench_coarse contact [frames] for the contact table alone.
+// bench_coarse contact [frames] for the contact tables alone, bench_coarse
+// contact-sim [presses] for the one in a simulation.
 #include "../core/BoxGrid.h"
 #include "mesh/MeshRepair.h"
 #include "sim/coarse/CoarseModel.h"
@@ -183,7 +184,10 @@ public:
         // As ProbeSimulation: the corrections spread by the step's system.
         contact_.setResponse([this](const Eigen::VectorXd& dx, const std::vector<int>& vertices,
                                     Eigen::VectorXd& move) {
-            return model_.respondToCorrection(dx, embedding_.weights, vertices, move);
+            const auto start = std::chrono::steady_clock::now();
+            auto force = model_.respondToCorrection(dx, embedding_.weights, vertices, move);
+            answerUs_ += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+            return force;
         });
     }
 
@@ -244,7 +248,7 @@ public:
     void printPress(const char* label, double radius, int presses) {
         const double h = settings_.timeStep, depth = 0.375 * radius;
         const int in = int(std::lround(0.3 / h));
-        std::vector<double> contactUs, stepUs;
+        std::vector<double> contactUs, answerUs, stepUs;
         std::vector<double> touched;
         for (int press = 0; press < presses; ++press) {
             model_.reset();
@@ -260,21 +264,23 @@ public:
                 model_.step();
                 stepUs.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
                 x_ = model_.positions();
+                answerUs_ = 0.0;
                 start = std::chrono::steady_clock::now();
                 const ContactState& state = contact_.resolve(x_, tool, previous, h);
                 const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
                 if (state.inContact()) {
                     contactUs.push_back(us);
+                    answerUs.push_back(answerUs_);
                     touched.push_back(double(state.vertices.size()));
                     model_.correctPositions(x_);
                 }
                 previous = tool.pose;
             }
         }
-        std::printf("%-12s %6d %7zu %9zu %8d %7.2f %8.0f %10.2f %10.2f\n", label,
+        std::printf("%-12s %6d %7zu %9zu %8d %7.2f %8.0f %10.2f %13.2f %10.2f\n", label,
                     grid_.elementCount(), skin_.positions.size(), skin_.triangles.size(),
                     contact_.index().clusterCount(), 1e3 * radius, median(touched), median(contactUs),
-                    median(stepUs));
+                    median(answerUs), median(stepUs));
     }
 
 private:
@@ -312,11 +318,14 @@ private:
     Embedding embedding_;
     ProbeContact contact_;
     Eigen::VectorXd rest_, x_;
+    double answerUs_ = 0.0; // the time in the body's answer since reset
 };
 
 // The contact table: a 2 cm tool at every skin size (its contact grows with
 // the skin's resolution), then a tool sized to touch about 100 vertices at
 // every skin size (the cost of the same contact on a finer skin).
+void runContactInSimulation(int presses);
+
 void runContact(int frames) {
     std::printf("\nContact alone (ProbeContact::resolve, 4 sweeps), median us of %d frames from "
                 "rest: the tool pressed 3/8 of its radius into the top's centre (touching the "
@@ -329,12 +338,15 @@ void runContact(int frames) {
         ContactBench bench(quads);
         bench.print("~100 touched", bench.radiusTouching(100), frames);
     }
-    const int presses = std::max(1, frames / 200);
+    runContactInSimulation(std::max(1, frames / 200));
+}
+
+void runContactInSimulation(int presses) {
     std::printf("\nContact in a simulation (ProbeContact::resolve after each coarse step, h = 0.01 "
                 "s), median us of the frames in contact over %d presses: in to 3/8 of the radius "
                 "in 0.3 s, held 0.3 s, out in 0.3 s\n", presses);
-    std::printf("%-12s %6s %7s %9s %8s %7s %8s %10s %10s\n", "tool", "elems", "skin v",
-                "triangles", "clusters", "r mm", "touched", "contact us", "step us");
+    std::printf("%-12s %6s %7s %9s %8s %7s %8s %10s %13s %10s\n", "tool", "elems", "skin v",
+                "triangles", "clusters", "r mm", "touched", "contact us", "of it: answer", "step us");
     for (int quads : {23, 40, 70}) {
         ContactBench bench(quads);
         bench.printPress("~100 touched", bench.radiusTouching(100), presses);
@@ -346,6 +358,10 @@ void runContact(int frames) {
 int main(int argc, char** argv) {
     if (argc > 1 && std::string(argv[1]) == "contact") {
         runContact(argc > 2 ? std::atoi(argv[2]) : 20000);
+        return 0;
+    }
+    if (argc > 1 && std::string(argv[1]) == "contact-sim") {
+        runContactInSimulation(argc > 2 ? std::atoi(argv[2]) : 100);
         return 0;
     }
     const int steps = argc > 1 ? std::atoi(argv[1]) : 300;

@@ -6,6 +6,7 @@ stampforge_add_test(tst_supports SOURCES tst_supports.cpp LIBS stampforge_core L
 stampforge_add_test(tst_trajectory SOURCES tst_trajectory.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_probecontact SOURCES tst_probecontact.cpp ShapeFixtures.cpp AllocationCounter.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_coarsemodel SOURCES tst_coarsemodel.cpp AllocationCounter.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_stepresponse SOURCES tst_stepresponse.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_coarselocking SOURCES tst_coarselocking.cpp LIBS stampforge_core LABEL core)
 # Runs over time steps, stiffnesses, Poisson ratios and sudden loads: minutes under
 # AddressSanitizer on a loaded machine.

@@ -19,6 +19,10 @@ int slotCapacity(int nodeCount) {
 // vertices' forces to cancel almost exactly (and at 0, none can make them).
 constexpr double kRankTolerance = 1e-10;
 
+// Two row spaces of the contact vertices' weights are the same when the part
+// of one's basis outside the other is below a billionth of it (squared here).
+constexpr double kSpanTolerance = 1e-18;
+
 // G = P L L^T P^T for the symmetric positive semi-definite G (overwritten),
 // stopping at the first pivot below `tolerance` times the largest: writes the
 // k x r factor P L into `basis` and returns the rank r.
@@ -90,6 +94,7 @@ StepResponse::StepResponse(int nodeCount, const std::vector<bool>& fixed)
     : nodeCount_(nodeCount), fixed_(fixed), slot_(std::size_t(nodeCount), -1),
       unit_(Eigen::VectorXd::Zero(3 * Eigen::Index(nodeCount))),
       column_(3 * Eigen::Index(nodeCount)), nodeMark_(std::size_t(nodeCount), -1),
+      nodeWeight_(std::size_t(nodeCount), 0.0),
       combined_(3 * Eigen::Index(nodeCount)) {}
 
 void StepResponse::reset(const std::vector<bool>& fixed) {
@@ -98,7 +103,37 @@ void StepResponse::reset(const std::vector<bool>& fixed) {
     slots_ = 0;
     vertices_.clear();
     factoredNodes_.clear();
+    factoredRank_ = 0;
+    gatheredNodes_.clear();
     rank_ = 0;
+}
+
+// An orthonormal basis of Q's span (k x r) into orthonormal_, by modified
+// Gram-Schmidt done twice (the second pass takes out what round-off left).
+void StepResponse::orthonormalise(const Eigen::Ref<const Eigen::MatrixXd>& Q) {
+    reserve(orthonormal_, Q.rows(), Q.cols());
+    auto U = orthonormal_.topLeftCorner(Q.rows(), Q.cols());
+    U = Q;
+    for (Eigen::Index j = 0; j < U.cols(); ++j) {
+        for (int pass = 0; pass < 2; ++pass)
+            for (Eigen::Index i = 0; i < j; ++i)
+                U.col(j) -= U.col(i).dot(U.col(j)) * U.col(i);
+        U.col(j).normalize();
+    }
+}
+
+// Whether B (k x r, of full column rank) spans what orthonormal_ does: the
+// part of B outside that span is round-off.
+bool StepResponse::sameSpan(const Eigen::Ref<const Eigen::MatrixXd>& B) {
+    const auto U = orthonormal_.topLeftCorner(B.rows(), B.cols());
+    reserve(overlap_, B.cols(), B.cols());
+    auto UtB = overlap_.topLeftCorner(B.cols(), B.cols());
+    UtB.noalias() = U.transpose() * B;
+    reserve(outside_, B.rows(), B.cols());
+    auto R = outside_.topLeftCorner(B.rows(), B.cols());
+    R = B;
+    R.noalias() -= U * UtB;
+    return R.squaredNorm() <= kSpanTolerance * B.squaredNorm();
 }
 
 // `node`'s three columns of A0^-1, computed on first use.
@@ -125,12 +160,34 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
     for (int node : nodes_)
         nodeMark_[std::size_t(node)] = -1;
     nodes_.clear();
+    // K: the free nodes the contact vertices weigh, with G's diagonal (the
+    // squares of their weights) in nodeWeight_.
     for (int v : vertices_)
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(weights, v); it; ++it)
-            if (!fixed_[std::size_t(it.col())] && nodeMark_[std::size_t(it.col())] < 0) {
-                nodeMark_[std::size_t(it.col())] = 0;
-                nodes_.push_back(int(it.col()));
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(weights, v); it; ++it) {
+            const auto node = std::size_t(it.col());
+            if (fixed_[node])
+                continue;
+            if (nodeMark_[node] < 0) {
+                nodeMark_[node] = 0;
+                nodeWeight_[node] = 0.0;
+                nodes_.push_back(int(node));
             }
+            nodeWeight_[node] += it.value() * it.value();
+        }
+    // A node whose diagonal is below the rank tolerance is never a pivot of G's
+    // factor (pivots only shrink): no force of the contact vertices reaches it
+    // but through round-off (a skin on a cell's face weighs the far corners
+    // 1e-16), so it is left out of K.
+    double heaviest = 0.0;
+    for (int node : nodes_)
+        heaviest = std::max(heaviest, nodeWeight_[std::size_t(node)]);
+    for (int node : nodes_)
+        nodeMark_[std::size_t(node)] = -1;
+    nodes_.erase(std::remove_if(nodes_.begin(), nodes_.end(),
+                                [&](int node) {
+                                    return !(nodeWeight_[std::size_t(node)] > kRankTolerance * heaviest);
+                                }),
+                 nodes_.end());
     std::sort(nodes_.begin(), nodes_.end());
     for (std::size_t i = 0; i < nodes_.size(); ++i)
         nodeMark_[std::size_t(nodes_[i])] = int(i);
@@ -161,24 +218,39 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
     reserve(local_, 3 * k);
     reserve(nu_, 3 * k);
     reserve(rhs_, 3 * k);
+    reserve(candidate_, k, k);
+    const Eigen::Index rank = pivotedCholesky(G, candidate_.topLeftCorner(k, k), kRankTolerance);
+    // Only Q's span matters: nu = Q (Q^T C_KK Q)^-1 Q^T dx_K for any basis Q
+    // of it. So the factor serves every set of contact vertices over the same
+    // nodes with the same row space: at full rank (Q = I, the usual case on a
+    // curved skin once a contact has more vertices than nodes) any set, and on a
+    // flat one (whose vertices weigh a cell's upper and lower corners in the
+    // same ratio, rank k / 2) the sets that grow and shrink within its cells.
+    const bool full = rank == k;
+    if (rank > 0 && rank == factoredRank_ && nodes_ == factoredNodes_ &&
+        (full || sameSpan(candidate_.topLeftCorner(k, rank)))) {
+        rank_ = rank;
+        return;
+    }
+    rank_ = rank;
     reserve(basis_, k, k);
-    rank_ = pivotedCholesky(G, basis_.topLeftCorner(k, k), kRankTolerance);
-    // Of full rank (the usual case once a contact has more vertices than
-    // nodes), any basis gives the same nu = C_KK^-1 dx_K: Q = I, and the factor
-    // of C_KK serves every set of contact vertices over the same nodes.
-    const bool full = rank_ == k;
     if (full)
         basis_.topLeftCorner(k, k).setIdentity();
-    if (full && factoredFull_ && nodes_ == factoredNodes_)
-        return;
+    else
+        basis_.topLeftCorner(k, rank) = candidate_.topLeftCorner(k, rank);
     factoredNodes_ = nodes_;
-    factoredFull_ = full;
+    factoredRank_ = rank;
+    if (!full)
+        orthonormalise(basis_.topLeftCorner(k, rank));
     // C_:K in K's order, contiguous: the frame's move is then one product.
-    if (gathered_.rows() != 3 * Eigen::Index(nodeCount_) || gathered_.cols() < 3 * k)
-        gathered_.resize(3 * Eigen::Index(nodeCount_), std::max(3 * k, gathered_.cols()));
-    for (Eigen::Index j = 0; j < k; ++j)
-        gathered_.middleCols(3 * j, 3) =
-            columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(j)])], 3).cast<float>();
+    if (gatheredNodes_ != nodes_) {
+        gatheredNodes_ = nodes_;
+        if (gathered_.rows() != 3 * Eigen::Index(nodeCount_) || gathered_.cols() < 3 * k)
+            gathered_.resize(3 * Eigen::Index(nodeCount_), std::max(3 * k, gathered_.cols()));
+        for (Eigen::Index j = 0; j < k; ++j)
+            gathered_.middleCols(3 * j, 3) =
+                columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(j)])], 3).cast<float>();
+    }
     if (nuFloat_.size() < 3 * k)
         nuFloat_.resize(3 * k);
     combinedFloat_.resize(3 * Eigen::Index(nodeCount_));
@@ -191,27 +263,35 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
                 S.block<3, 3>(3 * i, 3 * j) = column.middleRows(3 * nodes_[std::size_t(i)], 3);
         }
     } else {
-        // S = (Q x I3)^T C_KK (Q x I3), by 3 x 3 blocks: T = C_KK (Q x I3) first.
+        // S = (Q x I3)^T C_KK (Q x I3) by its nine components: with C^ab the
+        // k x k matrix of C_KK's (a, b) entries of the nodes' 3 x 3 blocks,
+        // S's (a, b) entries of its blocks are Q^T C^ab Q. Two dense products
+        // each, instead of a loop over 3 x 3 blocks.
         const auto Q = basis_.topLeftCorner(k, rank_);
-        reserve(product_, 3 * k, 3 * rank_);
-        auto T = product_.topLeftCorner(3 * k, 3 * rank_);
-        T.setZero();
-        for (Eigen::Index m = 0; m < k; ++m) {
-            const auto column = columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(m)])], 3);
-            for (Eigen::Index i = 0; i < k; ++i) {
-                const Eigen::Matrix3d Cim = column.middleRows(3 * nodes_[std::size_t(i)], 3);
+        reserve(component_, k, k);
+        reserve(product_, k, rank_);
+        reserve(reduced_, rank_, rank_);
+        auto Cab = component_.topLeftCorner(k, k);
+        auto T = product_.topLeftCorner(k, rank_);
+        auto Sab = reduced_.topLeftCorner(rank_, rank_);
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) {
+                for (Eigen::Index m = 0; m < k; ++m) {
+                    const auto column =
+                        columns_.col(3 * slot_[std::size_t(nodes_[std::size_t(m)])] + b);
+                    for (Eigen::Index i = 0; i < k; ++i)
+                        Cab(i, m) = column[3 * nodes_[std::size_t(i)] + a];
+                }
+                T.noalias() = Cab * Q;
+                Sab.noalias() = Q.transpose() * T;
                 for (Eigen::Index l = 0; l < rank_; ++l)
-                    T.block<3, 3>(3 * i, 3 * l) += Q(m, l) * Cim;
+                    for (Eigen::Index j = 0; j < rank_; ++j)
+                        S(3 * j + a, 3 * l + b) = Sab(j, l);
             }
-        }
-        S.setZero();
-        for (Eigen::Index j = 0; j < rank_; ++j)
-            for (Eigen::Index i = 0; i < k; ++i)
-                for (Eigen::Index l = 0; l < rank_; ++l)
-                    S.block<3, 3>(3 * j, 3 * l) += Q(i, j) * T.block<3, 3>(3 * i, 3 * l);
     }
     if (!cholesky(S)) {
         rank_ = 0;
+        factoredRank_ = 0;
         factoredNodes_.clear();
     }
 }

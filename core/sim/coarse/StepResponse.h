@@ -26,8 +26,9 @@
 // A is taken as the rest system A0 in the contact's rotated frame R (the
 // rotation of its most corrected node), R A0 R^T: the coarse CG's own
 // preconditioner (RestPreconditioner). A0^-1's columns are cached per node, and
-// Q and the factor of Q^T C_KK Q per set of contact vertices, so a frame whose
-// contact vertices are those of the last costs two small products.
+// Q and the factor of Q^T C_KK Q while K and W's row space stay the same, so a
+// frame whose contact vertices span what the last one's did costs two small
+// products.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -63,6 +64,8 @@ private:
     void slotOf(const RestPreconditioner& restSystem, int node);
     void prepare(const RestPreconditioner& restSystem,
                  const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights);
+    void orthonormalise(const Eigen::Ref<const Eigen::MatrixXd>& Q);
+    bool sameSpan(const Eigen::Ref<const Eigen::MatrixXd>& B);
 
     int nodeCount_;
     std::vector<bool> fixed_;
@@ -75,14 +78,18 @@ private:
     // buffers that only grow.
     std::vector<int> vertices_, sorted_, nodes_;
     std::vector<int> nodeMark_; // node -> position in nodes_, -1 if not in it
+    std::vector<double> nodeWeight_; // node -> the sum of its squared weights over the vertices
     Eigen::Index rank_ = 0;     // 0: no response
-    std::vector<int> factoredNodes_; // the K of system_'s factor
-    bool factoredFull_ = false;      // ... factored as C_KK itself
-    Eigen::MatrixXd gram_, basis_, product_, system_;
+    std::vector<int> factoredNodes_; // the K and the rank of system_'s factor
+    Eigen::Index factoredRank_ = 0;
+    Eigen::MatrixXd gram_, candidate_, basis_, system_; // G, its factor, the Q factored, S
+    Eigen::MatrixXd orthonormal_, overlap_, outside_;   // Q's span orthonormal; sameSpan's parts
+    Eigen::MatrixXd component_, product_, reduced_; // S's parts: C^ab, C^ab Q, Q^T C^ab Q
     // C_:K, contiguous (3 N x 3 k), in float: the frame's one pass over it is
     // memory bound (0.5 MB at 40 nodes of a 160-node grid in double), and its
     // columns come from a factor that is itself float where well conditioned.
     Eigen::MatrixXf gathered_;
+    std::vector<int> gatheredNodes_; // the K of gathered_
     Eigen::VectorXf nuFloat_, combinedFloat_;
     Eigen::VectorXd local_, rhs_, nu_, combined_;
 };
