@@ -19,6 +19,9 @@ add_library(stampforge_core STATIC
   mesh/SkinRecipe.cpp
   mesh/SkinBuilder.cpp
   mesh/TriangleGeometry.cpp
+  mesh/OutwardNormals.cpp
+  mesh/SurfaceRegion.cpp
+  mesh/SurfaceSamples.cpp
   mesh/TriangleTree.cpp
   mesh/HausdorffDistance.cpp
   project/AccurateStage.cpp
@@ -45,7 +48,9 @@ add_library(stampforge_core STATIC
   sim/contact/SkinTriangleIndex.cpp
   sim/contact/ProbeContact.cpp
   sim/contact/ProbeSimulation.cpp
+  train/Keyframes.cpp
   train/PressPoint.cpp
+  train/TrajectoryGenerator.cpp
   train/Trajectory.cpp
 )
 target_include_directories(stampforge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -68,6 +73,7 @@ add_library(stampforge_io STATIC
   io/StageSections.cpp
   io/GridFields.cpp
   io/AccurateSection.cpp
+  io/ToolTrackCsv.cpp
   io/SkinRecipeSection.cpp
 )
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)

@@ -11,6 +11,7 @@ add_executable(stampforge-cli
   AccurateOptions.cpp
   Progress.cpp
   TrajectoryChoice.cpp
+  TrajectoryCommand.cpp
 )
 target_include_directories(stampforge-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge-cli PRIVATE stampforge_io stampforge_core Qt6::Core)

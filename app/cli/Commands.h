@@ -24,6 +24,7 @@ int runGrid(const Args& args);
 int runSimulate(const Args& args);
 int runAccurate(const Args& args);
 int runSkin(const Args& args);
+int runTrajectory(const Args& args);
 
 const std::vector<Command>& commands();
 

@@ -41,6 +41,18 @@ const std::vector<Command>& commands() {
          "                   [--newton-tolerance T] [--newton-max-iterations N] [--threads N]\n"
          "                   [--out PROJECT] [--json]",
          runGrid},
+        {"trajectory", "add, list or remove the project's probe trajectories",
+         "stampforge-cli trajectory PROJECT (--generate press|slide|grid | --keyframes FILE |\n"
+         "                   --csv FILE | --list | --remove NAME) [--name NAME] [--test]\n"
+         "                   [--radius R] [--frames N] [--out PROJECT] [--json]\n"
+         "  --generate press|slide: at the skin's highest point along the up axis;\n"
+         "  --generate grid: [--count N] presses (or --move slide) spread over\n"
+         "                   [--region up|all|box:X0,Y0,Z0,X1,Y1,Z1|facing:NX,NY,NZ,COS] from [--seed S];\n"
+         "                   each [--depth F] of the thickness under it, slides [--slide-length L] radii.\n"
+         "  --keyframes FILE, --csv FILE: rows t,x,y,z[,qx,qy,qz,qw] (a header row is optional),\n"
+         "                   keyframes joined [--interpolation smooth|linear], a tool track linearly,\n"
+         "                   sampled at the coarse time step. --test holds them out of training.",
+         runTrajectory},
         {"simulate", "run the coarse model along a probe trajectory",
          "stampforge-cli simulate PROJECT [--trajectory press|slide|NAME|FILE] [--frames N]\n"
          "                   [--depth F] [--radius R] [--friction MU] [--settle S] [--store]\n"

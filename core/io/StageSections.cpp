@@ -98,10 +98,24 @@ QCborMap trajectoryMap(const Trajectory& t) {
         poses.insert(poses.end(), p.position.data(), p.position.data() + 3);
         poses.insert(poses.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
     }
+    std::vector<double> keyframes;
+    for (const Keyframe& k : t.keyframes.keyframes) {
+        keyframes.push_back(k.time);
+        keyframes.insert(keyframes.end(), k.pose.position.data(), k.pose.position.data() + 3);
+        keyframes.insert(keyframes.end(), k.pose.orientation.coeffs().data(),
+                         k.pose.orientation.coeffs().data() + 4);
+    }
     return QCborMap{{"name", QString::fromStdString(t.name)},
                     {"frame_seconds", t.frameSeconds},
                     {"frame_count", qint64(t.poses.size())},
-                    {"poses", packDoubles(poses.data(), poses.size())}};
+                    {"poses", packDoubles(poses.data(), poses.size())},
+                    {"tool_radius", t.toolRadius},
+                    {kTrajectoryRole.key, QString::fromStdString(kTrajectoryRole.name(int(t.role)))},
+                    {kTrajectorySource.key, QString::fromStdString(kTrajectorySource.name(int(t.source)))},
+                    {"source_detail", QString::fromStdString(t.sourceDetail)},
+                    {kInterpolation.key, QString::fromStdString(kInterpolation.name(int(t.keyframes.interpolation)))},
+                    {"keyframe_count", qint64(t.keyframes.keyframes.size())},
+                    {"keyframes", packDoubles(keyframes.data(), keyframes.size())}};
 }
 
 Trajectory readTrajectory(const FieldReader& s) {
@@ -117,6 +131,34 @@ Trajectory readTrajectory(const FieldReader& s) {
         p.position = Eigen::Vector3d(poses.data() + 7 * i);
         p.orientation.coeffs() = Eigen::Vector4d(poses.data() + 7 * i + 3); // x, y, z, w
         t.poses.push_back(p);
+    }
+    // Since format 1's first trajectories: the tool, the role and the source
+    // (absent: the project's tool, training, a file).
+    if (s.has("tool_radius")) {
+        t.toolRadius = s.number("tool_radius");
+        if (!(t.toolRadius >= 0.0))
+            s.fail("the field 'tool_radius' must not be negative");
+    }
+    t.role = TrajectoryRole(s.choice(kTrajectoryRole, int(TrajectoryRole::Training)));
+    t.source = TrajectorySource(s.choice(kTrajectorySource, int(TrajectorySource::File)));
+    if (s.has("source_detail"))
+        t.sourceDetail = s.text("source_detail");
+    t.keyframes.interpolation = Interpolation(s.choice(kInterpolation, kInterpolation.defaultValue));
+    if (s.has("keyframe_count")) {
+        const std::uint64_t count = s.count("keyframe_count", INT_MAX / 8);
+        const std::vector<double> k = readDoubles(s, "keyframes", 8 * count);
+        for (std::size_t i = 0; i < count; ++i) {
+            Keyframe frame;
+            frame.time = k[8 * i];
+            frame.pose.position = Eigen::Vector3d(k.data() + 8 * i + 1);
+            frame.pose.orientation.coeffs() = Eigen::Vector4d(k.data() + 8 * i + 4);
+            t.keyframes.keyframes.push_back(frame);
+        }
+        if (count > 0) // a copy: validation normalises the turns, and reopening changes nothing
+            validated(s, [&] {
+                KeyframeTrack check = t.keyframes;
+                validateKeyframes(check);
+            });
     }
     return t;
 }

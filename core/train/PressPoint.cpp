@@ -80,11 +80,7 @@ Trajectory generatedTrajectory(const IndexedMesh& skin, UpAxis up, GeneratedMove
     m.toolRadius = toolRadius;
     m.depth = depthFraction * at.thickness;
     const bool slide = move == GeneratedMove::Slide;
-    // Frames split: in 40%, hold 10%, (slide 30%,) out the rest.
-    m.framesIn = std::max(1, frames * 4 / 10);
-    m.framesHold = std::max(0, frames / 10);
-    m.framesSlide = slide ? std::max(1, frames * 3 / 10) : 0;
-    m.framesOut = std::max(1, frames - 1 - m.framesIn - m.framesHold - m.framesSlide);
+    splitPressFrames(m, frames, slide);
     if (slide) {
         // Along the longer horizontal side, towards the middle so it stays on the skin.
         const BoundingBox box = skin.bounds();
@@ -97,6 +93,8 @@ Trajectory generatedTrajectory(const IndexedMesh& skin, UpAxis up, GeneratedMove
     }
     Trajectory t = pressTrajectory(m);
     t.name = slide ? "slide" : "press";
+    t.sourceDetail = std::string(slide ? "slide" : "press") + " at the skin's highest point along " +
+                     formatUpAxis(up) + ", depth " + std::to_string(depthFraction) + " of its thickness";
     return t;
 }
 

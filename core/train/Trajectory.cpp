@@ -2,6 +2,7 @@
 
 #include "common/Error.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sf {
@@ -21,17 +22,37 @@ void appendMove(Trajectory& out, const Eigen::Vector3d& from, const Eigen::Vecto
 
 } // namespace
 
+std::string uniqueTrajectoryName(const std::vector<Trajectory>& existing, const std::string& wanted) {
+    auto taken = [&](const std::string& name) {
+        return std::any_of(existing.begin(), existing.end(),
+                           [&](const Trajectory& t) { return t.name == name; });
+    };
+    if (!taken(wanted))
+        return wanted;
+    for (int n = 2;; ++n)
+        if (const std::string name = wanted + "-" + std::to_string(n); !taken(name))
+            return name;
+}
+
 Trajectory lineTrajectory(const Eigen::Vector3d& from, const Eigen::Vector3d& to, int frames) {
     if (frames < 2)
         throw InvalidParameter("frames", std::to_string(frames) + " is too few: a line needs >= 2");
     Trajectory t;
     t.name = "line";
+    t.source = TrajectorySource::Generated;
     for (int i = 0; i < frames; ++i) {
         ToolPose pose;
         pose.position = from + (to - from) * (double(i) / (frames - 1));
         t.poses.push_back(pose);
     }
     return t;
+}
+
+void splitPressFrames(PressMove& m, int frames, bool slide) {
+    m.framesIn = std::max(1, frames * 4 / 10);
+    m.framesHold = std::max(0, frames / 10);
+    m.framesSlide = slide ? std::max(1, frames * 3 / 10) : 0;
+    m.framesOut = std::max(1, frames - 1 - m.framesIn - m.framesHold - m.framesSlide);
 }
 
 Trajectory pressTrajectory(const PressMove& m) {
@@ -47,6 +68,8 @@ Trajectory pressTrajectory(const PressMove& m) {
     const Eigen::Vector3d deepest = m.surfacePoint - n * (m.toolRadius - m.depth);
     Trajectory t;
     t.name = m.slideDistance > 0.0 ? "press-slide" : "press";
+    t.source = TrajectorySource::Generated;
+    t.toolRadius = m.toolRadius;
     t.poses.push_back(ToolPose{start, Eigen::Quaterniond::Identity()});
     appendMove(t, start, deepest, m.framesIn);
     appendMove(t, deepest, deepest, m.framesHold);

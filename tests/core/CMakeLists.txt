@@ -4,6 +4,7 @@ stampforge_add_test(tst_meshimport
   LABEL core)
 stampforge_add_test(tst_supports SOURCES tst_supports.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_trajectory SOURCES tst_trajectory.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_trajectorysources SOURCES tst_trajectorysources.cpp ShapeFixtures.cpp LIBS stampforge_io stampforge_core LABEL core)
 stampforge_add_test(tst_probecontact SOURCES tst_probecontact.cpp ShapeFixtures.cpp AllocationCounter.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_coarsemodel SOURCES tst_coarsemodel.cpp AllocationCounter.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_stepresponse SOURCES tst_stepresponse.cpp LIBS stampforge_core LABEL core)

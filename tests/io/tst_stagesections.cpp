@@ -84,6 +84,18 @@ Project coarseProject() {
     p.trajectories = {pressTrajectory(m), lineTrajectory({0, 0, 2}, {2, 1, 2}, 7)};
     p.trajectories[1].poses[3].orientation = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
     p.trajectories[1].frameSeconds = 0.02;
+    p.trajectories[1].role = TrajectoryRole::Test;
+    p.trajectories[1].toolRadius = 0.0625;
+    p.trajectories[1].sourceDetail = "a line, for the test";
+    Trajectory keyed;
+    keyed.name = "keyed";
+    keyed.source = TrajectorySource::Keyframes;
+    keyed.keyframes.interpolation = Interpolation::Linear;
+    keyed.keyframes.keyframes = {{0.0, {Eigen::Vector3d(0, 0, 1), Eigen::Quaterniond::Identity()}},
+                                 {0.3, {Eigen::Vector3d(0.1, 0, 1), Eigen::Quaterniond(0.6, 0.8, 0, 0)}}};
+    keyed.frameSeconds = 0.1;
+    keyed.poses = sampleKeyframes(keyed.keyframes, keyed.frameSeconds);
+    p.trajectories.push_back(keyed);
     return p;
 }
 
@@ -120,6 +132,9 @@ private slots:
     void projectWithoutStagesRoundTrips();
     void olderFileWithoutSectionsOpens();
     void coarseFileWithoutIntegrationOpens();
+    void trajectoryWithoutRoleOpensForTraining();
+    void malformedTrajectoryIsRefused_data();
+    void malformedTrajectoryIsRefused();
     void accurateGravityIsTheScenes();
     void malformedCoarseIsRefused_data();
     void malformedCoarseIsRefused();
@@ -183,6 +198,67 @@ void TestStageSections::olderFileWithoutSectionsOpens() {
     QVERIFY(old.trajectories.empty());
     QCOMPARE(old.probe, ProbeSetup{});
     QCOMPARE(old.skin, coarseProject().skin);
+}
+
+// Trajectories written before they had a tool, a role and a source open as
+// training trajectories of the project's tool, from a file.
+void TestStageSections::trajectoryWithoutRoleOpensForTraining() {
+    saveProject(coarseProject(), path("new.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("new.sfproj")));
+    QCborMap section = payload.value("trajectories").toMap();
+    QCborArray list = section.value("list").toArray();
+    for (qsizetype i = 0; i < list.size(); ++i) {
+        QCborMap t = list[i].toMap();
+        for (const char* key : {"tool_radius", "role", "source", "source_detail", "interpolation",
+                                "keyframe_count", "keyframes"})
+            t.remove(QString(key));
+        list[i] = t;
+    }
+    section.insert(QStringLiteral("list"), list);
+    payload.insert(QStringLiteral("trajectories"), section);
+    writeAll(path("old.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    const Project old = loadProject(path("old.sfproj").toStdString());
+    QCOMPARE(old.trajectories.size(), coarseProject().trajectories.size());
+    for (std::size_t i = 0; i < old.trajectories.size(); ++i) {
+        const Trajectory& t = old.trajectories[i];
+        QCOMPARE(t.role, TrajectoryRole::Training);
+        QCOMPARE(t.toolRadius, 0.0);
+        QCOMPARE(t.source, TrajectorySource::File);
+        QVERIFY(t.keyframes.keyframes.empty());
+        QCOMPARE(t.poses, coarseProject().trajectories[i].poses);
+    }
+}
+
+void TestStageSections::malformedTrajectoryIsRefused_data() {
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QCborValue>("value");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("role") << "role" << QCborValue("held out") << "role 'held out'";
+    QTest::newRow("source") << "source" << QCborValue("dream") << "source 'dream'";
+    QTest::newRow("negative radius") << "tool_radius" << QCborValue(-1.0) << "tool_radius";
+    QTest::newRow("keyframes short") << "keyframe_count" << QCborValue(3) << "keyframes";
+}
+
+void TestStageSections::malformedTrajectoryIsRefused() {
+    QFETCH(QString, key);
+    QFETCH(QCborValue, value);
+    QFETCH(QString, reason);
+    saveProject(coarseProject(), path("base.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("base.sfproj")));
+    QCborMap section = payload.value("trajectories").toMap();
+    QCborArray list = section.value("list").toArray();
+    QCborMap keyed = list.last().toMap();
+    keyed.insert(key, value);
+    list.last() = keyed;
+    section.insert(QStringLiteral("list"), list);
+    payload.insert(QStringLiteral("trajectories"), section);
+    writeAll(path("bad.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    try {
+        loadProject(path("bad.sfproj").toStdString());
+        QFAIL("a malformed trajectory was loaded");
+    } catch (const ProjectFormatError& e) {
+        QVERIFY2(QString(e.what()).contains(reason), e.what());
+    }
 }
 
 // Coarse sections written before the coarse element had a choice (always

@@ -1,5 +1,6 @@
 #include "sim/contact/ProbeContact.h"
 
+#include "mesh/OutwardNormals.h"
 #include "mesh/TriangleGeometry.h"
 
 #include <Eigen/Geometry>
@@ -28,34 +29,6 @@ constexpr double kQuerySlack = 0.1;
 // the Wuson model at the end of a press), and a frame whose contact set
 // empties while the tool is in trains nothing.
 constexpr double kContactMargin = 0.01;
-
-// +1 for a triangle whose winding's normal points out of its component, by
-// the sign of the component's signed volume (repair made the winding
-// consistent within each component, not outward).
-std::vector<double> outwardSigns(const IndexedMesh& skin) {
-    std::vector<int> parent(skin.positions.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    auto root = [&](int v) {
-        while (parent[std::size_t(v)] != v)
-            v = parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
-        return v;
-    };
-    for (const auto& t : skin.triangles) {
-        parent[std::size_t(root(t[1]))] = root(t[0]);
-        parent[std::size_t(root(t[2]))] = root(t[0]);
-    }
-    const Eigen::Vector3d origin = 0.5 * (skin.bounds().min + skin.bounds().max);
-    std::vector<double> volume(skin.positions.size(), 0.0);
-    for (const auto& t : skin.triangles) {
-        const Eigen::Vector3d a = skin.positions[t[0]] - origin, b = skin.positions[t[1]] - origin,
-                              c = skin.positions[t[2]] - origin;
-        volume[std::size_t(root(t[0]))] += a.dot(b.cross(c));
-    }
-    std::vector<double> sign(skin.triangles.size());
-    for (std::size_t t = 0; t < sign.size(); ++t)
-        sign[t] = volume[std::size_t(root(skin.triangles[t][0]))] < 0.0 ? -1.0 : 1.0;
-    return sign;
-}
 
 // Skin vertex -> the vertices it shares an edge with (CSR, sorted, unique).
 void vertexNeighbours(const IndexedMesh& skin, std::vector<int>& start, std::vector<int>& list) {
