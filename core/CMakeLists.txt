@@ -74,6 +74,8 @@ add_library(stampforge_io STATIC
   io/GridFields.cpp
   io/AccurateSection.cpp
   io/ToolTrackCsv.cpp
+  io/TrainingSection.cpp
+  io/TrainingDigest.cpp
   io/SkinRecipeSection.cpp
 )
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
@@ -99,4 +101,6 @@ target_sources(stampforge_core PRIVATE
   sim/accurate/AccurateModel.cpp
   sim/accurate/QuasiStaticSolve.cpp
   train/TandemSimulation.cpp
+  train/TandemTrainer.cpp
+  train/ExampleSelection.cpp
 )

@@ -12,6 +12,7 @@ add_executable(stampforge-cli
   Progress.cpp
   TrajectoryChoice.cpp
   TrajectoryCommand.cpp
+  TrainCommand.cpp
 )
 target_include_directories(stampforge-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge-cli PRIVATE stampforge_io stampforge_core Qt6::Core)

@@ -25,6 +25,7 @@ int runSimulate(const Args& args);
 int runAccurate(const Args& args);
 int runSkin(const Args& args);
 int runTrajectory(const Args& args);
+int runTrain(const Args& args);
 
 const std::vector<Command>& commands();
 

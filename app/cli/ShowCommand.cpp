@@ -5,6 +5,8 @@
 #include "SkinReport.h"
 
 #include "io/ProjectFile.h"
+#include "io/TrainingDigest.h"
+#include "train/TandemTrainer.h"
 #include "mesh/MeshStats.h"
 
 #include <filesystem>
@@ -45,9 +47,19 @@ int runShow(const Args& argv) {
     report.set("accurate_elements", project.accurate ? project.accurate->grid.elementCount() : 0);
     report.set("accurate_nodes", project.accurate ? project.accurate->grid.nodeCount() : 0);
     report.set("trajectories", qint64(project.trajectories.size()));
-    // Stages that later issues fill in; zero until they exist in the project.
-    for (const char* stage : {"examples", "stamps"})
-        report.set(stage, 0);
+    int test = 0;
+    for (const Trajectory& t : project.trajectories)
+        test += t.role == TrajectoryRole::Test;
+    report.set("test_trajectories", test);
+    // Training: the examples kept, and whether what made them has changed since.
+    const TrainingOptions defaults;
+    report.set("examples", project.training
+                               ? qint64(selectExamples(*project.training, similarityRuleFor(project, defaults)).size())
+                               : 0);
+    report.set("trained_trajectories", project.training ? qint64(project.training->trajectories.size()) : 0);
+    report.set("training_stale", project.training && io::trainingIsStale(project));
+    // A stage that a later issue fills in; zero until it exists in the project.
+    report.set("stamps", 0);
     report.print(args.flag("json"));
     return 0;
 }

@@ -53,6 +53,14 @@ const std::vector<Command>& commands() {
          "                   keyframes joined [--interpolation smooth|linear], a tool track linearly,\n"
          "                   sampled at the coarse time step. --test holds them out of training.",
          runTrajectory},
+        {"train", "tandem training of the training trajectories in worker threads",
+         "stampforge-cli train PROJECT [--threads N] [--every K] [--resume]\n"
+         "                   [--detail-tolerance F] [--kinetic-ratio R] [--out PROJECT] [--json] [--quiet]\n"
+         "  The accurate model solves on every K-th frame in contact; a frame becomes an example\n"
+         "  unless it is like one kept before or the coarse body moves (kinetic energy above R\n"
+         "  times its elastic energy). Ctrl-C keeps the finished trajectories; --resume trains\n"
+         "  only those missing or made with another set-up.",
+         runTrain},
         {"simulate", "run the coarse model along a probe trajectory",
          "stampforge-cli simulate PROJECT [--trajectory press|slide|NAME|FILE] [--frames N]\n"
          "                   [--depth F] [--radius R] [--friction MU] [--settle S] [--store]\n"

@@ -21,6 +21,24 @@ QByteArray packInts(const int* values, std::size_t count) {
     return bytes;
 }
 
+QByteArray packFloats(const float* values, std::size_t count) {
+    QByteArray bytes(qsizetype(count * sizeof(float)), Qt::Uninitialized);
+    for (std::size_t i = 0; i < count; ++i)
+        qToLittleEndian<float>(values[i], bytes.data() + i * sizeof(float));
+    return bytes;
+}
+
+std::vector<float> readFloats(const FieldReader& section, const char* key, std::uint64_t count) {
+    const QByteArray bytes = section.bytes(key, count * sizeof(float));
+    std::vector<float> values(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        values[i] = qFromLittleEndian<float>(bytes.constData() + i * sizeof(float));
+        if (!std::isfinite(values[i]))
+            section.fail(std::string("the field '") + key + "' holds a value that is not finite");
+    }
+    return values;
+}
+
 std::vector<double> readDoubles(const FieldReader& section, const char* key, std::uint64_t count) {
     const QByteArray bytes = section.bytes(key, count * sizeof(double));
     std::vector<double> values(count);

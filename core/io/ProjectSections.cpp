@@ -137,6 +137,7 @@ constexpr Section kSections[] = {
     {"accurate"_L1, encodeAccurate, decodeAccurate, false, hasAccurate},
     {"probe"_L1, encodeProbe, decodeProbe, false},
     {"trajectories"_L1, encodeTrajectories, decodeTrajectories, false},
+    {"training"_L1, encodeTraining, decodeTraining, false, hasTraining},
 };
 
 bool isPresent(const Section& s, const Project& project) {

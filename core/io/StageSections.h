@@ -31,4 +31,9 @@ void decodeProbe(const FieldReader& section, Project& project);
 void encodeTrajectories(QCborStreamWriter& out, const Project& project);
 void decodeTrajectories(const FieldReader& section, Project& project);
 
+// training: the examples of each trained trajectory (TrainingSection.cpp).
+void encodeTraining(QCborStreamWriter& out, const Project& project);
+void decodeTraining(const FieldReader& section, Project& project);
+bool hasTraining(const Project& project);
+
 } // namespace sf::io

@@ -14,6 +14,7 @@
 #include "sim/contact/ProbeContact.h"
 #include "sim/fem/Supports.h"
 #include "train/TandemConstraint.h"
+#include "train/TrainingSet.h"
 #include "train/Trajectory.h"
 
 #include <optional>
@@ -85,6 +86,8 @@ struct Project {
     std::optional<AccurateSetup> accurate;
     ProbeSetup probe;
     std::vector<Trajectory> trajectories;
+    // Stage 5: what tandem training kept, per training trajectory.
+    std::optional<TrainingSet> training;
 
     const IndexedMesh& sourceMesh() const {
         return skinRecipe.method == SkinMethod::Imported ? skin : importedMesh;

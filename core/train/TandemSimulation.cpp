@@ -48,16 +48,31 @@ TandemSimulation::TandemSimulation(const HexGrid& coarseGrid, const CoarseSettin
                             "the coarse grid's node layers");
 }
 
-const TandemFrame& TandemSimulation::advance(const ToolPose& pose, const SolveControl& control) {
+const TandemFrame& TandemSimulation::advanceCoarse(const ToolPose& pose) {
     const auto start = std::chrono::steady_clock::now();
     frame_.coarse = coarse_.advance(pose);
     coarse_.skinPositions(frame_.sc);
-    // The targets: the coarse skin at the constrained vertices this frame.
     frame_.contactVertices = coarse_.contact().vertices;
     if (constraint_.region == ConstraintRegion::Footprint)
         coarse_.footprint(constraint_.marginFor(coarse_.toolRadius()), frame_.constraintVertices);
     else
         frame_.constraintVertices = frame_.contactVertices;
+    frame_.milliseconds = std::chrono::duration<double, std::milli>(
+                              std::chrono::steady_clock::now() - start).count();
+    return frame_;
+}
+
+const TandemFrame& TandemSimulation::advance(const ToolPose& pose, const SolveControl& control) {
+    const auto start = std::chrono::steady_clock::now();
+    advanceCoarse(pose);
+    solveAccurate(control);
+    frame_.milliseconds = std::chrono::duration<double, std::milli>(
+                              std::chrono::steady_clock::now() - start).count();
+    return frame_;
+}
+
+const TandemFrame& TandemSimulation::solveAccurate(const SolveControl& control) {
+    // The targets: the coarse skin at the constrained vertices this frame.
     targets_.vertices = frame_.constraintVertices;
     targets_.positions.resize(targets_.vertices.size());
     for (std::size_t i = 0; i < targets_.vertices.size(); ++i)
@@ -67,8 +82,6 @@ const TandemFrame& TandemSimulation::advance(const ToolPose& pose, const SolveCo
     frame_.detail.resize(frame_.sa.size());
     for (std::size_t j = 0; j < frame_.sa.size(); ++j)
         frame_.detail[j] = frame_.sa[j] - frame_.sc[j];
-    frame_.milliseconds = std::chrono::duration<double, std::milli>(
-                              std::chrono::steady_clock::now() - start).count();
     return frame_;
 }
 

@@ -41,6 +41,14 @@ public:
 
     // One frame; the returned frame stays valid until the next call.
     const TandemFrame& advance(const ToolPose& pose, const SolveControl& control = {});
+    // One frame of the coarse model only (a frame that trains nothing): the
+    // frame's coarse part and contact sets are updated, sa and d are not, and
+    // the accurate model keeps its last state (it is quasi-static: the next
+    // solve starts from there).
+    const TandemFrame& advanceCoarse(const ToolPose& pose);
+    // The accurate solve for the coarse state of the last advanceCoarse: with
+    // it, that frame is what advance would have made.
+    const TandemFrame& solveAccurate(const SolveControl& control = {});
     // Every pose of the trajectory from the current state, `perFrame` after
     // each; stops early when the control's cancel flag is set.
     void run(const Trajectory& trajectory, const std::function<void(int, const TandemFrame&)>& perFrame,

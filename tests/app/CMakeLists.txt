@@ -37,6 +37,8 @@ stampforge_add_test(tst_cli_skin SOURCES tst_cli_skin.cpp LIBS stampforge_io LAB
 add_dependencies(tst_cli_skin stampforge-cli)
 stampforge_add_test(tst_cli_trajectory SOURCES tst_cli_trajectory.cpp LIBS stampforge_io LABEL app)
 add_dependencies(tst_cli_trajectory stampforge-cli)
+stampforge_add_test(tst_cli_train SOURCES tst_cli_train.cpp LIBS stampforge_io LABEL app TIMEOUT 900)
+add_dependencies(tst_cli_train stampforge-cli)
 
 stampforge_add_test(tst_skintools
   SOURCES tst_skintools.cpp ../core/ShapeFixtures.cpp

@@ -96,6 +96,38 @@ Project coarseProject() {
     keyed.frameSeconds = 0.1;
     keyed.poses = sampleKeyframes(keyed.keyframes, keyed.frameSeconds);
     p.trajectories.push_back(keyed);
+    // Training results: examples with a dense and an empty detail, a failure.
+    TrainingSet training;
+    training.setupDigest = 0xfedcba9876543210ull;
+    training.every = 3;
+    training.detailTolerance = 2e-4;
+    training.kineticRatio = 0.5;
+    TrajectoryTraining t;
+    t.trajectory = "press";
+    t.digest = 0x0123456789abcdefull;
+    t.frames = 151;
+    t.contactFrames = 90;
+    t.solvedFrames = 88;
+    t.skippedSimilar = 3;
+    t.skippedMoving = 4;
+    t.failed = {{17, 0.25}, {18, 1e-3}};
+    t.split = {1e-6, 2.5e-6, 3.5e-6, 1e-5};
+    for (int e = 0; e < 3; ++e) {
+        TrainingExample x;
+        x.frame = 20 + 7 * e;
+        x.u = Eigen::VectorXd::LinSpaced(3 * c.grid.nodeCount(), -0.01 * e, 0.02);
+        x.contactPoint = {0.1 * e, 0.5, 1.0};
+        x.contactNormal = {0, 0, 1};
+        x.kineticEnergy = 1e-5 * e;
+        x.elasticEnergy = 3e-4;
+        for (int v = e; v < int(p.skin.positions.size()) && e < 2; v += 2) {
+            x.detail.vertices.push_back(v);
+            x.detail.values.emplace_back(1e-4f * float(v), -2e-5f, 3e-6f);
+        }
+        t.examples.push_back(x);
+    }
+    training.trajectories = {t};
+    p.training = training;
     return p;
 }
 
@@ -135,6 +167,8 @@ private slots:
     void trajectoryWithoutRoleOpensForTraining();
     void malformedTrajectoryIsRefused_data();
     void malformedTrajectoryIsRefused();
+    void malformedTrainingIsRefused_data();
+    void malformedTrainingIsRefused();
     void accurateGravityIsTheScenes();
     void malformedCoarseIsRefused_data();
     void malformedCoarseIsRefused();
@@ -237,6 +271,39 @@ void TestStageSections::malformedTrajectoryIsRefused_data() {
     QTest::newRow("source") << "source" << QCborValue("dream") << "source 'dream'";
     QTest::newRow("negative radius") << "tool_radius" << QCborValue(-1.0) << "tool_radius";
     QTest::newRow("keyframes short") << "keyframe_count" << QCborValue(3) << "keyframes";
+}
+
+void TestStageSections::malformedTrainingIsRefused_data() {
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QCborValue>("value");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("digest") << "digest" << QCborValue("12xz") << "digest";
+    QTest::newRow("fewer frames solved than skipped") << "solved_frames" << QCborValue(2) << "outside [0, 2]";
+    QTest::newRow("u of another grid") << "u" << QCborValue(QByteArray(24, 0)) << "'u'";
+    QTest::newRow("detail vertices missing") << "detail_vertices" << QCborValue(QByteArray()) << "detail_vertices";
+    QTest::newRow("no u size") << "u_size" << QCborValue(0) << "'u' holds";
+}
+
+void TestStageSections::malformedTrainingIsRefused() {
+    QFETCH(QString, key);
+    QFETCH(QCborValue, value);
+    QFETCH(QString, reason);
+    saveProject(coarseProject(), path("base.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("base.sfproj")));
+    QCborMap section = payload.value("training").toMap();
+    QCborArray list = section.value("list").toArray();
+    QCborMap t = list.first().toMap();
+    t.insert(key, value);
+    list.first() = t;
+    section.insert(QStringLiteral("list"), list);
+    payload.insert(QStringLiteral("training"), section);
+    writeAll(path("bad.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    try {
+        loadProject(path("bad.sfproj").toStdString());
+        QFAIL("malformed training data was loaded");
+    } catch (const ProjectFormatError& e) {
+        QVERIFY2(QString(e.what()).contains(reason), e.what());
+    }
 }
 
 void TestStageSections::malformedTrajectoryIsRefused() {

@@ -72,6 +72,13 @@ CholeskyFactor::CholeskyFactor(const HexSparsity::Matrix& upper) : state_(std::m
     c.nmethods = 1;
     c.method[0].ordering = CHOLMOD_METIS;
     cholmod_sparse A = view(upper);
+    // One analysis at a time: METIS draws from a random generator that is
+    // global to the process (GKlib's), seeded per call. Two models analysed at
+    // once on two threads (the trainer's workers) interleave its draws, get
+    // orderings that depend on the timing, and factors that round differently:
+    // training would not be bit-identical whatever the thread count.
+    static std::mutex analysis;
+    std::lock_guard<std::mutex> lock(analysis);
     state_->factor = cholmod_analyze(&A, &c);
 }
 

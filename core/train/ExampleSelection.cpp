@@ -1,0 +1,35 @@
+#include "train/ExampleSelection.h"
+
+namespace sf {
+
+bool similarStates(const TrainingExample& a, const TrainingExample& b, const SimilarityRule& rule) {
+    if ((a.contactPoint - b.contactPoint).norm() > rule.contactDistance)
+        return false;
+    const double na = a.u.norm(), nb = b.u.norm();
+    if (!(na > 0.0) || !(nb > 0.0))
+        return !(na > 0.0) && !(nb > 0.0);
+    if (std::abs(nb / na - 1.0) > rule.sizeRatio)
+        return false;
+    return a.u.dot(b.u) / (na * nb) >= rule.correlation;
+}
+
+std::vector<ExampleRef> selectExamples(const TrainingSet& set, const SimilarityRule& rule) {
+    std::vector<ExampleRef> kept;
+    for (int t = 0; t < int(set.trajectories.size()); ++t) {
+        const std::size_t earlier = kept.size(); // those of earlier trajectories
+        const auto& examples = set.trajectories[std::size_t(t)].examples;
+        for (int e = 0; e < int(examples.size()); ++e) {
+            bool seen = false;
+            for (std::size_t k = 0; k < earlier && !seen; ++k) {
+                const ExampleRef& r = kept[k];
+                seen = similarStates(set.trajectories[std::size_t(r.trajectory)].examples[std::size_t(r.example)],
+                                     examples[std::size_t(e)], rule);
+            }
+            if (!seen)
+                kept.push_back({t, e});
+        }
+    }
+    return kept;
+}
+
+} // namespace sf

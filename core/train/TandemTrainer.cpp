@@ -1,0 +1,211 @@
+#include "train/TandemTrainer.h"
+
+#include "common/Error.h"
+#include "train/TandemSimulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace sf {
+namespace {
+
+// Energy within this many tool radii of c counts as near the contact.
+constexpr double kNearRadii = 2.0;
+
+bool cancelled(const std::atomic<bool>* a, const std::atomic<bool>* b) {
+    return (a && a->load()) || (b && b->load());
+}
+
+} // namespace
+
+SimilarityRule similarityRuleFor(const Project& project, const TrainingOptions& options) {
+    SimilarityRule rule = options.similarity;
+    if (!(rule.contactDistance > 0.0))
+        rule.contactDistance = 0.1 * project.probe.radiusFor(project.skin);
+    return rule;
+}
+
+TandemTrainer::TandemTrainer(const Project& project, const TrainingOptions& options)
+    : project_(project), options_(options) {
+    if (!project.coarse || !project.accurate)
+        throw InvalidParameter("project", "has no accurate grid yet: build the grids first");
+    kTrainThreads.check(options.threads);
+    kTrainEvery.check(options.every);
+    kDetailTolerance.check(options.detailTolerance);
+    kKineticRatio.check(options.kineticRatio);
+}
+
+int TandemTrainer::threadCount(std::size_t jobs) const {
+    const int cores = std::max(1, int(std::thread::hardware_concurrency()));
+    const int wanted = options_.threads > 0 ? options_.threads : cores;
+    return std::max(1, std::min(wanted, int(jobs)));
+}
+
+std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, int index,
+                                                       const TrainingProgressFn& progress,
+                                                       const std::atomic<bool>* cancel) const {
+    const auto start = std::chrono::steady_clock::now();
+    const Trajectory& trajectory = *job.trajectory;
+    const CoarseSetup& coarse = *project_.coarse;
+    AccurateSettings accurate = project_.accurate->settings;
+    accurate.threads = 1; // the workers are the parallelism: one thread each, the same sums
+    const double radius = trajectory.toolRadius > 0.0 ? trajectory.toolRadius
+                                                       : project_.probe.radiusFor(project_.skin);
+    TandemSimulation tandem(coarse.grid, coarse.settings, project_.accurate->grid, accurate,
+                            project_.skin, radius, project_.probe.contact, project_.accurate->constraint);
+    const SimilarityRule similarity = similarityRuleFor(project_, options_);
+    const std::vector<Eigen::Vector3d>& rest = project_.skin.positions;
+    const double tolerance = options_.detailTolerance * project_.skin.bounds().diagonal();
+    const Eigen::VectorXd& x0 = tandem.coarse().model().restPositions();
+    SolveControl control;
+    control.cancel = cancel;
+
+    TrajectoryTraining out;
+    out.trajectory = trajectory.name;
+    out.digest = job.digest;
+    out.frames = trajectory.frameCount();
+    int inContact = 0;
+    for (int f = 0; f < trajectory.frameCount(); ++f) {
+        if (cancelled(cancel, nullptr))
+            return std::nullopt;
+        const TandemFrame& frame = tandem.advanceCoarse(trajectory.poses[std::size_t(f)]);
+        if (progress)
+            progress({index, f + 1, trajectory.frameCount(), false});
+        if (frame.contactVertices.empty())
+            continue;
+        ++out.contactFrames;
+        if (inContact++ % options_.every != 0)
+            continue;
+        tandem.solveAccurate(control);
+        if (frame.accurate.cancelled)
+            return std::nullopt;
+        if (!frame.accurate.converged) {
+            out.failed.push_back({f, frame.accurate.relativeResidual});
+            continue;
+        }
+        ++out.solvedFrames;
+        const Eigen::Vector3d c = frame.coarse.contactPoint;
+        for (std::size_t j = 0; j < rest.size(); ++j) {
+            const double d2 = frame.detail[j].squaredNorm();
+            ((rest[j] - c).norm() <= kNearRadii * radius ? out.split.nearEnergy : out.split.farEnergy) += d2;
+            out.split.detailSquares += d2;
+            out.split.motionSquares += (frame.sa[j] - rest[j]).squaredNorm();
+        }
+        const CoarseModel& model = tandem.coarse().model();
+        TrainingExample example;
+        example.frame = f;
+        example.kineticEnergy = model.kineticEnergy();
+        example.elasticEnergy = model.elasticEnergy();
+        if (options_.kineticRatio > 0.0 && example.kineticEnergy > options_.kineticRatio * example.elasticEnergy) {
+            ++out.skippedMoving;
+            continue;
+        }
+        example.u = model.positions() - x0;
+        example.contactPoint = c;
+        example.contactNormal = frame.coarse.contactNormal;
+        if (std::any_of(out.examples.begin(), out.examples.end(),
+                        [&](const TrainingExample& kept) { return similarStates(kept, example, similarity); })) {
+            ++out.skippedSimilar;
+            continue;
+        }
+        for (std::size_t j = 0; j < rest.size(); ++j)
+            if (frame.detail[j].norm() > tolerance) {
+                example.detail.vertices.push_back(int(j));
+                example.detail.values.push_back(frame.detail[j].cast<float>());
+            }
+        out.examples.push_back(std::move(example));
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (progress)
+        progress({index, trajectory.frameCount(), trajectory.frameCount(), true});
+    return out;
+}
+
+std::vector<std::optional<TrajectoryTraining>> TandemTrainer::run(const std::vector<TrainingJob>& jobs,
+                                                                  const TrainingProgressFn& progress,
+                                                                  const std::atomic<bool>* cancel) const {
+    std::vector<std::optional<TrajectoryTraining>> results(jobs.size());
+    std::atomic<int> next{0};
+    std::atomic<bool> abort{false};
+    std::exception_ptr error;
+    std::mutex errorMutex;
+    auto work = [&] {
+        for (int i = next++; i < int(jobs.size()); i = next++) {
+            if (cancelled(cancel, &abort))
+                return;
+            try {
+                results[std::size_t(i)] = train(jobs[std::size_t(i)], i, progress, cancel);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(errorMutex);
+                if (!error)
+                    error = std::current_exception();
+                abort = true;
+                return;
+            }
+        }
+    };
+    const int threads = threadCount(jobs.size());
+    std::vector<std::thread> workers;
+    for (int t = 1; t < threads; ++t)
+        workers.emplace_back(work);
+    work();
+    for (std::thread& w : workers)
+        w.join();
+    if (error)
+        std::rethrow_exception(error);
+    return results;
+}
+
+TrainingRun trainProject(const Project& project, const TrainingOptions& options,
+                         std::uint64_t setupDigest, const std::vector<std::uint64_t>& trajectoryDigests,
+                         const TrainingSet* previous, const TrainingProgressFn& progress,
+                         const std::atomic<bool>* cancel) {
+    if (trajectoryDigests.size() != project.trajectories.size())
+        throw InvalidParameter("trajectories", "one digest per trajectory is needed");
+    const TandemTrainer trainer(project, options);
+    const bool sameSetup = previous && previous->setupDigest == setupDigest;
+    TrainingRun run;
+    run.set.setupDigest = setupDigest;
+    run.set.every = options.every;
+    run.set.detailTolerance = options.detailTolerance;
+    run.set.kineticRatio = options.kineticRatio;
+    std::vector<TrainingJob> jobs;
+    std::vector<std::optional<TrajectoryTraining>> slots; // per training trajectory, in order
+    std::vector<bool> slotReused;
+    std::vector<int> jobSlot;
+    for (std::size_t t = 0; t < project.trajectories.size(); ++t) {
+        const Trajectory& trajectory = project.trajectories[t];
+        if (trajectory.role != TrajectoryRole::Training || trajectory.poses.empty())
+            continue;
+        std::optional<TrajectoryTraining> done;
+        if (sameSetup)
+            for (const TrajectoryTraining& r : previous->trajectories)
+                if (r.trajectory == trajectory.name && r.digest == trajectoryDigests[t])
+                    done = r;
+        if (!done) {
+            jobSlot.push_back(int(slots.size()));
+            jobs.push_back({&trajectory, trajectoryDigests[t]});
+        }
+        slotReused.push_back(done.has_value());
+        slots.push_back(std::move(done));
+    }
+    std::vector<std::optional<TrajectoryTraining>> results = trainer.run(jobs, progress, cancel);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        if (results[j])
+            ++run.trained;
+        else
+            ++run.unfinished;
+        slots[std::size_t(jobSlot[j])] = std::move(results[j]);
+    }
+    for (std::size_t i = 0; i < slots.size(); ++i)
+        if (slots[i]) {
+            run.set.trajectories.push_back(std::move(*slots[i]));
+            run.reused.push_back(slotReused[i]);
+        }
+    return run;
+}
+
+} // namespace sf

@@ -1,0 +1,135 @@
+#pragma once
+// Tandem training (method.md, pre-computation steps 1-4): each training
+// trajectory drives the coarse model dynamically; on every k-th frame in
+// contact the accurate model solves quasi-statically in tandem, and the frame
+// becomes an example unless it adds nothing new (ExampleSelection.h) or the
+// coarse body is far from rest. Frames without contact are stepped coarsely
+// only. Trajectories train in parallel on worker threads, each in a fresh
+// tandem simulation whose accurate solve runs on its worker alone, so the
+// results are bit-identical whatever the thread count and whichever
+// trajectory finishes first.
+
+#include "common/Parameter.h"
+#include "project/Project.h"
+#include "train/ExampleSelection.h"
+#include "train/TrainingSet.h"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace sf {
+
+inline constexpr ParameterInfo kTrainEvery{
+    .key = "every",
+    .label = "Solve every",
+    .unit = "frames",
+    .minimum = 1,
+    .maximum = 1e6,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 1,
+    .tooltip = "The accurate model solves on every k-th frame in contact; the frames between "
+               "are stepped coarsely only."};
+inline constexpr ParameterInfo kTrainThreads{
+    .key = "threads",
+    .label = "Threads",
+    .unit = "",
+    .minimum = 0,
+    .maximum = 256,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 0,
+    .tooltip = "Trajectories trained at once, each on its own worker thread; 0: one per core."};
+inline constexpr ParameterInfo kDetailTolerance{
+    .key = "detail_tolerance",
+    .label = "Detail tolerance",
+    .unit = "of the diagonal",
+    .minimum = 0.0,
+    .maximum = 1.0,
+    .minimumIncluded = true,
+    .maximumIncluded = false,
+    .defaultValue = 1e-4,
+    .tooltip = "An example keeps the detail of the skin vertices where it exceeds this fraction "
+               "of the skin's bounding-box diagonal."};
+inline constexpr ParameterInfo kKineticRatio{
+    .key = "kinetic_ratio",
+    .label = "Most motion",
+    .unit = "of the elastic energy",
+    .minimum = 0.0,
+    .maximum = 1e9,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 0.25,
+    .tooltip = "A frame becomes an example only while the coarse body's kinetic energy is at most "
+               "this fraction of its elastic energy: the quasi-static accurate model has no "
+               "inertia, so the detail of a swinging body would hold the swing. 0: keep all."};
+
+struct TrainingOptions {
+    int threads = 0; // 0: one per core
+    int every = 1;
+    double detailTolerance = kDetailTolerance.defaultValue;
+    double kineticRatio = kKineticRatio.defaultValue;
+    SimilarityRule similarity; // contactDistance 0: a tenth of the project's tool radius
+    bool operator==(const TrainingOptions&) const = default;
+};
+
+// The rule examples are kept by: the options', its contact distance a tenth
+// of the project's probe radius unless they set one.
+SimilarityRule similarityRuleFor(const Project& project, const TrainingOptions& options);
+
+// Reported from the worker threads (the callback must be thread-safe): job's
+// frames done of its frames; finished once its result is in.
+struct TrainingProgress {
+    int job = 0;
+    int frame = 0, frames = 0;
+    bool finished = false;
+};
+using TrainingProgressFn = std::function<void(const TrainingProgress&)>;
+
+struct TrainingJob {
+    const Trajectory* trajectory = nullptr;
+    std::uint64_t digest = 0; // stored with its result
+};
+
+class TandemTrainer {
+public:
+    // Throws InvalidParameter for a project without both grids or bad options.
+    TandemTrainer(const Project& project, const TrainingOptions& options);
+
+    // Trains each job (in parallel); the results in job order, nullopt for
+    // those the cancel flag stopped before they finished (within a frame).
+    // An error in one trajectory's set-up stops all and is thrown.
+    std::vector<std::optional<TrajectoryTraining>> run(const std::vector<TrainingJob>& jobs,
+                                                       const TrainingProgressFn& progress,
+                                                       const std::atomic<bool>* cancel) const;
+    // One trajectory, on the calling thread.
+    std::optional<TrajectoryTraining> train(const TrainingJob& job, int index,
+                                            const TrainingProgressFn& progress,
+                                            const std::atomic<bool>* cancel) const;
+
+    int threadCount(std::size_t jobs) const;
+
+private:
+    const Project& project_;
+    TrainingOptions options_;
+};
+
+// The project's training trajectories trained into `previous`'s place: the
+// results of `previous` whose set-up and trajectory digests still match are
+// kept, the other training trajectories are trained. `trajectoryDigests` per
+// project trajectory. A cancelled run returns what finished (a later run
+// resumes with the rest).
+struct TrainingRun {
+    TrainingSet set;
+    std::vector<bool> reused; // per trajectory of the set: kept from `previous`
+    int trained = 0, unfinished = 0;
+};
+TrainingRun trainProject(const Project& project, const TrainingOptions& options,
+                         std::uint64_t setupDigest, const std::vector<std::uint64_t>& trajectoryDigests,
+                         const TrainingSet* previous, const TrainingProgressFn& progress,
+                         const std::atomic<bool>* cancel);
+
+} // namespace sf

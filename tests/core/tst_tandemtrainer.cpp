@@ -1,0 +1,202 @@
+// Tandem training: results bit-identical with 1 and 2 worker threads, a
+// cancelled run resumed to the same result as one uninterrupted run, a
+// trajectory trained twice adding no example the second time, the keep and
+// skip rules, failed frames kept apart from the converged ones, and frames
+// without contact stepped coarsely only.
+#include "ShapeFixtures.h"
+#include "common/Error.h"
+#include "mesh/Voxeliser.h"
+#include "sim/fem/Supports.h"
+#include "train/TandemTrainer.h"
+#include "train/TrajectoryGenerator.h"
+
+#include <QtTest>
+
+using namespace sf;
+
+namespace {
+
+// A 5 cm ball held at its bottom, 4 coarse cells across, the accurate grid
+// twice as fine; three slow presses at points spread over its top, and a
+// test press that must not be trained.
+Project ballProject() {
+    Project p;
+    p.skin = test::icosphere(2, 0.05);
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 4;
+    CoarseSetup coarse;
+    coarse.gridOptions = options;
+    coarse.grid = buildHexGrid(p.skin, options).grid;
+    coarse.supports = {bottomSupport()};
+    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
+    AccurateSetup accurate;
+    accurate.grid = buildNestedHexGrid(p.skin, coarse.grid, 2, options).grid;
+    accurate.settings.fixedNodes = heldNodes(accurate.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
+    accurate.settings.material = coarse.settings.material;
+    p.coarse = coarse;
+    p.accurate = accurate;
+    p.probe.radius = 0.015;
+    GeneratorSettings g;
+    g.toolRadius = 0.015;
+    g.depthFraction = 0.08;
+    g.frames = 24;
+    g.frameSeconds = coarse.settings.timeStep;
+    std::string why;
+    p.trajectories = gridTrajectories(p.skin, UpAxis::PlusZ, *parseSurfaceRegion("up", why), 3, g);
+    Trajectory held = p.trajectories.front();
+    held.name = "held out";
+    held.role = TrajectoryRole::Test;
+    p.trajectories.push_back(held);
+    return p;
+}
+
+std::vector<std::uint64_t> digestsOf(const Project& p) {
+    std::vector<std::uint64_t> d;
+    for (std::size_t i = 0; i < p.trajectories.size(); ++i)
+        d.push_back(1000 + i); // stand-ins: io/TrainingDigest makes the real ones
+    return d;
+}
+
+TrainingSet trained(const Project& p, int threads) {
+    TrainingOptions options;
+    options.threads = threads;
+    return trainProject(p, options, 7, digestsOf(p), nullptr, {}, nullptr).set;
+}
+
+TrainingExample state(const Eigen::VectorXd& u, const Eigen::Vector3d& c) {
+    TrainingExample e;
+    e.u = u;
+    e.contactPoint = c;
+    return e;
+}
+
+} // namespace
+
+class TestTandemTrainer : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { project_ = ballProject(); }
+    void oneAndTwoThreadsGiveTheSameBits();
+    void cancelledRunResumesToTheSameResult();
+    void trajectoryTrainedTwiceAddsNothing();
+    void similarityRule();
+    void failedFramesAreReportedAndKeptOut();
+    void projectWithoutGridsIsRefused();
+
+private:
+    Project project_;
+};
+
+void TestTandemTrainer::oneAndTwoThreadsGiveTheSameBits() {
+    const TrainingSet one = trained(project_, 1), two = trained(project_, 2);
+    QCOMPARE(one.trajectories.size(), std::size_t(3)); // the test press is not trained
+    int examples = 0;
+    for (const TrajectoryTraining& t : one.trajectories) {
+        QVERIFY(t.contactFrames > 0);
+        QCOMPARE(t.solvedFrames + int(t.failed.size()), t.contactFrames);
+        QVERIFY(t.contactFrames < t.frames); // the approach is stepped coarsely only
+        examples += int(t.examples.size());
+        for (const TrainingExample& e : t.examples) {
+            QCOMPARE(e.u.size(), Eigen::Index(3 * project_.coarse->grid.nodeCount()));
+            QVERIFY(e.kineticEnergy <= kKineticRatio.defaultValue * e.elasticEnergy);
+            QVERIFY(std::is_sorted(e.detail.vertices.begin(), e.detail.vertices.end()));
+        }
+        qInfo("%s: %d frames, %d in contact, %zu examples, %d like an earlier one, %d moving, "
+              "near share %.2f, detail %.2f of the motion",
+              t.trajectory.c_str(), t.frames, t.contactFrames, t.examples.size(), t.skippedSimilar,
+              t.skippedMoving, t.split.nearShare(), t.split.detailOverMotion());
+    }
+    QVERIFY(examples > 3);
+    QVERIFY(one == two);
+    // The stand-in digests are what each result records.
+    QCOMPARE(one.setupDigest, std::uint64_t(7));
+    QCOMPARE(one.trajectories[1].digest, std::uint64_t(1001));
+}
+
+void TestTandemTrainer::cancelledRunResumesToTheSameResult() {
+    const TrainingSet whole = trained(project_, 1);
+    TrainingOptions options;
+    options.threads = 1;
+    std::atomic<bool> cancel{false};
+    // Cancel as soon as the first trajectory has finished, in the second's first frames.
+    const TrainingRun partial = trainProject(project_, options, 7, digestsOf(project_), nullptr,
+                                             [&](const TrainingProgress& p) {
+                                                 if (p.job == 1 && p.frame == 3)
+                                                     cancel = true;
+                                             },
+                                             &cancel);
+    QCOMPARE(partial.set.trajectories.size(), std::size_t(1));
+    QCOMPARE(partial.unfinished, 2);
+    QCOMPARE(partial.set.trajectories[0], whole.trajectories[0]);
+    const TrainingRun resumed =
+        trainProject(project_, options, 7, digestsOf(project_), &partial.set, {}, nullptr);
+    QCOMPARE(resumed.trained, 2);
+    QCOMPARE(resumed.reused, (std::vector<bool>{true, false, false}));
+    QVERIFY(resumed.set == whole);
+    // Another set-up digest: nothing is kept.
+    const TrainingRun changed = trainProject(project_, options, 8, digestsOf(project_), &whole, {}, nullptr);
+    QCOMPARE(changed.trained, 3);
+}
+
+void TestTandemTrainer::trajectoryTrainedTwiceAddsNothing() {
+    Project twice = project_;
+    twice.trajectories.resize(1);
+    Trajectory again = twice.trajectories[0];
+    again.name = "again";
+    twice.trajectories.push_back(again);
+    const TrainingSet set = trained(twice, 2);
+    QCOMPARE(set.trajectories.size(), std::size_t(2));
+    QVERIFY(!set.trajectories[0].examples.empty());
+    SimilarityRule rule;
+    rule.contactDistance = 0.1 * twice.probe.radius;
+    const std::vector<ExampleRef> kept = selectExamples(set, rule);
+    QCOMPARE(kept.size(), set.trajectories[0].examples.size());
+    for (const ExampleRef& r : kept)
+        QCOMPARE(r.trajectory, 0);
+}
+
+void TestTandemTrainer::similarityRule() {
+    SimilarityRule rule;
+    rule.contactDistance = 1e-3;
+    Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(30, -1.0, 2.0);
+    const Eigen::Vector3d c(0, 0, 1);
+    const TrainingExample a = state(u, c);
+    QVERIFY(similarStates(a, state(1.01 * u, c), rule));                        // 1% larger
+    QVERIFY(!similarStates(a, state(1.05 * u, c), rule));                       // 5% larger
+    QVERIFY(!similarStates(a, state(u, c + Eigen::Vector3d(2e-3, 0, 0)), rule)); // elsewhere
+    Eigen::VectorXd turned = u;
+    turned[0] += 0.3 * u.norm(); // another direction, about the same size
+    turned *= u.norm() / turned.norm();
+    QVERIFY(!similarStates(a, state(turned, c), rule));
+    QVERIFY(!similarStates(a, state(-u, c), rule)); // the opposite press
+    QVERIFY(similarStates(state(0 * u, c), state(0 * u, c), rule));
+    QVERIFY(!similarStates(a, state(0 * u, c), rule));
+}
+
+void TestTandemTrainer::failedFramesAreReportedAndKeptOut() {
+    Project hard = project_;
+    hard.trajectories.resize(1);
+    hard.accurate->settings.newtonMaxIterations = 1; // most frames cannot converge in one
+    hard.accurate->settings.loadHalvings = 0;
+    const TrainingSet set = trained(hard, 1);
+    const TrajectoryTraining& t = set.trajectories.at(0);
+    QVERIFY(!t.failed.empty());
+    QCOMPARE(t.solvedFrames + int(t.failed.size()), t.contactFrames);
+    for (const FailedFrame& f : t.failed) {
+        QVERIFY(f.relativeResidual > 0.0);
+        for (const TrainingExample& e : t.examples)
+            QVERIFY(e.frame != f.frame);
+    }
+}
+
+void TestTandemTrainer::projectWithoutGridsIsRefused() {
+    Project bare = project_;
+    bare.accurate.reset();
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, TandemTrainer(bare, TrainingOptions{}));
+    TrainingOptions zero;
+    zero.every = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidParameter, TandemTrainer(project_, zero));
+}
+
+QTEST_GUILESS_MAIN(TestTandemTrainer)
+#include "tst_tandemtrainer.moc"
