@@ -10,7 +10,6 @@
 
 #include <QCborArray>
 
-#include <algorithm>
 #include <climits>
 #include <cstdio>
 
@@ -145,17 +144,11 @@ void encodeTraining(QCborStreamWriter& out, const Project& project) {
     QCborArray list;
     for (const TrajectoryTraining& t : set.trajectories)
         list.append(trajectoryMap(t));
-    // The skin's size then: the details index it, and a later skin may differ.
-    int skinVertices = 0;
-    for (const TrajectoryTraining& t : set.trajectories)
-        for (const TrainingExample& e : t.examples)
-            if (!e.detail.vertices.empty())
-                skinVertices = std::max(skinVertices, e.detail.vertices.back() + 1);
     write(out, QCborMap{{"setup_digest", hex(set.setupDigest)},
                         {"every", set.every},
                         {"detail_tolerance", set.detailTolerance},
                         {"kinetic_ratio", set.kineticRatio},
-                        {"skin_vertices", std::max(skinVertices, int(project.skin.positions.size()))},
+                        {"skin_vertices", set.skinVertices},
                         {"list", list}});
 }
 
@@ -165,9 +158,9 @@ void decodeTraining(const FieldReader& section, Project& project) {
     set.every = int(section.count("every", INT_MAX));
     set.detailTolerance = section.number("detail_tolerance");
     set.kineticRatio = section.number("kinetic_ratio");
-    const int skinVertices = int(section.count("skin_vertices", INT_MAX));
+    set.skinVertices = int(section.count("skin_vertices", INT_MAX));
     for (const FieldReader& t : section.list("list", "trained trajectory"))
-        set.trajectories.push_back(readTrajectoryTraining(t, skinVertices));
+        set.trajectories.push_back(readTrajectoryTraining(t, set.skinVertices));
     project.training = std::move(set);
 }
 

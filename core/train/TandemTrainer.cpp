@@ -172,6 +172,7 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
     run.set.every = options.every;
     run.set.detailTolerance = options.detailTolerance;
     run.set.kineticRatio = options.kineticRatio;
+    run.set.skinVertices = int(project.skin.positions.size());
     std::vector<TrainingJob> jobs;
     std::vector<std::optional<TrajectoryTraining>> slots; // per training trajectory, in order
     std::vector<bool> slotReused;

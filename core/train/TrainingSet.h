@@ -87,6 +87,7 @@ struct TrainingSet {
     // The options it was trained with (TrainingOptions): the digest's part.
     int every = 1;
     double detailTolerance = 0.0, kineticRatio = 0.0;
+    int skinVertices = 0; // of the skin then: the details' indices are below it
     std::vector<TrajectoryTraining> trajectories; // in the project's order of training trajectories
     bool operator==(const TrainingSet&) const = default;
 };

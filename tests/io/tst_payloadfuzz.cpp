@@ -1,6 +1,6 @@
 // The project file's decoder against mutated payloads of a project with every
 // section (meta, skin, skin_source, orientation, skin_recipe, coarse, accurate,
-// probe, trajectories), each framed with a valid checksum as a crafted file
+// probe, trajectories, training), each framed with a valid checksum as a crafted file
 // would be: past the checksum, the decoder alone stands between such a file
 // and the program. Every mutant is either refused (a ProjectFormatError naming
 // the file) or loads a project that is whole: every index in range, every
@@ -87,6 +87,41 @@ Project everySection() {
                       lineTrajectory({1, 1.5, 0}, {1, 1.5, 1}, 3)};
     p.trajectories[1].poses[1].orientation = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
     p.trajectories[1].frameSeconds = 0.02;
+    p.trajectories[1].role = TrajectoryRole::Test;
+    p.trajectories[1].toolRadius = 0.0625;
+    p.trajectories[1].source = TrajectorySource::Keyframes;
+    p.trajectories[1].sourceDetail = "keys";
+    p.trajectories[1].keyframes.keyframes = {{0.0, {Eigen::Vector3d(1, 1.5, 0), Eigen::Quaterniond::Identity()}},
+                                             {0.04, {Eigen::Vector3d(1, 1.5, 1), Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5)}}};
+    TrainingSet training;
+    training.setupDigest = 0x0123456789abcdefull;
+    training.every = 2;
+    training.detailTolerance = 2e-4;
+    training.kineticRatio = 0.5;
+    training.skinVertices = int(p.skin.positions.size());
+    TrajectoryTraining t;
+    t.trajectory = "line";
+    t.digest = 0xfedcba9876543210ull;
+    t.frames = 4;
+    t.contactFrames = 3;
+    t.solvedFrames = 2;
+    t.skippedSimilar = 1;
+    t.failed = {{3, 0.5}};
+    t.split = {1e-6, 2e-6, 3e-6, 4e-6};
+    for (int e = 0; e < 2; ++e) {
+        TrainingExample x;
+        x.frame = 1 + e;
+        x.u = Eigen::VectorXd::Constant(3 * c.grid.nodeCount(), 1e-3 * (e + 1));
+        x.contactPoint = {1, 0.99, 0.5};
+        x.contactNormal = {0, 1, 0};
+        x.kineticEnergy = 1e-6;
+        x.elasticEnergy = 1e-4;
+        x.detail.vertices = {e, 5};
+        x.detail.values = {Eigen::Vector3f(1e-4f, 0, 0), Eigen::Vector3f(0, -2e-4f, 0)};
+        t.examples.push_back(x);
+    }
+    training.trajectories = {t};
+    p.training = training;
     return p;
 }
 
@@ -148,6 +183,26 @@ std::string trajectoryProblem(const Trajectory& t) {
     return {};
 }
 
+std::string trainingProblem(const TrainingSet& set) {
+    for (const TrajectoryTraining& t : set.trajectories) {
+        if (t.solvedFrames > t.contactFrames || t.contactFrames > t.frames)
+            return "training '" + t.trajectory + "': more frames solved than in contact or in it";
+        for (const TrainingExample& e : t.examples) {
+            if (e.frame < 0 || e.frame >= t.frames || !e.u.allFinite() || !e.contactPoint.allFinite() ||
+                !e.contactNormal.allFinite() || e.u.size() != t.examples.front().u.size())
+                return "training '" + t.trajectory + "': an example is not whole";
+            if (e.detail.vertices.size() != e.detail.values.size() ||
+                !std::is_sorted(e.detail.vertices.begin(), e.detail.vertices.end()))
+                return "training '" + t.trajectory + "': a detail is not sorted";
+            // Of the skin trained on (a later one may differ: then it is stale).
+            for (int v : e.detail.vertices)
+                if (v < 0 || v >= set.skinVertices)
+                    return "training '" + t.trajectory + "': a detail vertex out of range";
+        }
+    }
+    return {};
+}
+
 // Why `p` is not a project the program can work with; empty if it is. Written
 // from what the stages need, not from what the decoder checks.
 std::string wholenessProblem(const Project& p) {
@@ -185,6 +240,8 @@ std::string wholenessProblem(const Project& p) {
     }));
     for (const Trajectory& t : p.trajectories)
         problems.push_back(trajectoryProblem(t));
+    if (p.training)
+        problems.push_back(trainingProblem(*p.training));
     problems.push_back(io::unsavableReason(p));
     for (const std::string& problem : problems)
         if (!problem.empty())
@@ -299,9 +356,9 @@ void TestPayloadFuzz::fixtureHasEverySection() {
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QCborMap payload = test::payloadOf(f.readAll());
     for (const char* section : {"meta", "skin", "skin_source", "orientation", "skin_recipe",
-                                "coarse", "accurate", "probe", "trajectories"})
+                                "coarse", "accurate", "probe", "trajectories", "training"})
         QVERIFY2(payload.contains(QString::fromLatin1(section)), section);
-    QCOMPARE(payload.size(), qsizetype(9));
+    QCOMPARE(payload.size(), qsizetype(10));
     QVERIFY(loadProject(file.toStdString()) == p);
 }
 

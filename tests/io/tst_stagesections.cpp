@@ -102,6 +102,7 @@ Project coarseProject() {
     training.every = 3;
     training.detailTolerance = 2e-4;
     training.kineticRatio = 0.5;
+    training.skinVertices = int(p.skin.positions.size());
     TrajectoryTraining t;
     t.trajectory = "press";
     t.digest = 0x0123456789abcdefull;
