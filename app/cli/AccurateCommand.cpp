@@ -108,11 +108,12 @@ int runAccurate(const Args& argv) {
         throw InvalidParameter(path, "has no accurate grid yet (stampforge-cli grid " + path + ")");
     const CoarseSetup& coarse = *project.coarse;
     const AccurateSettings settings = solverSettingsFrom(args, project.accurate->settings);
-    const double radius = args.parameter(kToolRadius, project.probe.radiusFor(project.skin));
+    const double givenRadius = radiusOption(args, project.probe.radiusFor(project.skin));
     ContactSettings contact = project.probe.contact;
     contact.friction = args.parameter(kFriction, contact.friction);
     const Trajectory trajectory =
-        chooseTrajectory(project, args, radius, coarse.settings.timeStep);
+        chooseTrajectory(project, args, givenRadius, coarse.settings.timeStep);
+    const double radius = toolRadiusFor(trajectory, args, givenRadius);
     const TandemConstraint constraint = constraintFrom(args, project.accurate->constraint);
     TandemSimulation tandem(coarse.grid, coarse.settings, project.accurate->grid, settings,
                             project.skin, radius, contact, constraint);

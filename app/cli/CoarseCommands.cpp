@@ -151,10 +151,11 @@ int runSimulate(const Args& argv) {
     const CoarseSetup& coarse = *project.coarse;
     const CoarseSettings settings = settingsFrom(args, coarse.settings);
     const double diagonal = project.skin.bounds().diagonal();
-    const double radius = args.parameter(kToolRadius, project.probe.radiusFor(project.skin));
+    const double givenRadius = radiusOption(args, project.probe.radiusFor(project.skin));
     ContactSettings contact = project.probe.contact;
     contact.friction = args.parameter(kFriction, contact.friction);
-    const Trajectory trajectory = chooseTrajectory(project, args, radius, settings.timeStep);
+    const Trajectory trajectory = chooseTrajectory(project, args, givenRadius, settings.timeStep);
+    const double radius = toolRadiusFor(trajectory, args, givenRadius);
     ProbeSimulation sim(coarse.grid, settings, project.skin, radius, contact);
 
     Progress progress("simulate", trajectory.frameCount(), args.flag("quiet") || args.flag("json"));

@@ -9,6 +9,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <cmath>
+
 namespace sf::cli {
 
 Trajectory readTrajectoryFile(const std::string& path) {
@@ -38,6 +40,20 @@ Trajectory readTrajectoryFile(const std::string& path) {
     if (t.poses.empty())
         throw InvalidParameter(path, "holds no positions");
     return t;
+}
+
+double radiusOption(const CliArgs& args, double fallback) {
+    const double r = args.number("radius", fallback, -HUGE_VAL, HUGE_VAL);
+    ParameterInfo option = kToolRadius;
+    option.key = "--radius";
+    option.check(r);
+    return r;
+}
+
+double toolRadiusFor(const Trajectory& trajectory, const CliArgs& args, double fallback) {
+    if (args.value("radius"))
+        return fallback;
+    return trajectory.toolRadius > 0.0 ? trajectory.toolRadius : fallback;
 }
 
 Trajectory chooseTrajectory(const Project& project, const CliArgs& args, double toolRadius,

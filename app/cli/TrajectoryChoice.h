@@ -14,6 +14,13 @@ namespace sf::cli {
 Trajectory chooseTrajectory(const Project& project, const CliArgs& args, double toolRadius,
                             double frameSeconds);
 
+// --radius R, checked against the tool radius's range; `fallback` without it.
+double radiusOption(const CliArgs& args, double fallback);
+
+// The tool's radius for `trajectory`: --radius if given, else the one the
+// trajectory was made for, else `fallback` (the project's).
+double toolRadiusFor(const Trajectory& trajectory, const CliArgs& args, double fallback);
+
 // A trajectory file: JSON {"name": ..., "frame_seconds": S, "positions": [[x, y, z], ...]}.
 Trajectory readTrajectoryFile(const std::string& path);
 

@@ -3,6 +3,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "Report.h"
+#include "TrajectoryChoice.h"
 #include "common/Error.h"
 #include "io/ProjectFile.h"
 #include "io/ToolTrackCsv.h"
@@ -87,7 +88,8 @@ std::vector<Trajectory> generated(const Project& project, const CliArgs& args, G
                                        s.depthFraction, s.toolRadius, s.frames);
     t.frameSeconds = s.frameSeconds;
     t.role = s.role;
-    t.name = args.value("name").value_or(t.name);
+    // Not "press" or "slide": --trajectory press|slide generates anew.
+    t.name = args.value("name").value_or("top-" + t.name);
     return {t};
 }
 
@@ -134,6 +136,9 @@ int runTrajectory(const Args& argv) {
         for (const char* option : {"depth", "seed", "count", "region", "move", "slide-length"})
             if (args.value(option))
                 throw UsageError{std::string("trajectory: --") + option + " is for --generate"};
+    if (const auto name = args.value("name"); name && (*name == "press" || *name == "slide" || name->empty()))
+        throw InvalidParameter("--name", "'" + *name + "' cannot name a trajectory: --trajectory " +
+                                             (name->empty() ? "needs a name" : *name + " generates one anew"));
     const std::string& path = args.positional()[0];
     Project project = loadProject(path);
     Report report;
@@ -155,10 +160,7 @@ int runTrajectory(const Args& argv) {
     } else {
         GeneratorSettings s;
         s.frameSeconds = project.coarse ? project.coarse->settings.timeStep : kTimeStep.defaultValue;
-        s.toolRadius = args.value("radius") ? args.parameter(kToolRadius, 0.0, "")
-                                            : project.probe.radiusFor(project.skin);
-        if (!(s.toolRadius > 0.0))
-            throw InvalidParameter("--radius", "the tool radius must be positive");
+        s.toolRadius = radiusOption(args, project.probe.radiusFor(project.skin));
         s.depthFraction = args.parameter(kPressDepth, kPressDepth.defaultValue);
         s.frames = int(args.number("frames", kTrainingFrames, 4, 1e7));
         s.slideLength = args.parameter(kSlideLength, kSlideLength.defaultValue);

@@ -40,6 +40,7 @@ private slots:
     void gridIsReproducibleFromItsSeed();
     void keyframesAndTracksAreSampledAtTheTimeStep();
     void listAndRemove();
+    void storedToolRadiusIsUsed();
     void badRequestsExitTwoAndKeepTheProject_data();
     void badRequestsExitTwoAndKeepTheProject();
 };
@@ -120,6 +121,18 @@ void TestCliTrajectory::listAndRemove() {
     QCOMPARE(sf::loadProject(project.toStdString()).trajectories[1].name, std::string("grid-03"));
 }
 
+// A stored trajectory's tool is the one simulate uses, unless --radius says.
+void TestCliTrajectory::storedToolRadiusIsUsed() {
+    const QString project = freshProject("radius");
+    QCOMPARE(run({"grid", project, "--cells", "4", "--support", "bottom"}).exitCode, 0);
+    QCOMPARE(run({"trajectory", project, "--generate", "press", "--radius", "0.05", "--frames", "20"}).exitCode, 0);
+    Result r = run({"simulate", project, "--trajectory", "top-press", "--settle", "0", "--json"});
+    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(r.json["tool_radius"].toDouble(), 0.05);
+    r = run({"simulate", project, "--trajectory", "top-press", "--radius", "0.07", "--settle", "0", "--json"});
+    QCOMPARE(r.json["tool_radius"].toDouble(), 0.07);
+}
+
 void TestCliTrajectory::badRequestsExitTwoAndKeepTheProject_data() {
     QTest::addColumn<QStringList>("options");
     QTest::addColumn<QString>("message");
@@ -141,6 +154,7 @@ void TestCliTrajectory::badRequestsExitTwoAndKeepTheProject_data() {
     QTest::newRow("region for press") << QStringList{"--generate", "press", "--region", "all"} << "--region";
     QTest::newRow("depth for csv") << QStringList{"--csv", word, "--depth", "0.1"} << "--depth";
     QTest::newRow("remove unknown") << QStringList{"--remove", "nothing"} << "'nothing'";
+    QTest::newRow("named press") << QStringList{"--generate", "grid", "--name", "press"} << "generates one anew";
     QTest::newRow("interpolation") << QStringList{"--keyframes", back, "--interpolation", "cubic"} << "--interpolation";
 }
 

@@ -75,7 +75,11 @@ TrainingExample state(const Eigen::VectorXd& u, const Eigen::Vector3d& c) {
 class TestTandemTrainer : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase() { project_ = ballProject(); }
+    // The whole set, trained once on one thread: what the others are compared with.
+    void initTestCase() {
+        project_ = ballProject();
+        whole_ = trained(project_, 1);
+    }
     void oneAndTwoThreadsGiveTheSameBits();
     void cancelledRunResumesToTheSameResult();
     void trajectoryTrainedTwiceAddsNothing();
@@ -85,10 +89,12 @@ private slots:
 
 private:
     Project project_;
+    TrainingSet whole_;
 };
 
 void TestTandemTrainer::oneAndTwoThreadsGiveTheSameBits() {
-    const TrainingSet one = trained(project_, 1), two = trained(project_, 2);
+    const TrainingSet& one = whole_;
+    const TrainingSet two = trained(project_, 2);
     QCOMPARE(one.trajectories.size(), std::size_t(3)); // the test press is not trained
     int examples = 0;
     for (const TrajectoryTraining& t : one.trajectories) {
@@ -114,7 +120,7 @@ void TestTandemTrainer::oneAndTwoThreadsGiveTheSameBits() {
 }
 
 void TestTandemTrainer::cancelledRunResumesToTheSameResult() {
-    const TrainingSet whole = trained(project_, 1);
+    const TrainingSet& whole = whole_;
     TrainingOptions options;
     options.threads = 1;
     std::atomic<bool> cancel{false};
@@ -133,9 +139,13 @@ void TestTandemTrainer::cancelledRunResumesToTheSameResult() {
     QCOMPARE(resumed.trained, 2);
     QCOMPARE(resumed.reused, (std::vector<bool>{true, false, false}));
     QVERIFY(resumed.set == whole);
-    // Another set-up digest: nothing is kept.
-    const TrainingRun changed = trainProject(project_, options, 8, digestsOf(project_), &whole, {}, nullptr);
-    QCOMPARE(changed.trained, 3);
+    // Another set-up digest: nothing is kept (one trajectory's project, to keep it short).
+    Project one = project_;
+    one.trajectories.resize(1);
+    const TrainingRun first = trainProject(one, options, 7, digestsOf(one), nullptr, {}, nullptr);
+    const TrainingRun changed = trainProject(one, options, 8, digestsOf(one), &first.set, {}, nullptr);
+    QCOMPARE(changed.trained, 1);
+    QCOMPARE(changed.reused, std::vector<bool>{false});
 }
 
 void TestTandemTrainer::trajectoryTrainedTwiceAddsNothing() {
