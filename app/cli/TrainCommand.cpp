@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <climits>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <mutex>
@@ -69,8 +71,14 @@ int runTrain(const Args& argv) {
     if (!project.coarse || !project.accurate)
         throw InvalidParameter(path, "has no accurate grid yet (stampforge-cli grid " + path + ")");
     TrainingOptions options;
-    options.threads = int(args.parameter(kTrainThreads, kTrainThreads.defaultValue));
-    options.every = int(args.parameter(kTrainEvery, kTrainEvery.defaultValue));
+    auto whole = [&](const ParameterInfo& info) {
+        const double v = args.parameter(info, info.defaultValue);
+        if (v != std::floor(v))
+            throw InvalidParameter(std::string("--") + info.key, "'" + *args.value(info.key) + "' is not a whole number");
+        return int(v);
+    };
+    options.threads = whole(kTrainThreads);
+    options.every = whole(kTrainEvery);
     options.detailTolerance = args.parameter(kDetailTolerance, options.detailTolerance);
     options.kineticRatio = args.parameter(kKineticRatio, options.kineticRatio);
     int training = 0;
@@ -81,21 +89,19 @@ int runTrain(const Args& argv) {
                                          " --generate grid)");
     const std::uint64_t setup = io::trainingSetupDigest(project, options);
     const std::vector<std::uint64_t> digests = io::trajectoryDigests(project);
-    const TrainingSet* previous = args.flag("resume") && project.training ? &*project.training : nullptr;
+    const TrainingSet* previous = project.training ? &*project.training : nullptr;
 
     // Progress: the frames of every trajectory to train, summed.
     const bool quiet = args.flag("quiet") || args.flag("json");
-    int totalFrames = 0;
+    qint64 totalFrames = 0; // an upper bound with --resume: the kept ones are not trained again
     for (const Trajectory& t : project.trajectories)
         totalFrames += t.role == TrajectoryRole::Training ? t.frameCount() : 0;
-    Progress progress("train", totalFrames, quiet);
+    Progress progress("train", int(std::min<qint64>(totalFrames, INT_MAX)), quiet);
     std::mutex progressMutex;
     std::vector<int> done(project.trajectories.size(), 0);
     int doneTotal = 0;
     auto onProgress = [&](const TrainingProgress& p) {
         std::lock_guard<std::mutex> lock(progressMutex);
-        if (std::size_t(p.job) >= done.size())
-            done.resize(std::size_t(p.job) + 1, 0);
         doneTotal += p.frame - done[std::size_t(p.job)];
         done[std::size_t(p.job)] = p.frame;
         progress.advance(doneTotal);
@@ -105,7 +111,8 @@ int runTrain(const Args& argv) {
     const auto start = std::chrono::steady_clock::now();
     TrainingRun run;
     try {
-        run = trainProject(project, options, setup, digests, previous, onProgress, &gInterrupted);
+        run = trainProject(project, options, setup, digests, previous, args.flag("resume"), onProgress,
+                           &gInterrupted);
     } catch (...) {
         std::signal(SIGINT, before);
         throw;
@@ -139,7 +146,7 @@ int runTrain(const Args& argv) {
     report.set("skipped", skipped);
     report.set("data_bytes", dataBytes(run.set));
     report.set("train_s", seconds);
-    report.set("threads", TandemTrainer(project, options).threadCount(std::size_t(training)));
+    report.set("threads", TandemTrainer(project, options).threadCount(std::size_t(std::max(1, run.trained + run.unfinished))));
     report.set("trained_trajectories", run.trained);
     report.set("reused_trajectories", qint64(std::count(run.reused.begin(), run.reused.end(), true)));
     report.set("unfinished_trajectories", run.unfinished);

@@ -170,6 +170,11 @@ int runTrajectory(const Args& argv) {
             args.value("generate") ? generated(project, args, s) : std::vector<Trajectory>{fromTrack(args, s.frameSeconds, s.toolRadius, s.role)};
         QJsonArray names;
         qint64 frames = 0;
+        for (const Trajectory& t : added) // a name from a file too
+            if (t.name.empty() || t.name == "press" || t.name == "slide")
+                throw InvalidParameter("--name", "'" + t.name + "' cannot name a trajectory (--trajectory " +
+                                                     (t.name.empty() ? "needs a name" : t.name + " generates one anew") +
+                                                     "): choose one with --name");
         for (Trajectory& t : added) {
             t.name = uniqueTrajectoryName(project.trajectories, t.name);
             names.append(QString::fromStdString(t.name));

@@ -136,8 +136,8 @@ Trajectory readTrajectory(const FieldReader& s) {
     // (absent: the project's tool, training, a file).
     if (s.has("tool_radius")) {
         t.toolRadius = s.number("tool_radius");
-        if (!(t.toolRadius >= 0.0))
-            s.fail("the field 'tool_radius' must not be negative");
+        if (t.toolRadius != 0.0) // 0: the project's
+            validated(s, [&] { kToolRadius.check(t.toolRadius); });
     }
     t.role = TrajectoryRole(s.choice(kTrajectoryRole, int(TrajectoryRole::Training)));
     t.source = TrajectorySource(s.choice(kTrajectorySource, int(TrajectorySource::File)));

@@ -63,10 +63,12 @@ KeyframeTrack readToolTrackCsv(const std::string& path, Interpolation interpolat
         };
         const std::vector<std::string> f = fields(text);
         std::vector<double> v(f.size());
-        bool numeric = true;
+        bool anyNumber = false;
         for (std::size_t i = 0; i < f.size(); ++i)
-            numeric = numeric && number(f[i], v[i]);
-        if (first && !numeric) { // a header row
+            anyNumber = number(f[i], v[i]) || anyNumber;
+        // A header names its columns: none of its fields is a number (a first
+        // row with a typo in one number is a bad row, not a header).
+        if (first && !anyNumber) { // a header row
             first = false;
             if (f.size() != 4 && f.size() != 8)
                 fail("the header names " + std::to_string(f.size()) +

@@ -93,7 +93,7 @@ TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices
     t.solvedFrames = int(s.count("solved_frames", std::uint64_t(t.contactFrames)));
     t.skippedSimilar = int(s.count("skipped_similar", std::uint64_t(t.solvedFrames)));
     t.skippedMoving = int(s.count("skipped_moving", std::uint64_t(t.solvedFrames)));
-    const std::uint64_t failed = s.count("failed_count", std::uint64_t(t.contactFrames));
+    const std::uint64_t failed = s.count("failed_count", std::uint64_t(t.contactFrames - t.solvedFrames));
     const std::vector<int> failedFrames = readInts(s, "failed_frames", failed, 0, t.frames - 1);
     const std::vector<double> residuals = readDoubles(s, "failed_residuals", failed);
     for (std::size_t i = 0; i < failed; ++i)
@@ -129,7 +129,8 @@ TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices
             e.detail.values.emplace_back(values[3 * at], values[3 * at + 1], values[3 * at + 2]);
         }
         if (i > 0 && !(e.frame > t.examples.back().frame))
-            s.fail("the examples' frames are out of order");
+            s.fail("example " + std::to_string(i + 1) + "'s frame " + std::to_string(e.frame) +
+                   " is not after the one before");
         t.examples.push_back(std::move(e));
     }
     return t;
@@ -156,11 +157,22 @@ void decodeTraining(const FieldReader& section, Project& project) {
     TrainingSet set;
     set.setupDigest = readHex(section, "setup_digest");
     set.every = int(section.count("every", INT_MAX));
+    if (set.every < 1)
+        section.fail("the field 'every' must be at least 1");
     set.detailTolerance = section.number("detail_tolerance");
     set.kineticRatio = section.number("kinetic_ratio");
     set.skinVertices = int(section.count("skin_vertices", INT_MAX));
     for (const FieldReader& t : section.list("list", "trained trajectory"))
         set.trajectories.push_back(readTrajectoryTraining(t, set.skinVertices));
+    // One coarse grid made them all: every u has the same size.
+    Eigen::Index uSize = -1;
+    for (const TrajectoryTraining& t : set.trajectories)
+        for (const TrainingExample& e : t.examples) {
+            if (uSize >= 0 && e.u.size() != uSize)
+                section.fail("trained trajectory '" + t.trajectory + "' has displacements of " +
+                             std::to_string(e.u.size()) + " values where the others have " + std::to_string(uSize));
+            uSize = e.u.size();
+        }
     project.training = std::move(set);
 }
 

@@ -5,6 +5,8 @@ namespace sf {
 bool similarStates(const TrainingExample& a, const TrainingExample& b, const SimilarityRule& rule) {
     if ((a.contactPoint - b.contactPoint).norm() > rule.contactDistance)
         return false;
+    if (a.u.size() != b.u.size()) // of different grids: never alike
+        return false;
     const double na = a.u.norm(), nb = b.u.norm();
     if (!(na > 0.0) || !(nb > 0.0))
         return !(na > 0.0) && !(nb > 0.0);

@@ -46,7 +46,8 @@ int TandemTrainer::threadCount(std::size_t jobs) const {
 
 std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, int index,
                                                        const TrainingProgressFn& progress,
-                                                       const std::atomic<bool>* cancel) const {
+                                                       const std::atomic<bool>* cancel,
+                                                       const std::atomic<bool>* abort) const {
     const auto start = std::chrono::steady_clock::now();
     const Trajectory& trajectory = *job.trajectory;
     const CoarseSetup& coarse = *project_.coarse;
@@ -69,7 +70,7 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     out.frames = trajectory.frameCount();
     int inContact = 0;
     for (int f = 0; f < trajectory.frameCount(); ++f) {
-        if (cancelled(cancel, nullptr))
+        if (cancelled(cancel, abort))
             return std::nullopt;
         const TandemFrame& frame = tandem.advanceCoarse(trajectory.poses[std::size_t(f)]);
         if (progress)
@@ -137,11 +138,12 @@ std::vector<std::optional<TrajectoryTraining>> TandemTrainer::run(const std::vec
             if (cancelled(cancel, &abort))
                 return;
             try {
-                results[std::size_t(i)] = train(jobs[std::size_t(i)], i, progress, cancel);
-            } catch (...) {
+                results[std::size_t(i)] = train(jobs[std::size_t(i)], i, progress, cancel, &abort);
+            } catch (const std::exception& e) {
                 std::lock_guard<std::mutex> lock(errorMutex);
                 if (!error)
-                    error = std::current_exception();
+                    error = std::make_exception_ptr(
+                        Error("trajectory '" + jobs[std::size_t(i)].trajectory->name + "': " + e.what()));
                 abort = true;
                 return;
             }
@@ -161,12 +163,13 @@ std::vector<std::optional<TrajectoryTraining>> TandemTrainer::run(const std::vec
 
 TrainingRun trainProject(const Project& project, const TrainingOptions& options,
                          std::uint64_t setupDigest, const std::vector<std::uint64_t>& trajectoryDigests,
-                         const TrainingSet* previous, const TrainingProgressFn& progress,
+                         const TrainingSet* previous, bool resume, const TrainingProgressFn& progress,
                          const std::atomic<bool>* cancel) {
     if (trajectoryDigests.size() != project.trajectories.size())
         throw InvalidParameter("trajectories", "one digest per trajectory is needed");
     const TandemTrainer trainer(project, options);
     const bool sameSetup = previous && previous->setupDigest == setupDigest;
+    std::vector<std::optional<TrajectoryTraining>> matching; // per slot: previous's current result
     TrainingRun run;
     run.set.setupDigest = setupDigest;
     run.set.every = options.every;
@@ -181,11 +184,13 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
         const Trajectory& trajectory = project.trajectories[t];
         if (trajectory.role != TrajectoryRole::Training || trajectory.poses.empty())
             continue;
-        std::optional<TrajectoryTraining> done;
+        std::optional<TrajectoryTraining> match;
         if (sameSetup)
             for (const TrajectoryTraining& r : previous->trajectories)
                 if (r.trajectory == trajectory.name && r.digest == trajectoryDigests[t])
-                    done = r;
+                    match = r;
+        std::optional<TrajectoryTraining> done = resume ? match : std::nullopt;
+        matching.push_back(std::move(match));
         if (!done) {
             jobSlot.push_back(int(slots.size()));
             jobs.push_back({&trajectory, trajectoryDigests[t]});
@@ -195,11 +200,16 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
     }
     std::vector<std::optional<TrajectoryTraining>> results = trainer.run(jobs, progress, cancel);
     for (std::size_t j = 0; j < jobs.size(); ++j) {
-        if (results[j])
+        const auto slot = std::size_t(jobSlot[j]);
+        if (results[j]) {
             ++run.trained;
-        else
+            slots[slot] = std::move(results[j]);
+        } else if (matching[slot]) { // not finished again: the result it had stands
+            slots[slot] = std::move(matching[slot]);
+            slotReused[slot] = true;
+        } else {
             ++run.unfinished;
-        slots[std::size_t(jobSlot[j])] = std::move(results[j]);
+        }
     }
     for (std::size_t i = 0; i < slots.size(); ++i)
         if (slots[i]) {

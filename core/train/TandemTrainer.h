@@ -101,14 +101,17 @@ public:
 
     // Trains each job (in parallel); the results in job order, nullopt for
     // those the cancel flag stopped before they finished (within a frame).
-    // An error in one trajectory's set-up stops all and is thrown.
+    // An error in one trajectory stops the others within a frame and is
+    // thrown, naming the trajectory.
     std::vector<std::optional<TrajectoryTraining>> run(const std::vector<TrainingJob>& jobs,
                                                        const TrainingProgressFn& progress,
                                                        const std::atomic<bool>* cancel) const;
     // One trajectory, on the calling thread.
+    // One trajectory, on the calling thread; `abort` is a second flag that stops it.
     std::optional<TrajectoryTraining> train(const TrainingJob& job, int index,
                                             const TrainingProgressFn& progress,
-                                            const std::atomic<bool>* cancel) const;
+                                            const std::atomic<bool>* cancel,
+                                            const std::atomic<bool>* abort = nullptr) const;
 
     int threadCount(std::size_t jobs) const;
 
@@ -117,11 +120,12 @@ private:
     TrainingOptions options_;
 };
 
-// The project's training trajectories trained into `previous`'s place: the
-// results of `previous` whose set-up and trajectory digests still match are
-// kept, the other training trajectories are trained. `trajectoryDigests` per
-// project trajectory. A cancelled run returns what finished (a later run
-// resumes with the rest).
+// The project's training trajectories trained into `previous`'s place:
+// with `resume`, the results of `previous` whose set-up and trajectory
+// digests still match are kept and the other training trajectories trained;
+// without, all are trained. `trajectoryDigests` per project trajectory. A
+// cancelled run returns what finished, and for the trajectories it did not
+// finish the matching results of `previous` (a later run resumes with the rest).
 struct TrainingRun {
     TrainingSet set;
     std::vector<bool> reused; // per trajectory of the set: kept from `previous`
@@ -129,7 +133,7 @@ struct TrainingRun {
 };
 TrainingRun trainProject(const Project& project, const TrainingOptions& options,
                          std::uint64_t setupDigest, const std::vector<std::uint64_t>& trajectoryDigests,
-                         const TrainingSet* previous, const TrainingProgressFn& progress,
+                         const TrainingSet* previous, bool resume, const TrainingProgressFn& progress,
                          const std::atomic<bool>* cancel);
 
 } // namespace sf

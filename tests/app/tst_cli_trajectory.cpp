@@ -155,6 +155,8 @@ void TestCliTrajectory::badRequestsExitTwoAndKeepTheProject_data() {
     QTest::newRow("depth for csv") << QStringList{"--csv", word, "--depth", "0.1"} << "--depth";
     QTest::newRow("remove unknown") << QStringList{"--remove", "nothing"} << "'nothing'";
     QTest::newRow("named press") << QStringList{"--generate", "grid", "--name", "press"} << "generates one anew";
+    QTest::newRow("file named press") << QStringList{"--csv", file("press.csv", "0,0,0,0\n1,0,0,0\n")}
+                                      << "generates one anew";
     QTest::newRow("interpolation") << QStringList{"--keyframes", back, "--interpolation", "cubic"} << "--interpolation";
 }
 

@@ -60,7 +60,7 @@ std::vector<std::uint64_t> digestsOf(const Project& p) {
 TrainingSet trained(const Project& p, int threads) {
     TrainingOptions options;
     options.threads = threads;
-    return trainProject(p, options, 7, digestsOf(p), nullptr, {}, nullptr).set;
+    return trainProject(p, options, 7, digestsOf(p), nullptr, false, {}, nullptr).set;
 }
 
 TrainingExample state(const Eigen::VectorXd& u, const Eigen::Vector3d& c) {
@@ -125,7 +125,7 @@ void TestTandemTrainer::cancelledRunResumesToTheSameResult() {
     options.threads = 1;
     std::atomic<bool> cancel{false};
     // Cancel as soon as the first trajectory has finished, in the second's first frames.
-    const TrainingRun partial = trainProject(project_, options, 7, digestsOf(project_), nullptr,
+    const TrainingRun partial = trainProject(project_, options, 7, digestsOf(project_), nullptr, false,
                                              [&](const TrainingProgress& p) {
                                                  if (p.job == 1 && p.frame == 3)
                                                      cancel = true;
@@ -135,17 +135,30 @@ void TestTandemTrainer::cancelledRunResumesToTheSameResult() {
     QCOMPARE(partial.unfinished, 2);
     QCOMPARE(partial.set.trajectories[0], whole.trajectories[0]);
     const TrainingRun resumed =
-        trainProject(project_, options, 7, digestsOf(project_), &partial.set, {}, nullptr);
+        trainProject(project_, options, 7, digestsOf(project_), &partial.set, true, {}, nullptr);
     QCOMPARE(resumed.trained, 2);
     QCOMPARE(resumed.reused, (std::vector<bool>{true, false, false}));
     QVERIFY(resumed.set == whole);
     // Another set-up digest: nothing is kept (one trajectory's project, to keep it short).
     Project one = project_;
     one.trajectories.resize(1);
-    const TrainingRun first = trainProject(one, options, 7, digestsOf(one), nullptr, {}, nullptr);
-    const TrainingRun changed = trainProject(one, options, 8, digestsOf(one), &first.set, {}, nullptr);
+    const TrainingRun first = trainProject(one, options, 7, digestsOf(one), nullptr, false, {}, nullptr);
+    const TrainingRun changed = trainProject(one, options, 8, digestsOf(one), &first.set, true, {}, nullptr);
     QCOMPARE(changed.trained, 1);
     QCOMPARE(changed.reused, std::vector<bool>{false});
+    // Training again from scratch and cancelled: the trajectories it did not
+    // finish keep the results they had (nothing valid is thrown away).
+    cancel = false;
+    const TrainingRun again = trainProject(project_, options, 7, digestsOf(project_), &whole, false,
+                                           [&](const TrainingProgress& p) {
+                                               if (p.job == 1 && p.frame == 3)
+                                                   cancel = true;
+                                           },
+                                           &cancel);
+    QCOMPARE(again.trained, 1);
+    QCOMPARE(again.unfinished, 0);
+    QCOMPARE(again.reused, (std::vector<bool>{false, true, true}));
+    QVERIFY(again.set == whole);
 }
 
 void TestTandemTrainer::trajectoryTrainedTwiceAddsNothing() {

@@ -277,6 +277,8 @@ void TestTrajectorySources::malformedCsvRowsNameTheirLine_data() {
     QTest::newRow("time back") << "0,0,0,0\n# c\n2,0,0,0\n1,0,0,0\n" << "line 4";
     QTest::newRow("no turn") << "0,0,0,0,0,0,0,1\n1,0,0,0,0,0,0,0\n" << "line 2";
     QTest::newRow("bad header") << "t,x,y\n0,0,0,0\n" << "line 1";
+    QTest::newRow("first row, a number missing") << "0,0.01,,0.02\n1,0,0,0\n2,0,0,0\n" << "line 1";
+    QTest::newRow("first row, a letter O") << "0,0.01,0.02,O.1\n1,0,0,0\n2,0,0,0\n" << "line 1";
     QTest::newRow("infinite") << "0,0,0,0\n1,inf,0,0\n" << "line 2";
     QTest::newRow("one row") << "0,0,0,0\n" << "two";
     QTest::newRow("empty") << "" << "two";
