@@ -12,13 +12,6 @@ const ParameterInfo* const kSolverParameters[] = {&kNewtonTolerance, &kNewtonMax
                                                   &kTandemStiffness, &kLoadHalvings,
                                                   &kSolverThreads};
 
-int wholeNumber(const CliArgs& args, const ParameterInfo& info, int current) {
-    const double v = args.parameter(info, current);
-    if (v != std::floor(v))
-        throw InvalidParameter("--" + optionName(info), "must be a whole number");
-    return int(v);
-}
-
 } // namespace
 
 std::set<std::string> accurateGridOptions() {
@@ -44,7 +37,7 @@ AccurateRequest accurateRequestFrom(const CliArgs& args, const Project& project,
         r.settings.material = coarse.settings.material;
     r.gridOptions.keepSurfaceCells = coarse.gridOptions.keepSurfaceCells;
     r.gridOptions.cellsAlongLongestAxis =
-        wholeNumber(args, kAccurateCells, r.gridOptions.cellsAlongLongestAxis);
+        args.wholeParameter(kAccurateCells, r.gridOptions.cellsAlongLongestAxis);
     r.shellThickness = args.parameter(kShellThickness, r.shellThickness);
     r.shellStiffness = args.parameter(kShellStiffness, r.shellStiffness);
     ElasticMaterial& m = r.settings.material;
@@ -73,10 +66,10 @@ TandemConstraint constraintFrom(const CliArgs& args, const TandemConstraint& bas
 AccurateSettings solverSettingsFrom(const CliArgs& args, const AccurateSettings& base) {
     AccurateSettings s = base;
     s.newtonTolerance = args.parameter(kNewtonTolerance, s.newtonTolerance);
-    s.newtonMaxIterations = wholeNumber(args, kNewtonMaxIterations, s.newtonMaxIterations);
+    s.newtonMaxIterations = args.wholeParameter(kNewtonMaxIterations, s.newtonMaxIterations);
     s.tandemStiffness = args.parameter(kTandemStiffness, s.tandemStiffness);
-    s.loadHalvings = wholeNumber(args, kLoadHalvings, s.loadHalvings);
-    s.threads = wholeNumber(args, kSolverThreads, s.threads);
+    s.loadHalvings = args.wholeParameter(kLoadHalvings, s.loadHalvings);
+    s.threads = args.wholeParameter(kSolverThreads, s.threads);
     return s;
 }
 

@@ -77,6 +77,14 @@ std::string optionName(const ChoiceInfo& info, const std::string& prefix) {
     return dashedName(info.key, prefix);
 }
 
+int CliArgs::wholeParameter(const ParameterInfo& info, int current, const std::string& prefix) const {
+    const double v = parameter(info, current, prefix);
+    if (v != std::floor(v))
+        throw InvalidParameter("--" + optionName(info, prefix), "'" + *value(optionName(info, prefix)) +
+                                                                    "' is not a whole number");
+    return int(v);
+}
+
 int CliArgs::choice(const ChoiceInfo& info, int current, const std::string& prefix) const {
     const std::string name = optionName(info, prefix);
     const auto text = value(name);

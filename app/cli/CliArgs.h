@@ -29,6 +29,9 @@ public:
     // against its range; `current` when absent. With a prefix: --PREFIX-KEY (a
     // parameter that two stages have, such as the accurate model's Poisson ratio).
     double parameter(const ParameterInfo& info, double current, const std::string& prefix = {}) const;
+    // The same for a parameter that counts (cells, threads, frames): also
+    // refused unless a whole number.
+    int wholeParameter(const ParameterInfo& info, int current, const std::string& prefix = {}) const;
     // The option --KEY (or --PREFIX-KEY) of a declared choice, its value a
     // name with dashes for underscores ("selective-reduced"); `current` when
     // absent. Throws InvalidParameter naming the option for any other text.

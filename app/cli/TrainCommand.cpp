@@ -71,14 +71,8 @@ int runTrain(const Args& argv) {
     if (!project.coarse || !project.accurate)
         throw InvalidParameter(path, "has no accurate grid yet (stampforge-cli grid " + path + ")");
     TrainingOptions options;
-    auto whole = [&](const ParameterInfo& info) {
-        const double v = args.parameter(info, info.defaultValue);
-        if (v != std::floor(v))
-            throw InvalidParameter(std::string("--") + info.key, "'" + *args.value(info.key) + "' is not a whole number");
-        return int(v);
-    };
-    options.threads = whole(kTrainThreads);
-    options.every = whole(kTrainEvery);
+    options.threads = args.wholeParameter(kTrainThreads, int(kTrainThreads.defaultValue));
+    options.every = args.wholeParameter(kTrainEvery, int(kTrainEvery.defaultValue));
     options.detailTolerance = args.parameter(kDetailTolerance, options.detailTolerance);
     options.kineticRatio = args.parameter(kKineticRatio, options.kineticRatio);
     int training = 0;

@@ -73,10 +73,8 @@ std::vector<Trajectory> generated(const Project& project, const CliArgs& args, G
         if (!region)
             throw InvalidParameter("--region", "'" + regionText + "': " + why);
         s.move = moveNamed("--move", args.value("move").value_or("press"));
-        const double count = args.parameter(kGridCount, kGridCount.defaultValue);
-        if (count != std::floor(count))
-            throw InvalidParameter("--count", "'" + *args.value("count") + "' is not a whole number");
-        std::vector<Trajectory> grid = gridTrajectories(project.skin, project.up, *region, int(count), s);
+        const int count = args.wholeParameter(kGridCount, int(kGridCount.defaultValue));
+        std::vector<Trajectory> grid = gridTrajectories(project.skin, project.up, *region, count, s);
         if (const auto prefix = args.value("name"))
             for (Trajectory& t : grid)
                 t.name = *prefix + t.name.substr(4); // "grid-07" -> "NAME-07"
