@@ -74,7 +74,8 @@ add_library(stampforge_io STATIC
   io/GridFields.cpp
   io/AccurateSection.cpp
   io/ToolTrackCsv.cpp
-  io/TrainingSection.cpp
+  io/ExamplesSection.cpp
+  io/StampsSection.cpp
   io/TrainingDigest.cpp
   io/SkinRecipeSection.cpp
 )
@@ -102,5 +103,8 @@ target_sources(stampforge_core PRIVATE
   sim/accurate/QuasiStaticSolve.cpp
   train/TandemSimulation.cpp
   train/TandemTrainer.cpp
+  train/QuantisedVectors.cpp
+  train/Stamp.cpp
+  train/StampBaker.cpp
   train/ExampleSelection.cpp
 )

@@ -53,13 +53,13 @@ int runShow(const Args& argv) {
     report.set("test_trajectories", test);
     // Training: the examples kept, and whether what made them has changed since.
     const TrainingOptions defaults;
-    report.set("examples", project.training
-                               ? qint64(selectExamples(*project.training, similarityRuleFor(project, defaults)).size())
-                               : 0);
+    const std::vector<ExampleRef> kept =
+        project.training ? selectExamples(*project.training, similarityRuleFor(project, defaults))
+                         : std::vector<ExampleRef>{};
+    report.set("examples", qint64(kept.size()));
     report.set("trained_trajectories", project.training ? qint64(project.training->trajectories.size()) : 0);
     report.set("training_stale", project.training && io::trainingIsStale(project));
-    // A stage that a later issue fills in; zero until it exists in the project.
-    report.set("stamps", 0);
+    report.set("stamps", project.training ? stampedExamples(*project.training, kept) : 0);
     report.print(args.flag("json"));
     return 0;
 }

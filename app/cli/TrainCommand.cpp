@@ -9,6 +9,7 @@
 #include "Report.h"
 #include "common/Error.h"
 #include "io/ProjectFile.h"
+#include "io/ProjectSections.h"
 #include "io/TrainingDigest.h"
 #include "train/TandemTrainer.h"
 
@@ -25,17 +26,6 @@ namespace {
 
 std::atomic<bool> gInterrupted{false};
 extern "C" void onInterrupt(int) { gInterrupted = true; }
-
-// What the stored examples take: per example u (doubles), c, its normal and
-// the energies (doubles), its frame and detail count (int32), and per detail
-// vertex its index (int32) and d (3 floats).
-qint64 dataBytes(const TrainingSet& set) {
-    qint64 bytes = 0;
-    for (const TrajectoryTraining& t : set.trajectories)
-        for (const TrainingExample& e : t.examples)
-            bytes += 8 * qint64(e.u.size()) + 8 * 8 + 2 * 4 + qint64(e.detail.vertices.size()) * (4 + 12);
-    return bytes;
-}
 
 QJsonObject describe(const TrajectoryTraining& t, int kept, bool reused) {
     QJsonArray failed;
@@ -62,7 +52,7 @@ QJsonObject describe(const TrajectoryTraining& t, int kept, bool reused) {
 } // namespace
 
 int runTrain(const Args& argv) {
-    const CliArgs args(argv, {"threads", "every", "detail-tolerance", "kinetic-ratio", "out"},
+    const CliArgs args(argv, {"threads", "every", "detail-tolerance", "kinetic-ratio", "stamp-radius", "stamp-samples", "out"},
                        {"resume", "json", "quiet"});
     if (args.positional().size() != 1)
         throw UsageError{"train: expects one project (stampforge-cli train PROJECT)"};
@@ -75,6 +65,8 @@ int runTrain(const Args& argv) {
     options.every = args.wholeParameter(kTrainEvery, int(kTrainEvery.defaultValue));
     options.detailTolerance = args.parameter(kDetailTolerance, options.detailTolerance);
     options.kineticRatio = args.parameter(kKineticRatio, options.kineticRatio);
+    options.stamps.radius = args.parameter(kStampRadius, options.stamps.radius);
+    options.stamps.samples = args.wholeParameter(kStampSamples, options.stamps.samples);
     int training = 0;
     for (const Trajectory& t : project.trajectories)
         training += t.role == TrajectoryRole::Training;
@@ -138,12 +130,14 @@ int runTrain(const Args& argv) {
     report.set("project", QString::fromStdString(out));
     report.set("examples", qint64(kept.size()));
     report.set("skipped", skipped);
-    report.set("data_bytes", dataBytes(run.set));
+    report.set("stamps", qint64(stampedExamples(run.set, kept)));
+    report.set("data_bytes", qint64(io::trainedDataBytes(project)));
     report.set("train_s", seconds);
     report.set("threads", TandemTrainer(project, options).threadCount(std::size_t(std::max(1, run.trained + run.unfinished))));
     report.set("trained_trajectories", run.trained);
     report.set("reused_trajectories", qint64(std::count(run.reused.begin(), run.reused.end(), true)));
     report.set("unfinished_trajectories", run.unfinished);
+    report.set("rebaked_trajectories", run.rebaked);
     report.set("failed_frames", failedFrames);
     report.set("near_share", split.nearShare());
     report.set("detail_over_motion", split.detailOverMotion());

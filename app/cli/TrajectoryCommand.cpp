@@ -17,13 +17,6 @@
 namespace sf::cli {
 namespace {
 
-// Generated trajectories are driven slowly by default (3 s at the default
-// time step): at 0.8 s a press kept the coarse body swinging (kinetic energy
-// 0.5-0.8 of its elastic energy in the median frame, bumpy capsule, 84 coarse
-// elements) and d held that swing (rms 0.89 of the accurate motion, 27% of its
-// energy within two tool radii); at 3 s, 0.12-0.15, 0.37 and 58%.
-constexpr double kTrainingFrames = 300;
-
 constexpr const char* kChooseOne =
     "trajectory: choose one of --generate press|slide|grid, --keyframes FILE, --csv FILE, "
     "--list or --remove NAME";
@@ -160,7 +153,7 @@ int runTrajectory(const Args& argv) {
         s.frameSeconds = project.coarse ? project.coarse->settings.timeStep : kTimeStep.defaultValue;
         s.toolRadius = radiusOption(args, project.probe.radiusFor(project.skin));
         s.depthFraction = args.parameter(kPressDepth, kPressDepth.defaultValue);
-        s.frames = int(args.number("frames", kTrainingFrames, 4, 1e7));
+        s.frames = args.wholeParameter(kGeneratedFrames, int(kGeneratedFrames.defaultValue));
         s.slideLength = args.parameter(kSlideLength, kSlideLength.defaultValue);
         s.seed = seedOf(args);
         s.role = args.flag("test") ? TrajectoryRole::Test : TrajectoryRole::Training;

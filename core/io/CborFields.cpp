@@ -8,6 +8,7 @@
 #include <QSet>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 namespace sf::io {
 
@@ -183,6 +184,26 @@ QCborValue FieldReader::field(QAnyStringView key) const {
 
 void FieldReader::wrongType(QAnyStringView key, const char* expected) const {
     fail(entry(key) + " must be " + expected);
+}
+
+QString digestText(std::uint64_t digest) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(digest));
+    return QString::fromLatin1(text);
+}
+
+std::uint64_t readDigest(const FieldReader& map, const char* key) {
+    const std::string text = map.text(key);
+    std::uint64_t value = 0;
+    if (text.size() != 16)
+        map.fail(std::string("the field '") + key + "' is not 16 hexadecimal digits");
+    for (char c : text) {
+        const int digit = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+        if (digit < 0)
+            map.fail(std::string("the field '") + key + "' is not 16 hexadecimal digits");
+        value = value << 4 | std::uint64_t(digit);
+    }
+    return value;
 }
 
 } // namespace sf::io

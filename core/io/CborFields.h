@@ -54,4 +54,9 @@ private:
     const char* noun_;
 };
 
+// A 64-bit digest as the 16 lowercase hexadecimal digits the sections store,
+// and read back (PayloadError unless it is exactly that).
+QString digestText(std::uint64_t digest);
+std::uint64_t readDigest(const FieldReader& map, const char* key);
+
 } // namespace sf::io

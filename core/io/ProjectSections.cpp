@@ -116,9 +116,11 @@ bool hasOrientation(const Project& project) {
     return project.up != kDefaultUpAxis;
 }
 
+bool neverWritten(const Project&) { return false; }
+
 struct Section {
     QLatin1StringView name;
-    void (*encode)(QCborStreamWriter&, const Project&); // writes one map
+    void (*encode)(QCborStreamWriter&, const Project&); // writes one map; nullptr: read only
     void (*decode)(const FieldReader&, Project&);
     // Sections of format 1 are always written; a section added later is
     // optional to be present, its absence meaning that stage's defaults.
@@ -137,7 +139,10 @@ constexpr Section kSections[] = {
     {"accurate"_L1, encodeAccurate, decodeAccurate, false, hasAccurate},
     {"probe"_L1, encodeProbe, decodeProbe, false},
     {"trajectories"_L1, encodeTrajectories, decodeTrajectories, false},
-    {"training"_L1, encodeTraining, decodeTraining, false, hasTraining},
+    // Read from the files of the first training build; "examples" replaced it.
+    {"training"_L1, nullptr, decodeLegacyTraining, false, neverWritten},
+    {"examples"_L1, encodeExamples, decodeExamples, false, hasExamples},
+    {"stamps"_L1, encodeStamps, decodeStamps, false, hasStamps},
 };
 
 bool isPresent(const Section& s, const Project& project) {
@@ -195,6 +200,18 @@ qsizetype payloadSizeHint(const Project& project) {
     return qsizetype(meshBytes(project.skin) + meshBytes(project.importedMesh) + project.name.size() +
                      project.skinSource.fileName.size() + project.skinSource.format.size()) +
            kKeysAndCounts;
+}
+
+qsizetype trainedDataBytes(const Project& project) {
+    QByteArray bytes;
+    {
+        QCborStreamWriter out(&bytes);
+        if (hasExamples(project))
+            encodeExamples(out, project);
+        if (hasStamps(project))
+            encodeStamps(out, project);
+    }
+    return bytes.size();
 }
 
 Project decodeProject(const QCborMap& payload) {

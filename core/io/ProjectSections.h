@@ -16,6 +16,10 @@ void encodeProject(const Project& project, QCborStreamWriter& out);
 // About the size of the encoded payload, to reserve the file's buffer at once.
 qsizetype payloadSizeHint(const Project& project);
 
+// What the trained data takes in the file: the encoded bytes of the
+// "examples" and "stamps" sections.
+qsizetype trainedDataBytes(const Project& project);
+
 // Throws PayloadError for a missing required section, a wrongly typed or
 // inconsistent field, or an unknown section that is not marked optional.
 Project decodeProject(const QCborMap& payload);

@@ -31,9 +31,17 @@ void decodeProbe(const FieldReader& section, Project& project);
 void encodeTrajectories(QCborStreamWriter& out, const Project& project);
 void decodeTrajectories(const FieldReader& section, Project& project);
 
-// training: the examples of each trained trajectory (TrainingSection.cpp).
-void encodeTraining(QCborStreamWriter& out, const Project& project);
-void decodeTraining(const FieldReader& section, Project& project);
-bool hasTraining(const Project& project);
+// examples: the examples of each trained trajectory (ExamplesSection.cpp);
+// training: the same with the detail in float32, as the first training
+// build wrote it, read only.
+void encodeExamples(QCborStreamWriter& out, const Project& project);
+void decodeExamples(const FieldReader& section, Project& project);
+bool hasExamples(const Project& project);
+void decodeLegacyTraining(const FieldReader& section, Project& project);
+
+// stamps: one per example, after the examples (StampsSection.cpp).
+void encodeStamps(QCborStreamWriter& out, const Project& project);
+void decodeStamps(const FieldReader& section, Project& project);
+bool hasStamps(const Project& project);
 
 } // namespace sf::io

@@ -34,4 +34,11 @@ std::vector<ExampleRef> selectExamples(const TrainingSet& set, const SimilarityR
     return kept;
 }
 
+int stampedExamples(const TrainingSet& set, const std::vector<ExampleRef>& examples) {
+    int stamped = 0;
+    for (const ExampleRef& r : examples)
+        stamped += std::size_t(r.example) < set.trajectories[std::size_t(r.trajectory)].stamps.size();
+    return stamped;
+}
+
 } // namespace sf

@@ -38,4 +38,7 @@ struct ExampleRef {
 // from an earlier trajectory. In order: trajectory, then frame.
 std::vector<ExampleRef> selectExamples(const TrainingSet& set, const SimilarityRule& rule);
 
+// How many of `examples` have a baked stamp.
+int stampedExamples(const TrainingSet& set, const std::vector<ExampleRef>& examples);
+
 } // namespace sf

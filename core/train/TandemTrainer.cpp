@@ -1,6 +1,7 @@
 #include "train/TandemTrainer.h"
 
 #include "common/Error.h"
+#include "train/StampBaker.h"
 #include "train/TandemSimulation.h"
 
 #include <algorithm>
@@ -17,6 +18,10 @@ constexpr double kNearRadii = 2.0;
 
 bool cancelled(const std::atomic<bool>* a, const std::atomic<bool>* b) {
     return (a && a->load()) || (b && b->load());
+}
+
+double toolRadiusOf(const Project& project, const Trajectory& trajectory) {
+    return trajectory.toolRadius > 0.0 ? trajectory.toolRadius : project.probe.radiusFor(project.skin);
 }
 
 } // namespace
@@ -36,6 +41,22 @@ TandemTrainer::TandemTrainer(const Project& project, const TrainingOptions& opti
     kTrainEvery.check(options.every);
     kDetailTolerance.check(options.detailTolerance);
     kKineticRatio.check(options.kineticRatio);
+    StampBaker(project.skin, options.stamps, project.probe.radiusFor(project.skin)); // checks the settings
+}
+
+void rebakeStamps(const Project& project, const StampSettings& settings, TrajectoryTraining& training) {
+    const auto it = std::find_if(project.trajectories.begin(), project.trajectories.end(),
+                                 [&](const Trajectory& t) { return t.name == training.trajectory; });
+    if (it == project.trajectories.end())
+        throw InvalidParameter("trajectory", "'" + training.trajectory + "' is not in the project");
+    const StampBaker baker(project.skin, settings, toolRadiusOf(project, *it));
+    std::vector<Stamp> stamps;
+    for (std::size_t i = 0; i < training.examples.size(); ++i) {
+        stamps.push_back(baker.bake(training.examples[i]));
+        if (training.stamps.size() == training.examples.size())
+            stamps.back().edit = training.stamps[i].edit;
+    }
+    training.stamps = std::move(stamps);
 }
 
 int TandemTrainer::threadCount(std::size_t jobs) const {
@@ -53,11 +74,11 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     const CoarseSetup& coarse = *project_.coarse;
     AccurateSettings accurate = project_.accurate->settings;
     accurate.threads = 1; // the workers are the parallelism: one thread each, the same sums
-    const double radius = trajectory.toolRadius > 0.0 ? trajectory.toolRadius
-                                                       : project_.probe.radiusFor(project_.skin);
+    const double radius = toolRadiusOf(project_, trajectory);
     TandemSimulation tandem(coarse.grid, coarse.settings, project_.accurate->grid, accurate,
                             project_.skin, radius, project_.probe.contact, project_.accurate->constraint);
     const SimilarityRule similarity = similarityRuleFor(project_, options_);
+    const StampBaker baker(project_.skin, options_.stamps, radius);
     const std::vector<Eigen::Vector3d>& rest = project_.skin.positions;
     const double tolerance = options_.detailTolerance * project_.skin.bounds().diagonal();
     const Eigen::VectorXd& x0 = tandem.coarse().model().restPositions();
@@ -74,7 +95,7 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
             return std::nullopt;
         const TandemFrame& frame = tandem.advanceCoarse(trajectory.poses[std::size_t(f)]);
         if (progress)
-            progress({index, f + 1, trajectory.frameCount(), false});
+            progress({index, job.trajectoryIndex, f + 1, trajectory.frameCount(), false});
         if (frame.contactVertices.empty())
             continue;
         ++out.contactFrames;
@@ -112,16 +133,20 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
             ++out.skippedSimilar;
             continue;
         }
+        std::vector<Eigen::Vector3d> kept;
         for (std::size_t j = 0; j < rest.size(); ++j)
             if (frame.detail[j].norm() > tolerance) {
                 example.detail.vertices.push_back(int(j));
-                example.detail.values.push_back(frame.detail[j].cast<float>());
+                kept.push_back(frame.detail[j]);
             }
+        example.detail.values = quantise(kept);
+        // Baked from the stored (quantised) detail, so that a re-bake gives the same stamp.
+        out.stamps.push_back(baker.bake(example));
         out.examples.push_back(std::move(example));
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (progress)
-        progress({index, trajectory.frameCount(), trajectory.frameCount(), true});
+        progress({index, job.trajectoryIndex, trajectory.frameCount(), trajectory.frameCount(), true});
     return out;
 }
 
@@ -176,6 +201,8 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
     run.set.detailTolerance = options.detailTolerance;
     run.set.kineticRatio = options.kineticRatio;
     run.set.skinVertices = int(project.skin.positions.size());
+    run.set.stampSettings = options.stamps;
+    const bool sameStamps = previous && previous->stampSettings == options.stamps;
     std::vector<TrainingJob> jobs;
     std::vector<std::optional<TrajectoryTraining>> slots; // per training trajectory, in order
     std::vector<bool> slotReused;
@@ -193,7 +220,7 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
         matching.push_back(std::move(match));
         if (!done) {
             jobSlot.push_back(int(slots.size()));
-            jobs.push_back({&trajectory, trajectoryDigests[t]});
+            jobs.push_back({&trajectory, trajectoryDigests[t], int(t)});
         }
         slotReused.push_back(done.has_value());
         slots.push_back(std::move(done));
@@ -213,10 +240,32 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
     }
     for (std::size_t i = 0; i < slots.size(); ++i)
         if (slots[i]) {
+            if (slotReused[i] && (!sameStamps || slots[i]->stamps.size() != slots[i]->examples.size())) {
+                rebakeStamps(project, options.stamps, *slots[i]);
+                ++run.rebaked;
+            }
             run.set.trajectories.push_back(std::move(*slots[i]));
             run.reused.push_back(slotReused[i]);
         }
     return run;
+}
+
+TrainingSet stillCurrent(TrainingSet set, const Project& project, std::uint64_t setupDigest,
+                         const std::vector<std::uint64_t>& trajectoryDigests) {
+    if (set.setupDigest != setupDigest) {
+        set.trajectories.clear();
+        return set;
+    }
+    std::vector<TrajectoryTraining> kept;
+    for (TrajectoryTraining& r : set.trajectories)
+        for (std::size_t t = 0; t < project.trajectories.size(); ++t)
+            if (project.trajectories[t].name == r.trajectory && project.trajectories[t].role == TrajectoryRole::Training &&
+                trajectoryDigests[t] == r.digest) {
+                kept.push_back(std::move(r));
+                break;
+            }
+    set.trajectories = std::move(kept);
+    return set;
 }
 
 } // namespace sf

@@ -73,6 +73,7 @@ struct TrainingOptions {
     double detailTolerance = kDetailTolerance.defaultValue;
     double kineticRatio = kKineticRatio.defaultValue;
     SimilarityRule similarity; // contactDistance 0: a tenth of the project's tool radius
+    StampSettings stamps;      // not part of the set-up: a change re-bakes, it does not retrain
     bool operator==(const TrainingOptions&) const = default;
 };
 
@@ -81,9 +82,11 @@ struct TrainingOptions {
 SimilarityRule similarityRuleFor(const Project& project, const TrainingOptions& options);
 
 // Reported from the worker threads (the callback must be thread-safe): job's
-// frames done of its frames; finished once its result is in.
+// frames done of its frames; finished once its result is in. `trajectory` is
+// the job's (TrainingJob::trajectoryIndex).
 struct TrainingProgress {
     int job = 0;
+    int trajectory = -1;
     int frame = 0, frames = 0;
     bool finished = false;
 };
@@ -92,6 +95,7 @@ using TrainingProgressFn = std::function<void(const TrainingProgress&)>;
 struct TrainingJob {
     const Trajectory* trajectory = nullptr;
     std::uint64_t digest = 0; // stored with its result
+    int trajectoryIndex = -1; // into the project's trajectories (trainProject sets it)
 };
 
 class TandemTrainer {
@@ -106,7 +110,6 @@ public:
     std::vector<std::optional<TrajectoryTraining>> run(const std::vector<TrainingJob>& jobs,
                                                        const TrainingProgressFn& progress,
                                                        const std::atomic<bool>* cancel) const;
-    // One trajectory, on the calling thread.
     // One trajectory, on the calling thread; `abort` is a second flag that stops it.
     std::optional<TrajectoryTraining> train(const TrainingJob& job, int index,
                                             const TrainingProgressFn& progress,
@@ -123,17 +126,30 @@ private:
 // The project's training trajectories trained into `previous`'s place:
 // with `resume`, the results of `previous` whose set-up and trajectory
 // digests still match are kept and the other training trajectories trained;
-// without, all are trained. `trajectoryDigests` per project trajectory. A
+// without, all are trained. A kept result whose stamps were baked with other
+// stamp settings, or not at all, is baked again (keeping the stamps' edits). `trajectoryDigests` per project trajectory. A
 // cancelled run returns what finished, and for the trajectories it did not
 // finish the matching results of `previous` (a later run resumes with the rest).
 struct TrainingRun {
     TrainingSet set;
     std::vector<bool> reused; // per trajectory of the set: kept from `previous`
     int trained = 0, unfinished = 0;
+    int rebaked = 0; // kept trajectories whose stamps were baked again
 };
+// Bakes the stamps of `training`'s examples afresh with `settings`, keeping
+// the edits of the stamps it had when there was one per example.
+void rebakeStamps(const Project& project, const StampSettings& settings, TrajectoryTraining& training);
+
 TrainingRun trainProject(const Project& project, const TrainingOptions& options,
                          std::uint64_t setupDigest, const std::vector<std::uint64_t>& trajectoryDigests,
                          const TrainingSet* previous, bool resume, const TrainingProgressFn& progress,
                          const std::atomic<bool>* cancel);
+
+// The part of `set` still current for a project whose set-up and
+// trajectories now have these digests (say, after edits made while it
+// trained): nothing if the set-up changed, else the results of the
+// trajectories that are still training trajectories of the digest trained.
+TrainingSet stillCurrent(TrainingSet set, const Project& project, std::uint64_t setupDigest,
+                         const std::vector<std::uint64_t>& trajectoryDigests);
 
 } // namespace sf

@@ -3,9 +3,12 @@
 // frame an example, the coarse displacement u = xc - xc(0), the detail
 // d = sa - sc on the skin (sparse: the vertices where it exceeds a tolerance),
 // the contact point c on the reference skin, its normal, and where it came
-// from. Results are kept per training trajectory, with a digest of what made
+// from; and per example its stamp (Stamp.h). Results are kept per training trajectory, with a digest of what made
 // them, so that a cancelled run resumes with the trajectories it did not
 // finish and a changed set-up shows as stale.
+
+#include "train/QuantisedVectors.h"
+#include "train/Stamp.h"
 
 #include <Eigen/Core>
 
@@ -17,8 +20,8 @@
 namespace sf {
 
 struct SparseDetail {
-    std::vector<int> vertices;           // sorted skin vertex indices
-    std::vector<Eigen::Vector3f> values; // d at those vertices (float: 1e-7 of d)
+    std::vector<int> vertices; // sorted skin vertex indices
+    QuantisedVectors values;   // d at those vertices
     bool operator==(const SparseDetail&) const = default;
 };
 
@@ -68,6 +71,7 @@ struct TrajectoryTraining {
     std::string trajectory;    // its name
     std::uint64_t digest = 0;  // of the trajectory and the set-up it was trained with
     std::vector<TrainingExample> examples; // kept frames, in frame order
+    std::vector<Stamp> stamps;             // one per example, once baked
     int frames = 0, contactFrames = 0, solvedFrames = 0;
     int skippedSimilar = 0; // frames like an example kept before them
     int skippedMoving = 0;  // frames whose coarse model was far from rest
@@ -76,7 +80,7 @@ struct TrajectoryTraining {
     double seconds = 0.0; // wall time to train it (not compared: it varies)
     bool operator==(const TrajectoryTraining& o) const {
         return trajectory == o.trajectory && digest == o.digest && examples == o.examples &&
-               frames == o.frames && contactFrames == o.contactFrames && solvedFrames == o.solvedFrames &&
+               stamps == o.stamps && frames == o.frames && contactFrames == o.contactFrames && solvedFrames == o.solvedFrames &&
                skippedSimilar == o.skippedSimilar && skippedMoving == o.skippedMoving &&
                failed == o.failed && split == o.split;
     }
@@ -88,6 +92,7 @@ struct TrainingSet {
     int every = 1;
     double detailTolerance = 0.0, kineticRatio = 0.0;
     int skinVertices = 0; // of the skin then: the details' indices are below it
+    StampSettings stampSettings; // the stamps were baked with (a re-bake needs no training)
     std::vector<TrajectoryTraining> trajectories; // in the project's order of training trajectories
     bool operator==(const TrainingSet&) const = default;
 };

@@ -38,6 +38,23 @@ inline constexpr ParameterInfo kSlideLength{
     .defaultValue = 2.0,
     .tooltip = "How far a generated slide moves along the surface, in tool radii."};
 
+// 3 s at the default 0.01 s step: slow enough that the coarse body is near
+// rest on the frames that are solved. On the bumpy capsule (84 coarse
+// elements) a press of 0.8 s kept it swinging (kinetic energy 0.5-0.8 of the
+// elastic in the median frame) and d held the swing (rms 0.89 of the accurate
+// motion, 27% of its energy within two tool radii); at 3 s: 0.12-0.15, 0.37, 58%.
+inline constexpr ParameterInfo kGeneratedFrames{
+    .key = "frames",
+    .label = "Frames",
+    .unit = "",
+    .minimum = 4,
+    .maximum = 1e7,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 300,
+    .tooltip = "Frames of each generated trajectory at the coarse time step: slow enough that the "
+               "coarse body is near rest on the frames that become examples."};
+
 struct GeneratorSettings {
     GeneratedMove move = GeneratedMove::Press;
     double depthFraction = kPressDepth.defaultValue; // of the thickness under the point, in (0, 1)

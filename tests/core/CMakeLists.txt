@@ -27,3 +27,4 @@ stampforge_add_test(tst_upaxis
   LIBS stampforge_core
   LABEL core)
 stampforge_add_test(tst_skinbuilder SOURCES tst_skinbuilder.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_stamps SOURCES tst_stamps.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)

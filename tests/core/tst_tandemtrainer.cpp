@@ -7,9 +7,13 @@
 #include "common/Error.h"
 #include "mesh/Voxeliser.h"
 #include "sim/fem/Supports.h"
+#include "mesh/OutwardNormals.h"
+#include "train/StampBaker.h"
 #include "train/TandemTrainer.h"
 #include "train/TrajectoryGenerator.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <QtTest>
 
 using namespace sf;
@@ -83,6 +87,8 @@ private slots:
     void oneAndTwoThreadsGiveTheSameBits();
     void cancelledRunResumesToTheSameResult();
     void trajectoryTrainedTwiceAddsNothing();
+    void stampsReproduceTheirExamplesNearTheContact();
+    void stampSettingsRebakeWithoutTraining();
     void similarityRule();
     void failedFramesAreReportedAndKeptOut();
     void projectWithoutGridsIsRefused();
@@ -176,6 +182,97 @@ void TestTandemTrainer::trajectoryTrainedTwiceAddsNothing() {
     QCOMPARE(kept.size(), set.trajectories[0].examples.size());
     for (const ExampleRef& r : kept)
         QCOMPARE(r.trajectory, 0);
+}
+
+// Every example has its stamp, and a stamp sampled back at its own contact
+// point reproduces its example's detail on the chart's vertices within R/2.
+// The tolerance, from interpolation: the chart holds the detail linear over
+// each projected triangle, so it is Lipschitz with the largest gradient L of
+// those triangles, and a bilinear sample misses by at most L h / sqrt 2 (the
+// farthest a point is from its cell's nodes; h the node spacing), plus the
+// quantisation. A stamp placed wrongly (another example's, a frame turned)
+// misses by the detail's whole size.
+void TestTandemTrainer::stampsReproduceTheirExamplesNearTheContact() {
+    const IndexedMesh& skin = project_.skin;
+    const StampBaker baker(skin, {}, project_.probe.radius);
+    int checked = 0;
+    double worstShare = 0.0, worstOfLargest = 0.0;
+    for (const TrajectoryTraining& t : whole_.trajectories) {
+        QCOMPARE(t.stamps.size(), t.examples.size());
+        for (std::size_t i = 0; i < t.examples.size(); ++i) {
+            const TrainingExample& e = t.examples[i];
+            const Stamp& stamp = t.stamps[i];
+            QCOMPARE(stamp.radius, kStampRadii * project_.probe.radius);
+            QVERIFY(stamp.samples >= 8 && stamp.samples <= 32);
+            QCOMPARE(stamp, baker.bake(e)); // a bake of the stored example: the same bits
+            std::vector<Eigen::Vector3d> d(skin.positions.size(), Eigen::Vector3d::Zero());
+            for (std::size_t k = 0; k < e.detail.vertices.size(); ++k)
+                d[std::size_t(e.detail.vertices[k])] = e.detail.values[k].cast<double>();
+            const ChartFrame frame = chartFrame(e.contactPoint, e.contactNormal);
+            const std::vector<bool> in = baker.chartVertices(frame, stamp.radius + stamp.spacing());
+            // L: the largest gradient of the detail over the chart's projected triangles.
+            double lipschitz = 0.0;
+            for (const auto& tri : skin.triangles) {
+                if (!in[std::size_t(tri[0])] || !in[std::size_t(tri[1])] || !in[std::size_t(tri[2])])
+                    continue;
+                Eigen::Matrix2d edges;
+                Eigen::Matrix<double, 3, 2> change;
+                for (int k = 0; k < 2; ++k) {
+                    const auto a = std::size_t(tri[0]), b = std::size_t(tri[std::size_t(k + 1)]);
+                    edges.col(k) = frame.toLocal(skin.positions[b] - skin.positions[a]).head<2>();
+                    change.col(k) = frame.toLocal(d[b] - d[a]);
+                }
+                if (std::abs(edges.determinant()) > 1e-14)
+                    lipschitz = std::max(lipschitz, (change * edges.inverse()).norm()); // Frobenius: at least the operator norm
+            }
+            const double bound = lipschitz * stamp.spacing() / std::sqrt(2.0) +
+                                 std::sqrt(3.0) * 0.5 * (stamp.values.step + e.detail.values.step);
+            const std::vector<Eigen::Vector3f> values = editedValues(stamp);
+            double largest = 0.0, worst = 0.0;
+            for (std::size_t j = 0; j < skin.positions.size(); ++j) {
+                if (!in[j] || (skin.positions[j] - e.contactPoint).norm() > stamp.radius / 2)
+                    continue;
+                const Eigen::Vector3d p = frame.toLocal(skin.positions[j] - e.contactPoint);
+                const Eigen::Vector3d back =
+                    frame.toWorld(sampleChart(values, stamp.samples, stamp.radius, p.x(), p.y()).cast<double>());
+                largest = std::max(largest, d[j].norm());
+                worst = std::max(worst, (back - d[j]).norm());
+                ++checked;
+            }
+            worstShare = std::max(worstShare, bound > 0.0 ? worst / bound : 0.0);
+            if (largest > 0.0)
+                worstOfLargest = std::max(worstOfLargest, worst / largest);
+            QVERIFY2(worst <= bound * (1 + 1e-6),
+                     qPrintable(QString("%1 frame %2: %3 over the bound %4").arg(t.trajectory.c_str())
+                                    .arg(e.frame).arg(worst).arg(bound)));
+        }
+    }
+    QVERIFY(checked > 20);
+    qInfo("stamps sampled back at %d vertices within R/2: at most %.2f of the bound, %.3g of the largest detail",
+          checked, worstShare, worstOfLargest);
+}
+
+// Other stamp settings re-bake the kept trajectories' stamps from their
+// examples, without training them again, and keep the stamps' edits.
+void TestTandemTrainer::stampSettingsRebakeWithoutTraining() {
+    TrainingSet edited = whole_;
+    edited.trajectories[0].stamps[0].edit.gain = 3.0;
+    TrainingOptions options;
+    options.threads = 1;
+    options.stamps = {0.01, 10};
+    const TrainingRun run = trainProject(project_, options, 7, digestsOf(project_), &edited, true, {}, nullptr);
+    QCOMPARE(run.trained, 0);
+    QCOMPARE(run.rebaked, 3);
+    QCOMPARE(run.set.stampSettings, options.stamps);
+    const TrajectoryTraining& t = run.set.trajectories[0];
+    QCOMPARE(t.examples, whole_.trajectories[0].examples);
+    QCOMPARE(t.stamps[0].samples, 10);
+    QCOMPARE(t.stamps[0].radius, 0.01);
+    QCOMPARE(t.stamps[0].edit.gain, 3.0);
+    // The same settings again: nothing is baked.
+    const TrainingRun same = trainProject(project_, options, 7, digestsOf(project_), &run.set, true, {}, nullptr);
+    QCOMPARE(same.rebaked, 0);
+    QVERIFY(same.set == run.set);
 }
 
 void TestTandemTrainer::similarityRule() {

@@ -1,6 +1,6 @@
 // The project file's decoder against mutated payloads of a project with every
 // section (meta, skin, skin_source, orientation, skin_recipe, coarse, accurate,
-// probe, trajectories, training), each framed with a valid checksum as a crafted file
+// probe, trajectories, examples, stamps), each framed with a valid checksum as a crafted file
 // would be: past the checksum, the decoder alone stands between such a file
 // and the program. Every mutant is either refused (a ProjectFormatError naming
 // the file) or loads a project that is whole: every index in range, every
@@ -117,8 +117,14 @@ Project everySection() {
         x.kineticEnergy = 1e-6;
         x.elasticEnergy = 1e-4;
         x.detail.vertices = {e, 5};
-        x.detail.values = {Eigen::Vector3f(1e-4f, 0, 0), Eigen::Vector3f(0, -2e-4f, 0)};
+        x.detail.values = quantise(std::vector<Eigen::Vector3d>{{1e-4, 0, 0}, {0, -2e-4, 0}});
         t.examples.push_back(x);
+        Stamp stamp;
+        stamp.radius = 0.3;
+        stamp.samples = 2;
+        stamp.values = quantise(std::vector<Eigen::Vector3d>(4, Eigen::Vector3d(0, 0, 1e-4 * (e + 1))));
+        stamp.edit.gain = 0.5 + e;
+        t.stamps.push_back(stamp);
     }
     training.trajectories = {t};
     p.training = training;
@@ -198,7 +204,16 @@ std::string trainingProblem(const TrainingSet& set) {
             for (int v : e.detail.vertices)
                 if (v < 0 || v >= set.skinVertices)
                     return "training '" + t.trajectory + "': a detail vertex out of range";
+            if (!std::isfinite(e.detail.values.step) || e.detail.values.step < 0.0f)
+                return "training '" + t.trajectory + "': a detail's step is not a step";
         }
+        if (!t.stamps.empty() && t.stamps.size() != t.examples.size())
+            return "training '" + t.trajectory + "': stamps not one per example";
+        for (const Stamp& s : t.stamps)
+            if (!(s.radius > 0.0) || s.samples < 2 || s.values.size() != std::size_t(s.samples * s.samples) ||
+                !std::isfinite(s.values.step) || s.values.step < 0.0f || !(s.edit.gain >= 0.0) ||
+                !(s.edit.cropRadius >= 0.0) || s.edit.smoothing < 0)
+                return "training '" + t.trajectory + "': a stamp is not whole";
     }
     return {};
 }
@@ -356,9 +371,9 @@ void TestPayloadFuzz::fixtureHasEverySection() {
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QCborMap payload = test::payloadOf(f.readAll());
     for (const char* section : {"meta", "skin", "skin_source", "orientation", "skin_recipe",
-                                "coarse", "accurate", "probe", "trajectories", "training"})
+                                "coarse", "accurate", "probe", "trajectories", "examples", "stamps"})
         QVERIFY2(payload.contains(QString::fromLatin1(section)), section);
-    QCOMPARE(payload.size(), qsizetype(10));
+    QCOMPARE(payload.size(), qsizetype(11));
     QVERIFY(loadProject(file.toStdString()) == p);
 }
 

@@ -585,10 +585,10 @@ void TestProjectFile::malformedPayloadIsRefused_data() {
     addMalformedRow("repair count missing", withField("skin_source", "repair", repair),
                     "'split_vertices' is missing");
     addMalformedRow("format a bool", withField("skin_source", "format", true), "text string");
-    addMalformedRow("unknown section", with("stamps", QCborMap{{"cells"_L1, 8}}),
-                    "written by a newer StampForge: the section 'stamps' is unknown");
+    addMalformedRow("unknown section", with("runtime", QCborMap{{"cells"_L1, 8}}),
+                    "written by a newer StampForge: the section 'runtime' is unknown");
     addMalformedRow("unknown section, optional false",
-                    with("stamps", QCborMap{{"optional"_L1, false}}), "newer StampForge");
+                    with("runtime", QCborMap{{"optional"_L1, false}}), "newer StampForge");
     addMalformedRow("optional flag a number", with("view", QCborMap{{"optional"_L1, 1}}),
                     "'optional' must be true or false");
     addMalformedRow("unknown section a number", with("view", 1),

@@ -5,6 +5,7 @@
 #include "EnvelopeFixtures.h"
 
 #include "common/Error.h"
+#include "io/PackedArrays.h"
 #include "io/ProjectFile.h"
 #include "mesh/Voxeliser.h"
 
@@ -121,12 +122,25 @@ Project coarseProject() {
         x.contactNormal = {0, 0, 1};
         x.kineticEnergy = 1e-5 * e;
         x.elasticEnergy = 3e-4;
+        std::vector<Eigen::Vector3d> d;
         for (int v = e; v < int(p.skin.positions.size()) && e < 2; v += 2) {
             x.detail.vertices.push_back(v);
-            x.detail.values.emplace_back(1e-4f * float(v), -2e-5f, 3e-6f);
+            d.emplace_back(1e-4 * v, -2e-5, 3e-6);
         }
+        x.detail.values = quantise(d);
         t.examples.push_back(x);
+        // Its stamp: a small chart with a ramp, edited.
+        Stamp stamp;
+        stamp.radius = 0.2 + 0.01 * e;
+        stamp.samples = 4 + e;
+        std::vector<Eigen::Vector3d> values;
+        for (int k = 0; k < stamp.samples * stamp.samples; ++k)
+            values.emplace_back(1e-5 * k, -1e-6 * e, 2e-6);
+        stamp.values = quantise(values);
+        stamp.edit = {1.0 + e, e, 0.1 * e, e != 1};
+        t.stamps.push_back(stamp);
     }
+    training.stampSettings = {0.25, 12};
     training.trajectories = {t};
     p.training = training;
     return p;
@@ -170,6 +184,10 @@ private slots:
     void malformedTrajectoryIsRefused();
     void malformedTrainingIsRefused_data();
     void malformedTrainingIsRefused();
+    void malformedStampsAreRefused_data();
+    void malformedStampsAreRefused();
+    void firstTrainingFormatOpens();
+    void examplesWithoutStampsOpen();
     void accurateGravityIsTheScenes();
     void malformedCoarseIsRefused_data();
     void malformedCoarseIsRefused();
@@ -281,7 +299,10 @@ void TestStageSections::malformedTrainingIsRefused_data() {
     QTest::newRow("digest") << "digest" << QCborValue("12xz") << "digest";
     QTest::newRow("fewer frames solved than skipped") << "solved_frames" << QCborValue(2) << "outside [0, 2]";
     QTest::newRow("u of another grid") << "u" << QCborValue(QByteArray(24, 0)) << "'u'";
-    QTest::newRow("detail vertices missing") << "detail_vertices" << QCborValue(QByteArray()) << "detail_vertices";
+    QTest::newRow("detail values missing") << "detail_values" << QCborValue(QByteArray()) << "detail_values";
+    QTest::newRow("detail mask short") << "detail_masks" << QCborValue(QByteArray(1, 0)) << "detail_masks";
+    QTest::newRow("negative step") << "detail_steps" << QCborValue(QByteArray::fromHex("000080bf000080bf000080bf"))
+                                   << "negative";
     QTest::newRow("no u size") << "u_size" << QCborValue(0) << "'u' holds";
 }
 
@@ -291,13 +312,13 @@ void TestStageSections::malformedTrainingIsRefused() {
     QFETCH(QString, reason);
     saveProject(coarseProject(), path("base.sfproj").toStdString());
     QCborMap payload = test::payloadOf(readAll(path("base.sfproj")));
-    QCborMap section = payload.value("training").toMap();
+    QCborMap section = payload.value("examples").toMap();
     QCborArray list = section.value("list").toArray();
     QCborMap t = list.first().toMap();
     t.insert(key, value);
     list.first() = t;
     section.insert(QStringLiteral("list"), list);
-    payload.insert(QStringLiteral("training"), section);
+    payload.insert(QStringLiteral("examples"), section);
     writeAll(path("bad.sfproj"), test::frame(QCborValue(payload).toCbor()));
     try {
         loadProject(path("bad.sfproj").toStdString());
@@ -305,6 +326,116 @@ void TestStageSections::malformedTrainingIsRefused() {
     } catch (const ProjectFormatError& e) {
         QVERIFY2(QString(e.what()).contains(reason), e.what());
     }
+}
+
+void TestStageSections::malformedStampsAreRefused_data() {
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<QCborValue>("value");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("another trajectory's") << "trajectory" << QCborValue("slide") << "of 'slide'";
+    QTest::newRow("another training's") << "digest" << QCborValue("00000000000000aa") << "another training";
+    QTest::newRow("fewer stamps than examples") << "stamp_count" << QCborValue(2) << "2 stamps for 3 examples";
+    QTest::newRow("one sample a side") << "samples" << QCborValue(QByteArray::fromHex("010000000500000006000000"))
+                                       << "outside [2, 256]";
+    QTest::newRow("values short") << "values" << QCborValue(QByteArray(10, 0)) << "'values'";
+    QTest::newRow("gain out of range") << "gains" << QCborValue(QByteArray::fromHex(
+                                              "000000000000f0bf000000000000f03f000000000000f03f"))
+                                       << "gain";
+    QTest::newRow("enabled not 0 or 1") << "enabled" << QCborValue(QByteArray::fromHex("020000000000000001000000"))
+                                        << "'enabled'";
+}
+
+void TestStageSections::malformedStampsAreRefused() {
+    QFETCH(QString, key);
+    QFETCH(QCborValue, value);
+    QFETCH(QString, reason);
+    saveProject(coarseProject(), path("base.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("base.sfproj")));
+    QCborMap section = payload.value("stamps").toMap();
+    QCborArray list = section.value("list").toArray();
+    QCborMap t = list.first().toMap();
+    t.insert(key, value);
+    list.first() = t;
+    section.insert(QStringLiteral("list"), list);
+    payload.insert(QStringLiteral("stamps"), section);
+    writeAll(path("bad.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    try {
+        loadProject(path("bad.sfproj").toStdString());
+        QFAIL("malformed stamps were loaded");
+    } catch (const ProjectFormatError& e) {
+        QVERIFY2(QString(e.what()).contains(reason), e.what());
+    }
+    // Stamps with no examples to go with them.
+    payload = test::payloadOf(readAll(path("base.sfproj")));
+    payload.remove(QStringLiteral("examples"));
+    writeAll(path("bad.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    QVERIFY_THROWS_EXCEPTION(ProjectFormatError, loadProject(path("bad.sfproj").toStdString()));
+}
+
+// The first training build wrote the examples in a "training" section, the
+// detail as int32 vertex lists and float32 values: such a file opens, its
+// detail quantised, and is saved again as "examples".
+void TestStageSections::firstTrainingFormatOpens() {
+    const Project p = coarseProject();
+    saveProject(p, path("new.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("new.sfproj")));
+    QCborMap section = payload.value("examples").toMap();
+    QCborArray list = section.value("list").toArray();
+    QCborMap t = list.first().toMap();
+    std::vector<int> counts, vertices;
+    std::vector<float> values;
+    for (const TrainingExample& e : p.training->trajectories.front().examples) {
+        counts.push_back(int(e.detail.vertices.size()));
+        vertices.insert(vertices.end(), e.detail.vertices.begin(), e.detail.vertices.end());
+        for (std::size_t k = 0; k < e.detail.values.size(); ++k)
+            for (int c = 0; c < 3; ++c)
+                values.push_back(e.detail.values[k][c]);
+    }
+    for (const char* key : {"detail_masks", "detail_steps", "detail_values"})
+        t.remove(QString(key));
+    t.insert(QStringLiteral("detail_counts"), io::packInts(counts.data(), counts.size()));
+    t.insert(QStringLiteral("detail_vertices"), io::packInts(vertices.data(), vertices.size()));
+    t.insert(QStringLiteral("detail_values"), io::packFloats(values.data(), values.size()));
+    list.first() = t;
+    section.insert(QStringLiteral("list"), list);
+    payload.remove(QStringLiteral("examples"));
+    payload.remove(QStringLiteral("stamps"));
+    payload.insert(QStringLiteral("training"), section);
+    writeAll(path("first.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    const Project old = loadProject(path("first.sfproj").toStdString());
+    QVERIFY(old.training);
+    const TrajectoryTraining& got = old.training->trajectories.front();
+    const TrajectoryTraining& want = p.training->trajectories.front();
+    QCOMPARE(got.examples.size(), want.examples.size());
+    for (std::size_t i = 0; i < got.examples.size(); ++i) {
+        QCOMPARE(got.examples[i].detail.vertices, want.examples[i].detail.vertices);
+        QCOMPARE(got.examples[i].u, want.examples[i].u);
+        for (std::size_t k = 0; k < got.examples[i].detail.values.size(); ++k)
+            QVERIFY((got.examples[i].detail.values[k] - want.examples[i].detail.values[k]).norm() <=
+                    2.0f * want.examples[i].detail.values.step);
+    }
+    QVERIFY(got.stamps.empty());
+    saveProject(old, path("again.sfproj").toStdString());
+    const QCborMap again = test::payloadOf(readAll(path("again.sfproj")));
+    QVERIFY(again.contains(QStringLiteral("examples")) && !again.contains(QStringLiteral("training")));
+    // Both at once is not a file this program writes.
+    payload.insert(QStringLiteral("examples"), test::payloadOf(readAll(path("new.sfproj"))).value("examples"));
+    writeAll(path("both.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    QVERIFY_THROWS_EXCEPTION(ProjectFormatError, loadProject(path("both.sfproj").toStdString()));
+}
+
+// Examples trained before stamps existed: they open without stamps (train
+// --resume bakes them).
+void TestStageSections::examplesWithoutStampsOpen() {
+    saveProject(coarseProject(), path("new.sfproj").toStdString());
+    QCborMap payload = test::payloadOf(readAll(path("new.sfproj")));
+    payload.remove(QStringLiteral("stamps"));
+    writeAll(path("nostamps.sfproj"), test::frame(QCborValue(payload).toCbor()));
+    const Project p = loadProject(path("nostamps.sfproj").toStdString());
+    QVERIFY(p.training);
+    QVERIFY(p.training->trajectories.front().stamps.empty());
+    QCOMPARE(p.training->stampSettings, StampSettings{});
+    QCOMPARE(p.training->trajectories.front().examples, coarseProject().training->trajectories.front().examples);
 }
 
 void TestStageSections::malformedTrajectoryIsRefused() {

@@ -1,7 +1,9 @@
-// The "training" section: per training trajectory, what tandem training kept
-// (its examples: u, the sparse detail in float, c and its normal, the coarse
+// The "examples" section: per training trajectory, what tandem training kept
+// (its examples: u, the sparse detail quantised, c and its normal, the coarse
 // energies, the frame) and how it went, with the digests that tell a stale
-// result from a current one (docs/project-format.md).
+// result from a current one (docs/project-format.md). Files of the first
+// training build hold the same in a "training" section with the detail in
+// float32; they still open, their detail quantised on reading.
 #include "io/StageSections.h"
 
 #include "io/CborFields.h"
@@ -11,35 +13,16 @@
 #include <QCborArray>
 
 #include <climits>
-#include <cstdio>
 
 namespace sf::io {
 namespace {
 
-QString hex(std::uint64_t digest) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(digest));
-    return QString::fromLatin1(text);
-}
-
-std::uint64_t readHex(const FieldReader& s, const char* key) {
-    const std::string text = s.text(key);
-    std::uint64_t value = 0;
-    if (text.size() != 16)
-        s.fail(std::string("the field '") + key + "' is not 16 hexadecimal digits");
-    for (char c : text) {
-        const int digit = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
-        if (digit < 0)
-            s.fail(std::string("the field '") + key + "' is not 16 hexadecimal digits");
-        value = value << 4 | std::uint64_t(digit);
-    }
-    return value;
-}
-
-QCborMap trajectoryMap(const TrajectoryTraining& t) {
-    std::vector<int> failedFrames, exampleFrames, detailCounts, detailVertices;
+QCborMap trajectoryMap(const TrajectoryTraining& t, int skinVertices) {
+    std::vector<int> failedFrames, exampleFrames;
     std::vector<double> failedResiduals, u, contacts, energies;
-    std::vector<float> detailValues;
+    std::vector<float> steps;
+    std::vector<std::int16_t> quantised;
+    std::vector<bool> masks;
     for (const FailedFrame& f : t.failed) {
         failedFrames.push_back(f.frame);
         failedResiduals.push_back(f.relativeResidual);
@@ -51,17 +34,19 @@ QCborMap trajectoryMap(const TrajectoryTraining& t) {
         contacts.insert(contacts.end(), e.contactNormal.data(), e.contactNormal.data() + 3);
         energies.push_back(e.kineticEnergy);
         energies.push_back(e.elasticEnergy);
-        detailCounts.push_back(int(e.detail.vertices.size()));
-        detailVertices.insert(detailVertices.end(), e.detail.vertices.begin(), e.detail.vertices.end());
-        for (const Eigen::Vector3f& d : e.detail.values)
-            detailValues.insert(detailValues.end(), d.data(), d.data() + 3);
+        const std::size_t base = masks.size();
+        masks.resize(base + std::size_t(skinVertices), false);
+        for (int v : e.detail.vertices)
+            masks[base + std::size_t(v)] = true;
+        steps.push_back(e.detail.values.step);
+        quantised.insert(quantised.end(), e.detail.values.components.begin(), e.detail.values.components.end());
     }
     const double split[4] = {t.split.nearEnergy, t.split.farEnergy, t.split.detailSquares,
                              t.split.motionSquares};
     const qint64 uSize = t.examples.empty() ? 0 : qint64(t.examples.front().u.size());
     return QCborMap{{"trajectory", QString::fromStdString(t.trajectory)},
                     {"u_size", uSize},
-                    {"digest", hex(t.digest)},
+                    {"digest", digestText(t.digest)},
                     {"frames", t.frames},
                     {"contact_frames", t.contactFrames},
                     {"solved_frames", t.solvedFrames},
@@ -76,18 +61,67 @@ QCborMap trajectoryMap(const TrajectoryTraining& t) {
                     {"u", packDoubles(u.data(), u.size())},
                     {"contacts", packDoubles(contacts.data(), contacts.size())},
                     {"energies", packDoubles(energies.data(), energies.size())},
-                    {"detail_counts", packInts(detailCounts.data(), detailCounts.size())},
-                    {"detail_vertices", packInts(detailVertices.data(), detailVertices.size())},
-                    {"detail_values", packFloats(detailValues.data(), detailValues.size())}};
+                    {"detail_masks", packBits(masks)},
+                    {"detail_steps", packFloats(steps.data(), steps.size())},
+                    {"detail_values", packInt16s(quantised.data(), quantised.size())}};
 }
 
-TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices) {
+// Per example its sparse detail, from the quantised encoding of "examples"
+// or the float one of "training".
+std::vector<SparseDetail> readQuantisedDetails(const FieldReader& s, std::size_t n, int skinVertices) {
+    const std::vector<bool> masks = readBits(s, "detail_masks", n * std::uint64_t(skinVertices));
+    const std::vector<float> steps = readFloats(s, "detail_steps", n);
+    std::uint64_t total = 0;
+    for (bool b : masks)
+        total += b;
+    const std::vector<std::int16_t> values = readInt16s(s, "detail_values", 3 * total);
+    std::vector<SparseDetail> details(n);
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!(steps[i] >= 0.0f))
+            s.fail("the detail step of example " + std::to_string(i + 1) + " is negative");
+        details[i].values.step = steps[i];
+        for (int v = 0; v < skinVertices; ++v)
+            if (masks[i * std::size_t(skinVertices) + std::size_t(v)]) {
+                details[i].vertices.push_back(v);
+                details[i].values.components.insert(details[i].values.components.end(),
+                                                    values.begin() + std::ptrdiff_t(3 * at),
+                                                    values.begin() + std::ptrdiff_t(3 * at + 3));
+                ++at;
+            }
+    }
+    return details;
+}
+
+std::vector<SparseDetail> readFloatDetails(const FieldReader& s, std::size_t n, int skinVertices) {
+    const std::vector<int> counts = readInts(s, "detail_counts", n, 0, skinVertices);
+    std::uint64_t total = 0;
+    for (int c : counts)
+        total += std::uint64_t(c);
+    const std::vector<int> vertices = readInts(s, "detail_vertices", total, 0, skinVertices - 1);
+    const std::vector<float> values = readFloats(s, "detail_values", 3 * total);
+    std::vector<SparseDetail> details(n);
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::vector<Eigen::Vector3f> d;
+        for (int k = 0; k < counts[i]; ++k, ++at) {
+            if (!details[i].vertices.empty() && vertices[at] <= details[i].vertices.back())
+                s.fail("the detail of example " + std::to_string(i + 1) + " lists its vertices out of order");
+            details[i].vertices.push_back(vertices[at]);
+            d.emplace_back(values[3 * at], values[3 * at + 1], values[3 * at + 2]);
+        }
+        details[i].values = quantise(d);
+    }
+    return details;
+}
+
+TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices, bool floatDetails) {
     TrajectoryTraining t;
     // Of the grid it was trained on, which need not be the project's now (the
     // digests then say it is stale).
     const std::size_t uSize = s.count("u_size", INT_MAX / 8);
     t.trajectory = s.text("trajectory");
-    t.digest = readHex(s, "digest");
+    t.digest = readDigest(s, "digest");
     t.frames = int(s.count("frames", INT_MAX));
     t.contactFrames = int(s.count("contact_frames", std::uint64_t(t.frames)));
     t.solvedFrames = int(s.count("solved_frames", std::uint64_t(t.contactFrames)));
@@ -105,13 +139,8 @@ TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices
     const std::vector<double> u = readDoubles(s, "u", n * uSize);
     const std::vector<double> contacts = readDoubles(s, "contacts", 6 * n);
     const std::vector<double> energies = readDoubles(s, "energies", 2 * n);
-    const std::vector<int> counts = readInts(s, "detail_counts", n, 0, skinVertices);
-    std::uint64_t total = 0;
-    for (int c : counts)
-        total += std::uint64_t(c);
-    const std::vector<int> vertices = readInts(s, "detail_vertices", total, 0, skinVertices - 1);
-    const std::vector<float> values = readFloats(s, "detail_values", 3 * total);
-    std::size_t at = 0;
+    std::vector<SparseDetail> details = floatDetails ? readFloatDetails(s, n, skinVertices)
+                                                     : readQuantisedDetails(s, n, skinVertices);
     for (std::size_t i = 0; i < n; ++i) {
         TrainingExample e;
         e.frame = frames[i];
@@ -122,12 +151,7 @@ TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices
         e.contactNormal = Eigen::Vector3d(contacts.data() + 6 * i + 3);
         e.kineticEnergy = energies[2 * i];
         e.elasticEnergy = energies[2 * i + 1];
-        for (int k = 0; k < counts[i]; ++k, ++at) {
-            if (!e.detail.vertices.empty() && vertices[at] <= e.detail.vertices.back())
-                s.fail("the detail of example " + std::to_string(i + 1) + " lists its vertices out of order");
-            e.detail.vertices.push_back(vertices[at]);
-            e.detail.values.emplace_back(values[3 * at], values[3 * at + 1], values[3 * at + 2]);
-        }
+        e.detail = std::move(details[i]);
         if (i > 0 && !(e.frame > t.examples.back().frame))
             s.fail("example " + std::to_string(i + 1) + "'s frame " + std::to_string(e.frame) +
                    " is not after the one before");
@@ -136,26 +160,11 @@ TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices
     return t;
 }
 
-} // namespace
-
-bool hasTraining(const Project& project) { return project.training.has_value(); }
-
-void encodeTraining(QCborStreamWriter& out, const Project& project) {
-    const TrainingSet& set = *project.training;
-    QCborArray list;
-    for (const TrajectoryTraining& t : set.trajectories)
-        list.append(trajectoryMap(t));
-    write(out, QCborMap{{"setup_digest", hex(set.setupDigest)},
-                        {"every", set.every},
-                        {"detail_tolerance", set.detailTolerance},
-                        {"kinetic_ratio", set.kineticRatio},
-                        {"skin_vertices", set.skinVertices},
-                        {"list", list}});
-}
-
-void decodeTraining(const FieldReader& section, Project& project) {
+void decodeAny(const FieldReader& section, Project& project, bool floatDetails) {
+    if (project.training)
+        section.fail("the file holds examples twice, in both 'training' and 'examples'");
     TrainingSet set;
-    set.setupDigest = readHex(section, "setup_digest");
+    set.setupDigest = readDigest(section, "setup_digest");
     set.every = int(section.count("every", INT_MAX));
     if (set.every < 1)
         section.fail("the field 'every' must be at least 1");
@@ -163,7 +172,7 @@ void decodeTraining(const FieldReader& section, Project& project) {
     set.kineticRatio = section.number("kinetic_ratio");
     set.skinVertices = int(section.count("skin_vertices", INT_MAX));
     for (const FieldReader& t : section.list("list", "trained trajectory"))
-        set.trajectories.push_back(readTrajectoryTraining(t, set.skinVertices));
+        set.trajectories.push_back(readTrajectoryTraining(t, set.skinVertices, floatDetails));
     // One coarse grid made them all: every u has the same size.
     Eigen::Index uSize = -1;
     for (const TrajectoryTraining& t : set.trajectories)
@@ -175,5 +184,26 @@ void decodeTraining(const FieldReader& section, Project& project) {
         }
     project.training = std::move(set);
 }
+
+} // namespace
+
+bool hasExamples(const Project& project) { return project.training.has_value(); }
+
+void encodeExamples(QCborStreamWriter& out, const Project& project) {
+    const TrainingSet& set = *project.training;
+    QCborArray list;
+    for (const TrajectoryTraining& t : set.trajectories)
+        list.append(trajectoryMap(t, set.skinVertices));
+    write(out, QCborMap{{"setup_digest", digestText(set.setupDigest)},
+                        {"every", set.every},
+                        {"detail_tolerance", set.detailTolerance},
+                        {"kinetic_ratio", set.kineticRatio},
+                        {"skin_vertices", set.skinVertices},
+                        {"list", list}});
+}
+
+void decodeExamples(const FieldReader& section, Project& project) { decodeAny(section, project, false); }
+
+void decodeLegacyTraining(const FieldReader& section, Project& project) { decodeAny(section, project, true); }
 
 } // namespace sf::io
