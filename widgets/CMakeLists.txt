@@ -18,6 +18,10 @@ add_library(stampforge_widgets STATIC
   panels/SkinPanel.cpp
   panels/CoarsePanel.cpp
   panels/AccuratePanel.cpp
+  panels/TrajectoryPanel.cpp
+  panels/TrainingPanel.cpp
+  panels/StampBrowser.cpp
+  panels/StampImages.cpp
   panels/ParameterSpinBox.cpp
   panels/FieldGuard.cpp
   panels/PendingEdits.cpp

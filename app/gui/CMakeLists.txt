@@ -9,6 +9,9 @@ add_library(stampforge_gui STATIC
   SkinTools.cpp
   AccurateSolveJob.cpp
   AccurateTools.cpp
+  TrainingEdit.cpp
+  TrainingJob.cpp
+  TrainingTools.cpp
   CoarseTools.cpp
   GridPreview.cpp
   InteractiveProbe.cpp

@@ -16,6 +16,7 @@
 #include "UpAxisChoice.h"
 #include "UpAxisEdit.h"
 #include "SkinTools.h"
+#include "TrainingTools.h"
 
 #include "common/Error.h"
 #include "panels/AccuratePanel.h"
@@ -23,6 +24,9 @@
 #include "panels/FieldGuard.h"
 #include "panels/ProjectSummaryPanel.h"
 #include "panels/SkinPanel.h"
+#include "panels/StampBrowser.h"
+#include "panels/TrainingPanel.h"
+#include "panels/TrajectoryPanel.h"
 #include "panels/WorkflowPanel.h"
 #include "viewport/Viewport.h"
 
@@ -78,6 +82,8 @@ MainWindow::MainWindow(QWidget* parent)
     accurateTools_ =
         new AccurateTools(document_, viewport_, accuratePanel_, coarseTools_->probe(), this);
     skinTools_ = new SkinTools(document_, viewport_, skinPanel_, this);
+    trainingTools_ = new TrainingTools(document_, viewport_, workflow_, trajectoryPanel_, trainingPanel_,
+                                       stampBrowser_, this);
     createMenus();
     statusCounts_ = new QLabel(this);
     statusProbe_ = new QLabel(this);
@@ -97,6 +103,10 @@ MainWindow::MainWindow(QWidget* parent)
     connect(document_, &ProjectDocument::accurateChanged, this, &MainWindow::refreshAccurate);
     connect(document_, &ProjectDocument::skinChanged, this, &MainWindow::refreshFromDocument);
     connect(skinTools_, &SkinTools::logged, this, &MainWindow::log);
+    connect(trainingTools_, &TrainingTools::logged, this, &MainWindow::log);
+    connect(trainingTools_, &TrainingTools::failed, this, [this](const QString& t, const QString& m) {
+        showError(t, m, tr("The project is unchanged. Do what the message says and try again."));
+    });
     connect(skinTools_, &SkinTools::failed, this, [this](const QString& t, const QString& m) {
         showError(t, m, tr("The project is unchanged. Change the setting named in the message."));
     });
@@ -183,9 +193,15 @@ MainWindow::MainWindow(QWidget* parent)
 
 void MainWindow::showFirstOpenStage() {
     const Project& p = document_->project();
+    int training = 0;
+    for (const Trajectory& t : p.trajectories)
+        training += t.role == TrajectoryRole::Training;
     const char* dock = !document_->hasProject() ? "skinDock"
                        : !p.coarse              ? "coarseDock"
-                                                : "accurateDock";
+                       : !p.accurate            ? "accurateDock"
+                       : training == 0          ? "trajectoryDock"
+                       : !p.training            ? "trainingDock"
+                                                : "stampDock";
     findChild<QDockWidget*>(dock)->raise();
 }
 
@@ -194,6 +210,7 @@ MainWindow::~MainWindow() {
     coarseTools_->probe()->stop();
     accurateTools_->shutDown();
     skinTools_->shutDown();
+    trainingTools_->shutDown();
 }
 
 void MainWindow::createActions() {
@@ -365,7 +382,16 @@ void MainWindow::createDocks() {
     addDock(tr("Accurate Model"), "accurateDock", scrolled(accuratePanel_), Qt::RightDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("skinDock"));
     tabifyDockWidget(findChild<QDockWidget*>("skinDock"), findChild<QDockWidget*>("coarseDock"));
+    trajectoryPanel_ = new widgets::TrajectoryPanel(this);
+    addDock(tr("Trajectories"), "trajectoryDock", scrolled(trajectoryPanel_), Qt::RightDockWidgetArea);
+    trainingPanel_ = new widgets::TrainingPanel(this);
+    addDock(tr("Training"), "trainingDock", scrolled(trainingPanel_), Qt::RightDockWidgetArea);
+    stampBrowser_ = new widgets::StampBrowser(this);
+    addDock(tr("Stamps"), "stampDock", scrolled(stampBrowser_), Qt::RightDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget*>("coarseDock"), findChild<QDockWidget*>("accurateDock"));
+    tabifyDockWidget(findChild<QDockWidget*>("accurateDock"), findChild<QDockWidget*>("trajectoryDock"));
+    tabifyDockWidget(findChild<QDockWidget*>("trajectoryDock"), findChild<QDockWidget*>("trainingDock"));
+    tabifyDockWidget(findChild<QDockWidget*>("trainingDock"), findChild<QDockWidget*>("stampDock"));
     connect(coarsePanel_, &widgets::CoarsePanel::buildRequested, this, &MainWindow::buildCoarse);
     // A support picked in the list shows its nodes in the view.
     connect(coarsePanel_, &widgets::CoarsePanel::supportSelected, this, [this](int index) {
@@ -387,6 +413,9 @@ void MainWindow::createDocks() {
                 const char* dock = stage == Stage::Mesh       ? "skinDock"
                                    : stage == Stage::Coarse   ? "coarseDock"
                                    : stage == Stage::Accurate ? "accurateDock"
+                                   : stage == Stage::Paths    ? "trajectoryDock"
+                                   : stage == Stage::Train    ? "trainingDock"
+                                   : stage == Stage::Stamps   ? "stampDock"
                                                               : "propertiesDock";
                 findChild<QDockWidget*>(dock)->raise();
             });
@@ -838,6 +867,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     coarseTools_->probe()->stop();
     accurateTools_->shutDown();
     skinTools_->shutDown();
+    trainingTools_->shutDown();
     recovery_->discard();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());

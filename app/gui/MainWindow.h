@@ -25,6 +25,9 @@ class AccuratePanel;
 class CoarsePanel;
 class ProjectSummaryPanel;
 class SkinPanel;
+class StampBrowser;
+class TrainingPanel;
+class TrajectoryPanel;
 class Viewport;
 } // namespace sf::widgets
 
@@ -37,6 +40,7 @@ class MeshImportJob;
 class ProjectDocument;
 class RecoveryStore;
 class SkinTools;
+class TrainingTools;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -52,6 +56,10 @@ public:
     AccurateTools* accurateTools() const { return accurateTools_; }
     SkinTools* skinTools() const { return skinTools_; }
     widgets::SkinPanel* skinPanel() const { return skinPanel_; }
+    TrainingTools* trainingTools() const { return trainingTools_; }
+    widgets::TrajectoryPanel* trajectoryPanel() const { return trajectoryPanel_; }
+    widgets::TrainingPanel* trainingPanel() const { return trainingPanel_; }
+    widgets::StampBrowser* stampBrowser() const { return stampBrowser_; }
 
     // Opens a project or imports a mesh, by extension. Errors are shown in a
     // dialog (unless `quiet`, then only logged); returns whether it worked.
@@ -134,6 +142,10 @@ private:
     widgets::AccuratePanel* accuratePanel_ = nullptr;
     AccurateTools* accurateTools_ = nullptr;
     GridPreview* gridPreview_ = nullptr;
+    widgets::TrajectoryPanel* trajectoryPanel_ = nullptr;
+    widgets::TrainingPanel* trainingPanel_ = nullptr;
+    widgets::StampBrowser* stampBrowser_ = nullptr;
+    TrainingTools* trainingTools_ = nullptr;
     QLabel* statusProbe_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QLabel* statusCounts_ = nullptr;

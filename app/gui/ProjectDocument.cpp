@@ -81,6 +81,42 @@ void ProjectDocument::setSkinStage(SkinStage stage, bool gridsStale) {
     bumpGeneration();
 }
 
+void ProjectDocument::setTrajectories(std::vector<Trajectory> trajectories) {
+    project_.trajectories = std::move(trajectories);
+    emit trajectoriesChanged();
+    bumpGeneration();
+}
+
+void ProjectDocument::setTraining(std::optional<TrainingSet> training) {
+    project_.training = std::move(training);
+    emit trainingChanged();
+    bumpGeneration();
+}
+
+void ProjectDocument::setStampEdit(int trajectory, int example, const StampEdit& edit) {
+    project_.training->trajectories[std::size_t(trajectory)].stamps[std::size_t(example)].edit = edit;
+    emit trainingChanged();
+    bumpGeneration();
+}
+
+void ProjectDocument::removeExample(int trajectory, int example) {
+    TrajectoryTraining& t = project_.training->trajectories[std::size_t(trajectory)];
+    t.examples.erase(t.examples.begin() + example);
+    if (std::size_t(example) < t.stamps.size())
+        t.stamps.erase(t.stamps.begin() + example);
+    emit trainingChanged();
+    bumpGeneration();
+}
+
+void ProjectDocument::insertExample(int trajectory, int example, TrainingExample value, std::optional<Stamp> stamp) {
+    TrajectoryTraining& t = project_.training->trajectories[std::size_t(trajectory)];
+    t.examples.insert(t.examples.begin() + example, std::move(value));
+    if (stamp)
+        t.stamps.insert(t.stamps.begin() + example, std::move(*stamp));
+    emit trainingChanged();
+    bumpGeneration();
+}
+
 void ProjectDocument::saveAs(const QString& path) {
     saveProject(project_, path.toStdString());
     filePath_ = QFileInfo(path).absoluteFilePath();

@@ -44,6 +44,14 @@ public:
     // Through SetSkinCommand only. `gridsStale`: the grids were removed by a skin edit
     // and wait for a rebuild (the workflow shows those stages as stale).
     void setSkinStage(SkinStage stage, bool gridsStale);
+    // Through SetTrajectoriesCommand / SetTrainingCommand only (TrainingEdit.h).
+    void setTrajectories(std::vector<Trajectory> trajectories);
+    void setTraining(std::optional<TrainingSet> training);
+    // Through EditStampCommand / DeleteExampleCommand only: example `example` of
+    // trained trajectory `trajectory` (indices into the training set).
+    void setStampEdit(int trajectory, int example, const StampEdit& edit);
+    void removeExample(int trajectory, int example);
+    void insertExample(int trajectory, int example, TrainingExample value, std::optional<Stamp> stamp);
     bool gridsStale() const { return gridsStale_; }
 
 signals:
@@ -59,6 +67,10 @@ signals:
     void upAxisChanged();
     // The skin was replaced by a skin edit (its grids with it).
     void skinChanged();
+    // The trajectories were added, removed or changed.
+    void trajectoriesChanged();
+    // The trained examples or their stamps changed (a training run, a stamp edit).
+    void trainingChanged();
     // After any of the above: the generation moved on.
     void generationChanged();
 

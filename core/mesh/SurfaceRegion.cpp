@@ -97,23 +97,29 @@ std::string formatSurfaceRegion(const SurfaceRegion& r) {
     return {};
 }
 
+bool regionContains(const SurfaceRegion& region, UpAxis up, const Eigen::Vector3d& point,
+                    const Eigen::Vector3d& outwardNormal) {
+    switch (region.kind) {
+    case SurfaceRegion::Kind::All:
+        return true;
+    case SurfaceRegion::Kind::Box:
+        return (point.array() >= region.box.min.array()).all() && (point.array() <= region.box.max.array()).all();
+    case SurfaceRegion::Kind::Up:
+        return !outwardNormal.isZero() && outwardNormal.dot(upVector(up)) >= region.cosine;
+    case SurfaceRegion::Kind::Facing:
+        return !outwardNormal.isZero() && outwardNormal.dot(region.direction) >= region.cosine;
+    }
+    return false;
+}
+
 std::vector<int> regionTriangles(const IndexedMesh& skin, UpAxis up, const SurfaceRegion& region) {
     const std::vector<Eigen::Vector3d> normals = outwardTriangleNormals(skin);
-    const Eigen::Vector3d facing =
-        region.kind == SurfaceRegion::Kind::Up ? upVector(up) : region.direction;
     std::vector<int> inside;
     for (std::size_t t = 0; t < skin.triangles.size(); ++t) {
-        bool in = true;
-        if (region.kind == SurfaceRegion::Kind::Box) {
-            const auto& tri = skin.triangles[t];
-            const Eigen::Vector3d centroid =
-                (skin.positions[tri[0]] + skin.positions[tri[1]] + skin.positions[tri[2]]) / 3.0;
-            in = (centroid.array() >= region.box.min.array()).all() &&
-                 (centroid.array() <= region.box.max.array()).all();
-        } else if (region.kind != SurfaceRegion::Kind::All) {
-            in = !normals[t].isZero() && normals[t].dot(facing) >= region.cosine;
-        }
-        if (in)
+        const auto& tri = skin.triangles[t];
+        const Eigen::Vector3d centroid =
+            (skin.positions[tri[0]] + skin.positions[tri[1]] + skin.positions[tri[2]]) / 3.0;
+        if (regionContains(region, up, centroid, normals[t]))
             inside.push_back(int(t));
     }
     return inside;

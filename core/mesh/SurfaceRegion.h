@@ -30,6 +30,11 @@ struct SurfaceRegion {
 std::optional<SurfaceRegion> parseSurfaceRegion(std::string_view text, std::string& why);
 std::string formatSurfaceRegion(const SurfaceRegion& region);
 
+// Whether a point of the skin with that outward normal is in the region (a
+// triangle is by its centroid and normal).
+bool regionContains(const SurfaceRegion& region, UpAxis up, const Eigen::Vector3d& point,
+                    const Eigen::Vector3d& outwardNormal);
+
 // The skin's triangles in the region, `up` saying where up is for Kind::Up.
 std::vector<int> regionTriangles(const IndexedMesh& skin, UpAxis up, const SurfaceRegion& region);
 

@@ -48,3 +48,9 @@ stampforge_add_test(tst_skintools
 # Mutated mesh files through stampforge-cli info, as users' files arrive.
 stampforge_add_test(tst_importfuzz SOURCES tst_importfuzz.cpp ../core/MeshFixtures.cpp LABEL app)
 add_dependencies(tst_importfuzz stampforge-cli)
+
+stampforge_add_test(tst_trainingtools
+  SOURCES tst_trainingtools.cpp ../core/ShapeFixtures.cpp
+  LIBS stampforge_gui
+  LABEL app
+  TIMEOUT 900)

@@ -128,10 +128,12 @@ void TestMainWindow::testDefaults() {
     QVERIFY(window_->windowTitle().contains("no project"));
     // Stages this build does not have do not look like stages one can do.
     auto* workflow = window_->findChild<widgets::WorkflowPanel*>();
-    for (auto stage : {widgets::WorkflowPanel::Stage::Paths, widgets::WorkflowPanel::Stage::Preview})
-        QCOMPARE(workflow->state(stage), widgets::WorkflowPanel::State::Unavailable);
-    QVERIFY(workflow->item(3)->text().endsWith("not yet"));
-    QVERIFY(workflow->item(3)->toolTip().contains("Not in this build yet"));
+    QCOMPARE(workflow->state(widgets::WorkflowPanel::Stage::Preview), widgets::WorkflowPanel::State::Unavailable);
+    QVERIFY(workflow->item(6)->text().endsWith("not yet"));
+    QVERIFY(workflow->item(6)->toolTip().contains("Not in this build yet"));
+    for (auto stage : {widgets::WorkflowPanel::Stage::Paths, widgets::WorkflowPanel::Stage::Train,
+                       widgets::WorkflowPanel::Stage::Stamps})
+        QCOMPARE(workflow->state(stage), widgets::WorkflowPanel::State::NotStarted);
     QCOMPARE(workflow->state(widgets::WorkflowPanel::Stage::Coarse),
              widgets::WorkflowPanel::State::NotStarted);
 }

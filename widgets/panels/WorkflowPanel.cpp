@@ -24,8 +24,8 @@ constexpr StageText kStages[] = {
 };
 
 constexpr int kStateRole = Qt::UserRole + 1;
-// The stages from here on are not in this build yet (training and the run time).
-constexpr WorkflowPanel::Stage kFirstUnavailable = WorkflowPanel::Stage::Paths;
+// The stages from here on are not in this build yet (the run time).
+constexpr WorkflowPanel::Stage kFirstUnavailable = WorkflowPanel::Stage::Preview;
 
 } // namespace
 
@@ -78,7 +78,7 @@ void WorkflowPanel::setState(Stage stage, State state, const QString& detail) {
     it->setForeground(palette().brush(state == State::Unavailable ? QPalette::Disabled : QPalette::Normal,
                                       QPalette::Text));
     const QString note = state == State::Unavailable
-                             ? tr("Not in this build yet: it comes with the training stage.")
+                             ? tr("Not in this build yet: it comes with the run-time stage.")
                              : detail;
     it->setToolTip(tr(s.tooltip) + (note.isEmpty() ? QString() : "\n" + note));
 }

@@ -1,0 +1,310 @@
+#include "TrainingTools.h"
+
+#include "ProjectDocument.h"
+#include "TrainingEdit.h"
+
+#include "common/Error.h"
+#include "io/ProjectSections.h"
+#include "io/TrainingDigest.h"
+#include "mesh/SurfaceRegion.h"
+#include "panels/TrainingPanel.h"
+#include "panels/WorkflowPanel.h"
+#include "train/ExampleSelection.h"
+#include "train/PressPoint.h"
+#include "viewport/Viewport.h"
+
+#include <QLocale>
+
+namespace sf::gui {
+namespace {
+
+using Stage = widgets::WorkflowPanel::Stage;
+using State = widgets::WorkflowPanel::State;
+
+QString megabytes(qint64 bytes) {
+    return QObject::tr("%1 MB").arg(double(bytes) / 1e6, 0, 'f', 2);
+}
+
+} // namespace
+
+TrainingTools::TrainingTools(ProjectDocument* document, widgets::Viewport* viewport, widgets::WorkflowPanel* workflow,
+                             widgets::TrajectoryPanel* trajectories, widgets::TrainingPanel* training,
+                             widgets::StampBrowser* stamps, QObject* parent)
+    : QObject(parent), document_(document), viewport_(viewport), workflow_(workflow), trajectories_(trajectories),
+      training_(training), stamps_(stamps), job_(new TrainingJob(this)) {
+    connect(trajectories_, &widgets::TrajectoryPanel::generateRequested, this, &TrainingTools::generate);
+    connect(trajectories_, &widgets::TrajectoryPanel::removeRequested, this, [this](int index) {
+        std::vector<Trajectory> list = document_->project().trajectories;
+        const QString name = QString::fromStdString(list[std::size_t(index)].name);
+        list.erase(list.begin() + index);
+        document_->undoStack()->push(new SetTrajectoriesCommand(document_, list, tr("Remove trajectory %1").arg(name)));
+    });
+    connect(trajectories_, &widgets::TrajectoryPanel::roleToggled, this, [this](int index) {
+        std::vector<Trajectory> list = document_->project().trajectories;
+        Trajectory& t = list[std::size_t(index)];
+        t.role = t.role == TrajectoryRole::Test ? TrajectoryRole::Training : TrajectoryRole::Test;
+        const QString text = t.role == TrajectoryRole::Test ? tr("Hold out %1 for testing")
+                                                            : tr("Train on %1");
+        document_->undoStack()->push(
+            new SetTrajectoriesCommand(document_, list, text.arg(QString::fromStdString(t.name))));
+    });
+    connect(training_, &widgets::TrainingPanel::startRequested, this, &TrainingTools::startTraining);
+    connect(training_, &widgets::TrainingPanel::cancelRequested, this, &TrainingTools::cancelTraining);
+    connect(job_, &TrainingJob::progressed, this,
+            [this] {
+                std::vector<int> done;
+                for (int t : rowTrajectory_)
+                    done.push_back(job_->framesDone()[std::size_t(t)]);
+                training_->showProgress(done, job_->secondsLeft());
+            });
+    connect(job_, &TrainingJob::finished, this, &TrainingTools::apply);
+    connect(stamps_, &widgets::StampBrowser::stampSelected, this, &TrainingTools::showStamp);
+    connect(stamps_, &widgets::StampBrowser::editRequested, this,
+            [this](const widgets::StampRef& s, const StampEdit& edit, const QString& what) {
+                document_->undoStack()->push(new EditStampCommand(document_, s.trajectory, s.example, edit,
+                                                                  tr("Change %1").arg(what)));
+            });
+    connect(stamps_, &widgets::StampBrowser::deleteRequested, this, [this](const widgets::StampRef& s) {
+        document_->undoStack()->push(new DeleteExampleCommand(document_, s.trajectory, s.example));
+    });
+    // Another project: a run for the old one stops, and its result goes with it.
+    connect(document_, &ProjectDocument::projectReplaced, this, [this] {
+        if (job_->running()) {
+            dropResult_ = true;
+            job_->cancel();
+        }
+    });
+    for (auto signal : {&ProjectDocument::projectReplaced, &ProjectDocument::trajectoriesChanged,
+                        &ProjectDocument::trainingChanged, &ProjectDocument::coarseChanged,
+                        &ProjectDocument::accurateChanged, &ProjectDocument::skinChanged})
+        connect(document_, signal, this, &TrainingTools::refresh);
+    refresh();
+}
+
+TrainingTools::~TrainingTools() { shutDown(); }
+
+void TrainingTools::shutDown() {
+    shuttingDown_ = true;
+    job_->cancel();
+    job_->wait();
+}
+
+void TrainingTools::refresh() {
+    const bool has = document_->hasProject();
+    const Project& p = document_->project();
+    trajectories_->showTrajectories(has ? p.trajectories : std::vector<Trajectory>{});
+    trajectories_->setEnabled(has);
+    stamps_->showStamps(has && p.training ? &*p.training : nullptr, p.up);
+    if (!job_->running())
+        showTrainingRows();
+    QString summary;
+    if (has && p.training) {
+        const TrainingOptions defaults;
+        const std::vector<ExampleRef> kept = selectExamples(*p.training, similarityRuleFor(p, defaults));
+        summary = tr("%1 examples from %2 trajectories, %3 stamps, %4 in the project.")
+                      .arg(kept.size())
+                      .arg(p.training->trajectories.size())
+                      .arg(stampedExamples(*p.training, kept))
+                      .arg(megabytes(io::trainedDataBytes(p)));
+        if (io::trainingIsStale(p))
+            summary += " " + tr("Stale: the skin, grids, materials or trajectories changed since; "
+                                "train again to bring it up to date.");
+    } else if (has) {
+        summary = tr("Not trained yet.");
+    }
+    training_->showSummary(summary);
+    training_->setEnabled(has);
+    refreshWorkflow();
+}
+
+void TrainingTools::refreshWorkflow() {
+    const bool has = document_->hasProject();
+    const Project& p = document_->project();
+    int training = 0;
+    for (const Trajectory& t : p.trajectories)
+        training += t.role == TrajectoryRole::Training;
+    workflow_->setState(Stage::Paths, has && !p.trajectories.empty() ? State::Done : State::NotStarted,
+                        has ? tr("%1 trajectories, %2 for training").arg(p.trajectories.size()).arg(training)
+                            : QString());
+    const bool trained = has && p.training && !p.training->trajectories.empty();
+    const bool stale = trained && io::trainingIsStale(p);
+    workflow_->setState(Stage::Train, !trained ? State::NotStarted : stale ? State::Stale : State::Done,
+                        stale ? tr("the set-up or trajectories changed: train again") : QString());
+    int stamps = 0;
+    if (trained)
+        for (const TrajectoryTraining& t : p.training->trajectories)
+            stamps += int(t.stamps.size());
+    workflow_->setState(Stage::Stamps, stamps == 0 ? State::NotStarted : stale ? State::Stale : State::Done,
+                        stamps > 0 ? tr("%1 stamps").arg(stamps) : QString());
+}
+
+void TrainingTools::showTrainingRows() {
+    const Project& p = document_->project();
+    std::vector<QString> names;
+    std::vector<int> frames;
+    rowTrajectory_.clear();
+    for (std::size_t i = 0; i < p.trajectories.size(); ++i)
+        if (p.trajectories[i].role == TrajectoryRole::Training) {
+            rowTrajectory_.push_back(int(i));
+            names.push_back(QString::fromStdString(p.trajectories[i].name));
+            frames.push_back(job_->running() && i < job_->frames().size() ? job_->frames()[i]
+                                                                           : p.trajectories[i].frameCount());
+        }
+    training_->showTrajectories(names, frames);
+}
+
+void TrainingTools::generate(const widgets::GenerateRequest& request) {
+    if (!document_->hasProject())
+        return;
+    const Project& p = document_->project();
+    try {
+        GeneratorSettings s;
+        s.frameSeconds = p.coarse ? p.coarse->settings.timeStep : kTimeStep.defaultValue;
+        s.toolRadius = p.probe.radiusFor(p.skin);
+        s.depthFraction = request.depthFraction;
+        s.frames = request.frames;
+        s.seed = request.seed;
+        s.role = request.test ? TrajectoryRole::Test : TrajectoryRole::Training;
+        std::vector<Trajectory> added;
+        if (request.kind == "grid") {
+            std::string why;
+            const std::optional<SurfaceRegion> region = parseSurfaceRegion(request.region.toStdString(), why);
+            if (!region)
+                throw InvalidParameter("region", "'" + request.region.toStdString() + "': " + why);
+            s.move = request.gridMove;
+            added = gridTrajectories(p.skin, p.up, *region, request.count, s);
+        } else {
+            validateGeneratorSettings(s);
+            Trajectory t = generatedTrajectory(p.skin, p.up,
+                                               request.kind == "slide" ? GeneratedMove::Slide : GeneratedMove::Press,
+                                               s.depthFraction, s.toolRadius, s.frames);
+            t.frameSeconds = s.frameSeconds;
+            t.role = s.role;
+            t.name = "top-" + t.name;
+            added.push_back(std::move(t));
+        }
+        std::vector<Trajectory> list = p.trajectories;
+        for (Trajectory& t : added) {
+            t.name = uniqueTrajectoryName(list, t.name);
+            list.push_back(std::move(t));
+        }
+        document_->undoStack()->push(new SetTrajectoriesCommand(
+            document_, list, tr("Generate %n trajectories", "", int(added.size()))));
+        emit logged(tr("Generated %n trajectories", "", int(added.size())));
+    } catch (const Error& e) {
+        emit failed(tr("Cannot generate trajectories"), QString::fromStdString(e.what()));
+    }
+}
+
+void TrainingTools::startTraining() {
+    if (!document_->hasProject() || job_->running())
+        return;
+    const Project& p = document_->project();
+    if (!p.coarse || !p.accurate) {
+        emit failed(tr("Cannot train"), tr("The project has no accurate grid yet: build the coarse and the "
+                                           "accurate grids first (stages 2 and 3)."));
+        return;
+    }
+    if (rowTrajectory_.empty()) {
+        emit failed(tr("Cannot train"), tr("The project has no training trajectory: generate some in the "
+                                           "Trajectories dock (stage 4)."));
+        return;
+    }
+    trainGeneration_ = document_->generation();
+    try {
+        job_->start(p, training_->options(), training_->resume());
+    } catch (const Error& e) {
+        emit failed(tr("Cannot train"), QString::fromStdString(e.what()));
+        return;
+    }
+    showTrainingRows();
+    training_->setRunning(true);
+    emit logged(tr("Training started on %n trajectories", "", int(rowTrajectory_.size())));
+}
+
+void TrainingTools::cancelTraining() {
+    if (!job_->running())
+        return;
+    job_->cancel();
+    emit logged(tr("Cancelling training: the trajectories already finished are kept"));
+}
+
+void TrainingTools::apply(const TrainingJobResult& result) {
+    training_->setRunning(false);
+    if (shuttingDown_)
+        return;
+    if (dropResult_) {
+        dropResult_ = false;
+        refresh();
+        emit logged(tr("Training stopped: its project was closed"));
+        emit trained(false);
+        return;
+    }
+    if (!result.ok()) {
+        refresh();
+        emit failed(tr("Training failed"), QString::fromStdString(result.error));
+        emit trained(false);
+        return;
+    }
+    TrainingSet set = result.run.set;
+    if (document_->generation() != trainGeneration_) {
+        const Project& p = document_->project();
+        TrainingOptions options = training_->options();
+        set = stillCurrent(std::move(set), p, io::trainingSetupDigest(p, options), io::trajectoryDigests(p));
+        emit logged(tr("The project changed during training: kept the %n trajectories still current", "",
+                       int(set.trajectories.size())));
+    }
+    int examples = 0;
+    for (const TrajectoryTraining& t : set.trajectories)
+        examples += int(t.examples.size());
+    if (document_->project().training != set)
+        document_->undoStack()->push(new SetTrainingCommand(
+            document_, set, tr("Train (%n examples)", "", examples)));
+    emit logged(tr("Training %1 in %2 s: %3 trajectories trained, %4 kept, %5 unfinished")
+                    .arg(result.cancelled ? tr("cancelled") : tr("finished"))
+                    .arg(result.seconds, 0, 'f', 1)
+                    .arg(result.run.trained)
+                    .arg(std::count(result.run.reused.begin(), result.run.reused.end(), true))
+                    .arg(result.run.unfinished));
+    for (const TrajectoryTraining& t : set.trajectories)
+        for (const FailedFrame& f : t.failed)
+            emit logged(tr("  %1: frame %2 did not converge (residual %3)")
+                            .arg(QString::fromStdString(t.trajectory))
+                            .arg(f.frame)
+                            .arg(f.relativeResidual, 0, 'g', 3));
+    refresh();
+    training_->showProgress(job_->framesDone().empty() ? std::vector<int>{} : [this] {
+        std::vector<int> done;
+        for (int t : rowTrajectory_)
+            done.push_back(job_->frames()[std::size_t(t)] == 0 ? 0 : job_->framesDone()[std::size_t(t)]);
+        return done;
+    }(), 0.0);
+    emit trained(true);
+}
+
+void TrainingTools::showStamp(const widgets::StampRef& stamp) {
+    const Project& p = document_->project();
+    if (!stamp.valid() || !p.training || std::size_t(stamp.trajectory) >= p.training->trajectories.size()) {
+        viewport_->clearDetail();
+        viewport_->setToolSphere(Eigen::Vector3d::Zero(), 0.0, false);
+        return;
+    }
+    const TrajectoryTraining& t = p.training->trajectories[std::size_t(stamp.trajectory)];
+    const TrainingExample& e = t.examples[std::size_t(stamp.example)];
+    if (int(p.skin.positions.size()) != p.training->skinVertices)
+        return; // trained on another skin: nothing to draw it on
+    std::vector<double> magnitude(p.skin.positions.size(), 0.0);
+    double largest = 0.0;
+    for (std::size_t k = 0; k < e.detail.vertices.size(); ++k) {
+        const double m = double(e.detail.values[k].norm()) * 1e3;
+        magnitude[std::size_t(e.detail.vertices[k])] = m;
+        largest = std::max(largest, m);
+    }
+    viewport_->setSkinHeatMap(magnitude, largest > 0.0 ? largest : 1.0, tr("Example detail |d| (mm)"));
+    const auto it = std::find_if(p.trajectories.begin(), p.trajectories.end(),
+                                 [&](const Trajectory& tr) { return tr.name == t.trajectory; });
+    const double radius = it != p.trajectories.end() && it->toolRadius > 0.0 ? it->toolRadius : p.probe.radiusFor(p.skin);
+    viewport_->setToolSphere(e.contactPoint + radius * e.contactNormal.normalized(), radius, true);
+}
+
+} // namespace sf::gui

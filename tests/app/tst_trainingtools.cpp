@@ -1,0 +1,204 @@
+// The training stages in the window: presses generated from the Trajectories
+// dock (undoable), a tiny project trained from the Training dock with every
+// progress bar reaching 100%, the stamps listed in the Stamps dock, a stamp
+// selected drawing its detail on the skin (the image changes near its
+// contact point), a stamp edit undone, and a cancelled run keeping the
+// trajectories it finished.
+#include "../core/ShapeFixtures.h"
+
+#include "MainWindow.h"
+#include "ProjectDocument.h"
+#include "TrainingTools.h"
+
+#include "io/ProjectFile.h"
+#include "mesh/Voxeliser.h"
+#include "panels/StampBrowser.h"
+#include "panels/TrainingPanel.h"
+#include "panels/TrajectoryPanel.h"
+#include "sim/fem/Supports.h"
+#include "viewport/Viewport.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace sf;
+
+namespace {
+
+// A 5 cm ball held at its bottom, 4 coarse cells across, the accurate grid
+// twice as fine (as the trainer's own test).
+Project ballProject() {
+    Project p;
+    p.name = "ball";
+    p.skin = test::icosphere(2, 0.05);
+    p.skinSource = {"ball.obj", "obj", {}};
+    HexGridOptions options;
+    options.cellsAlongLongestAxis = 4;
+    CoarseSetup coarse;
+    coarse.gridOptions = options;
+    coarse.grid = buildHexGrid(p.skin, options).grid;
+    coarse.supports = {bottomSupport()};
+    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
+    AccurateSetup accurate;
+    accurate.gridOptions = options;
+    accurate.gridOptions.cellsAlongLongestAxis = 8;
+    accurate.grid = buildNestedHexGrid(p.skin, coarse.grid, 2, options).grid;
+    accurate.settings.fixedNodes = heldNodes(accurate.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
+    accurate.settings.material = coarse.settings.material;
+    p.coarse = coarse;
+    p.accurate = accurate;
+    p.probe.radius = 0.015;
+    return p;
+}
+
+int stampCount(const Project& p) {
+    int n = 0;
+    if (p.training)
+        for (const TrajectoryTraining& t : p.training->trajectories)
+            n += int(t.stamps.size());
+    return n;
+}
+
+} // namespace
+
+class TestTrainingTools : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir dir_;
+    std::unique_ptr<gui::MainWindow> window_;
+    widgets::TrajectoryPanel* paths() { return window_->trajectoryPanel(); }
+    widgets::TrainingPanel* panel() { return window_->trainingPanel(); }
+    widgets::StampBrowser* stamps() { return window_->stampBrowser(); }
+    const Project& project() { return window_->document()->project(); }
+    // Grid presses from the panel: `count` of `frames` frames.
+    void generate(int count, int frames) {
+        paths()->findChild<QSpinBox*>("generateCount")->setValue(count);
+        paths()->findChild<QSpinBox*>("generateFrames")->setValue(frames);
+        paths()->findChild<QDoubleSpinBox*>("generateDepth")->setValue(0.08);
+        QTest::mouseClick(paths()->findChild<QPushButton*>("generateTrajectories"), Qt::LeftButton);
+    }
+    void saveShot(const QString& name) {
+        const QString shots = qEnvironmentVariable("STAMPFORGE_TEST_SHOTS");
+        if (!shots.isEmpty())
+            window_->grab().save(shots + "/" + name + ".png");
+    }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void init() {
+        window_ = std::make_unique<gui::MainWindow>();
+        window_->setInteractive(false);
+        window_->resize(1200, 800);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        const QString path = dir_.filePath("ball.sfproj");
+        saveProject(ballProject(), path.toStdString());
+        QVERIFY(window_->openProject(path));
+    }
+    void cleanup() { window_.reset(); }
+
+    void generateTrainBrowseAndEdit() {
+        generate(2, 24);
+        QCOMPARE(project().trajectories.size(), std::size_t(2));
+        QCOMPARE(project().trajectories[0].frameCount(), 24);
+        window_->document()->undoStack()->undo();
+        QVERIFY(project().trajectories.empty());
+        window_->document()->undoStack()->redo();
+        QCOMPARE(project().trajectories.size(), std::size_t(2));
+
+        QSignalSpy trained(window_->trainingTools(), &gui::TrainingTools::trained);
+        QTest::mouseClick(panel()->findChild<QPushButton*>("startTraining"), Qt::LeftButton);
+        QVERIFY(panel()->running());
+        QVERIFY(trained.wait(240000));
+        QVERIFY(trained.first().first().toBool());
+        QVERIFY(!panel()->running());
+        QCOMPARE(panel()->overallPercent(), 100);
+        QCOMPARE(panel()->trajectoryPercents(), (std::vector<int>{100, 100}));
+        QVERIFY(project().training);
+        QCOMPARE(project().training->trajectories.size(), std::size_t(2));
+        const int stamped = stampCount(project());
+        QVERIFY(stamped > 0);
+        QCOMPARE(stamps()->listedCount(), stamped);
+        QVERIFY(stamps()->sharedScale() > 0.0);
+        QVERIFY(panel()->summary().contains("stamps"));
+
+        // Selecting a stamp draws its detail on the skin, near its contact point.
+        widgets::Viewport* view = window_->viewport();
+        const QImage before = view->grabFramebuffer();
+        auto* list = stamps()->findChild<QListWidget*>("stampList");
+        list->setCurrentRow(0);
+        const widgets::StampRef chosen = stamps()->selected();
+        QVERIFY(chosen.valid());
+        QVERIFY(view->heatMapShown());
+        const QImage after = view->grabFramebuffer();
+        const TrainingExample& e =
+            project().training->trajectories[std::size_t(chosen.trajectory)].examples[std::size_t(chosen.example)];
+        const std::optional<QPointF> at = view->projectToWidget(e.contactPoint);
+        QVERIFY(at);
+        const double ratio = double(after.width()) / view->width();
+        int changed = 0;
+        for (int dy = -20; dy <= 20; ++dy)
+            for (int dx = -20; dx <= 20; ++dx) {
+                const QPoint p(int(at->x() * ratio) + dx, int(at->y() * ratio) + dy);
+                if (after.rect().contains(p) && before.pixel(p) != after.pixel(p))
+                    ++changed;
+            }
+        QVERIFY2(changed > 100, qPrintable(QString::number(changed)));
+        saveShot("stamps");
+
+        // An edit, undone.
+        auto* gain = stamps()->findChild<QDoubleSpinBox*>("stampGain");
+        gain->setValue(2.5);
+        emit gain->editingFinished();
+        const auto stampOf = [&] {
+            return project().training->trajectories[std::size_t(chosen.trajectory)].stamps[std::size_t(chosen.example)];
+        };
+        QCOMPARE(stampOf().edit.gain, 2.5);
+        window_->document()->undoStack()->undo();
+        QCOMPARE(stampOf().edit.gain, 1.0);
+        QCOMPARE(stamps()->selected(), chosen); // the selection stays on its stamp
+        // Deleting the example, undone.
+        const std::size_t examples = project().training->trajectories[std::size_t(chosen.trajectory)].examples.size();
+        QTest::mouseClick(stamps()->findChild<QPushButton*>("deleteStamp"), Qt::LeftButton);
+        QCOMPARE(project().training->trajectories[std::size_t(chosen.trajectory)].examples.size(), examples - 1);
+        window_->document()->undoStack()->undo();
+        QCOMPARE(project().training->trajectories[std::size_t(chosen.trajectory)].examples.size(), examples);
+
+        // Saved and opened again: the same trained data.
+        const QString saved = dir_.filePath("trained.sfproj");
+        QVERIFY(window_->saveProjectAs(saved));
+        QVERIFY(loadProject(saved.toStdString()).training == project().training);
+    }
+
+    void cancelKeepsFinishedTrajectories() {
+        generate(3, 60);
+        panel()->findChild<QSpinBox*>("trainThreads")->setValue(1);
+        QSignalSpy trained(window_->trainingTools(), &gui::TrainingTools::trained);
+        QTest::mouseClick(panel()->findChild<QPushButton*>("startTraining"), Qt::LeftButton);
+        // One thread: once the second trajectory has begun, the first has finished.
+        gui::TrainingJob* job = window_->trainingTools()->job();
+        QTRY_VERIFY_WITH_TIMEOUT(job->framesDone().size() == 3 && job->framesDone()[1] > 0, 240000);
+        QTest::mouseClick(panel()->findChild<QPushButton*>("cancelTraining"), Qt::LeftButton);
+        QVERIFY(trained.wait(30000));
+        QVERIFY(project().training);
+        QCOMPARE(project().training->trajectories.size(), std::size_t(1));
+        QCOMPARE(project().training->trajectories[0].trajectory, project().trajectories[0].name);
+        // Trained again (resume): only the two unfinished ones.
+        trained.clear();
+        QTest::mouseClick(panel()->findChild<QPushButton*>("startTraining"), Qt::LeftButton);
+        QVERIFY(job->frames()[0] == 0 && job->frames()[1] == 60);
+        QVERIFY(trained.wait(240000));
+        QCOMPARE(project().training->trajectories.size(), std::size_t(3));
+    }
+};
+
+QTEST_MAIN(TestTrainingTools)
+#include "tst_trainingtools.moc"

@@ -1,0 +1,71 @@
+#pragma once
+// Stage 4, Paths: the project's probe trajectories (name, training or test,
+// frames, source) and the generators that add them: a press or a slide at the
+// top, or a grid of them spread over a region of the skin, reproducible from
+// the seed. The panel only asks; the window generates and applies the edit.
+
+#include "train/Trajectory.h"
+#include "train/TrajectoryGenerator.h"
+
+#include <QWidget>
+
+#include <cstdint>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QLineEdit;
+class QPushButton;
+class QSpinBox;
+class QTreeWidget;
+
+namespace sf::widgets {
+
+class ParameterSpinBox;
+
+struct GenerateRequest {
+    QString kind = "grid"; // "press", "slide" or "grid"
+    GeneratedMove gridMove = GeneratedMove::Press;
+    int count = int(kGridCount.defaultValue);
+    double depthFraction = kPressDepth.defaultValue;
+    std::uint64_t seed = 1;
+    QString region = "up";
+    int frames = int(kGeneratedFrames.defaultValue);
+    bool test = false;
+};
+
+class TrajectoryPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit TrajectoryPanel(QWidget* parent = nullptr);
+
+    void showTrajectories(const std::vector<sf::Trajectory>& trajectories);
+    // The selected trajectory's index, or -1.
+    int currentTrajectory() const;
+    GenerateRequest request() const;
+
+signals:
+    void generateRequested(const sf::widgets::GenerateRequest& request);
+    void removeRequested(int index);
+    // Training to test or back.
+    void roleToggled(int index);
+    void trajectorySelected(int index);
+
+private:
+    void updateButtons();
+
+    QTreeWidget* list_;
+    QPushButton* remove_;
+    QPushButton* toggleRole_;
+    QComboBox* kind_;
+    QComboBox* move_;
+    QSpinBox* count_;
+    ParameterSpinBox* depth_;
+    QSpinBox* seed_;
+    QLineEdit* region_;
+    QSpinBox* frames_;
+    QCheckBox* test_;
+    QPushButton* generate_;
+};
+
+} // namespace sf::widgets
