@@ -82,6 +82,13 @@ add_library(stampforge_io STATIC
 target_link_libraries(stampforge_io PUBLIC stampforge_core PRIVATE Qt6::Core)
 stampforge_target_defaults(stampforge_io)
 
+# stampforge_script: trajectories written as JavaScript, run in QJSEngine (the
+# one place besides io where Qt, here QtQml, is allowed).
+add_library(stampforge_script STATIC script/TrajectoryScript.cpp)
+target_link_libraries(stampforge_script PUBLIC stampforge_core PRIVATE Qt6::Qml)
+set_target_properties(stampforge_script PROPERTIES AUTOMOC ON)
+stampforge_target_defaults(stampforge_script)
+
 # The accurate model (method.md, pre-computation step 3); its element loops
 # run on a small std::thread pool.
 # Its sparse Cholesky factor is CHOLMOD's (libsuitesparse-dev).

@@ -3,6 +3,7 @@
 STAMPFORGE_PACKAGES=(
   cmake ninja-build g++ pkg-config
   qt6-base-dev libqt6opengl6-dev
+  qt6-declarative-dev # QJSEngine: trajectory scripts (core/script)
   libvtk9-dev libeigen3-dev libassimp-dev libopenmesh-dev
   libsuitesparse-dev   # CHOLMOD: the accurate model's sparse Cholesky factor
   libopenblas0-pthread # its BLAS (Debian switches libblas.so.3 to it): 2-3x faster factors

@@ -15,6 +15,6 @@ add_executable(stampforge-cli
   TrainCommand.cpp
 )
 target_include_directories(stampforge-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stampforge-cli PRIVATE stampforge_io stampforge_core Qt6::Core)
+target_link_libraries(stampforge-cli PRIVATE stampforge_io stampforge_script stampforge_core Qt6::Core)
 set_target_properties(stampforge-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${STAMPFORGE_BIN_DIR})
 stampforge_target_defaults(stampforge-cli)

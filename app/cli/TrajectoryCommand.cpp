@@ -1,5 +1,5 @@
 // trajectory PROJECT: adds probe trajectories to the project (generated,
-// keyframed or imported from a tool track), lists or removes them.
+// keyframed, scripted or imported from a tool track), lists or removes them.
 #include "CliArgs.h"
 #include "Commands.h"
 #include "Report.h"
@@ -7,19 +7,24 @@
 #include "common/Error.h"
 #include "io/ProjectFile.h"
 #include "io/ToolTrackCsv.h"
+#include "script/TrajectoryScript.h"
 #include "train/TrajectoryGenerator.h"
 
+#include <QCoreApplication>
+#include <QFile>
 #include <QFileInfo>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 
 namespace sf::cli {
 namespace {
 
 constexpr const char* kChooseOne =
-    "trajectory: choose one of --generate press|slide|grid, --keyframes FILE, --csv FILE, "
-    "--list or --remove NAME";
+    "trajectory: choose one of --generate press|slide|grid, --keyframes FILE, --script FILE.js, "
+    "--csv FILE, --list or --remove NAME";
 
 QJsonObject describe(const Trajectory& t) {
     QJsonObject o;
@@ -109,17 +114,49 @@ Trajectory fromTrack(const CliArgs& args, double frameSeconds, double toolRadius
     return t;
 }
 
+// The trajectories a script emits (TrajectoryScript.h); --test holds them all out.
+std::vector<Trajectory> scripted(const Project& project, const CliArgs& args, const GeneratorSettings& s) {
+    const std::string file = *args.value("script");
+    QFile in(QString::fromStdString(file));
+    if (!in.open(QIODevice::ReadOnly))
+        throw InvalidParameter(file, "cannot be read: " + in.errorString().toStdString());
+    ScriptSetting setting;
+    setting.skin = &project.skin;
+    setting.up = project.up;
+    setting.toolRadius = s.toolRadius;
+    setting.frameSeconds = s.frameSeconds;
+    setting.timeLimitSeconds = args.number("time-limit", setting.timeLimitSeconds, 0.01, 3600);
+    const std::string base = QFileInfo(QString::fromStdString(file)).fileName().toStdString();
+    // QJSEngine needs an application object; the CLI's other commands do not.
+    static int argc = 1;
+    static char name[] = "stampforge-cli";
+    static char* argv[] = {name, nullptr};
+    std::unique_ptr<QCoreApplication> app;
+    if (!QCoreApplication::instance())
+        app = std::make_unique<QCoreApplication>(argc, argv);
+    ScriptRun run = runTrajectoryScript(QString::fromUtf8(in.readAll()).toStdString(), base, setting);
+    for (const std::string& line : run.log)
+        std::fprintf(stderr, "%s: %s\n", base.c_str(), line.c_str());
+    for (Trajectory& t : run.trajectories) {
+        t.sourceDetail = base;
+        if (args.flag("test"))
+            t.role = TrajectoryRole::Test;
+    }
+    return std::move(run.trajectories);
+}
+
 } // namespace
 
 int runTrajectory(const Args& argv) {
     const CliArgs args(argv,
                        {"generate", "count", "depth", "seed", "name", "region", "radius", "frames",
-                        "move", "slide-length", "keyframes", "csv", "interpolation", "remove", "out"},
+                        "move", "slide-length", "keyframes", "csv", "script", "time-limit", "interpolation", "remove",
+                        "out"},
                        {"test", "list", "json", "quiet"});
     if (args.positional().size() != 1)
         throw UsageError{"trajectory: expects one project (stampforge-cli trajectory PROJECT --generate press)"};
     const int chosen = int(args.value("generate").has_value()) + int(args.value("keyframes").has_value()) +
-                       int(args.value("csv").has_value()) + int(args.flag("list")) +
+                       int(args.value("csv").has_value()) + int(args.value("script").has_value()) + int(args.flag("list")) +
                        int(args.value("remove").has_value());
     if (chosen != 1)
         throw UsageError{kChooseOne};
@@ -157,8 +194,12 @@ int runTrajectory(const Args& argv) {
         s.slideLength = args.parameter(kSlideLength, kSlideLength.defaultValue);
         s.seed = seedOf(args);
         s.role = args.flag("test") ? TrajectoryRole::Test : TrajectoryRole::Training;
+        if (args.value("time-limit") && !args.value("script"))
+            throw UsageError{"trajectory: --time-limit is for --script"};
         std::vector<Trajectory> added =
-            args.value("generate") ? generated(project, args, s) : std::vector<Trajectory>{fromTrack(args, s.frameSeconds, s.toolRadius, s.role)};
+            args.value("generate") ? generated(project, args, s)
+            : args.value("script") ? scripted(project, args, s)
+                                   : std::vector<Trajectory>{fromTrack(args, s.frameSeconds, s.toolRadius, s.role)};
         QJsonArray names;
         qint64 frames = 0;
         for (const Trajectory& t : added) // a name from a file too

@@ -43,7 +43,7 @@ const std::vector<Command>& commands() {
          runGrid},
         {"trajectory", "add, list or remove the project's probe trajectories",
          "stampforge-cli trajectory PROJECT (--generate press|slide|grid | --keyframes FILE |\n"
-         "                   --csv FILE | --list | --remove NAME) [--name NAME] [--test]\n"
+         "                   --script FILE.js | --csv FILE | --list | --remove NAME) [--name NAME] [--test]\n"
          "                   [--radius R] [--frames N] [--out PROJECT] [--json]\n"
          "  --generate press|slide: at the skin's highest point along the up axis;\n"
          "  --generate grid: [--count N] presses (or --move slide) spread over\n"
@@ -51,15 +51,20 @@ const std::vector<Command>& commands() {
          "                   each [--depth F] of the thickness under it, slides [--slide-length L] radii.\n"
          "  --keyframes FILE, --csv FILE: rows t,x,y,z[,qx,qy,qz,qw] (a header row is optional),\n"
          "                   keyframes joined [--interpolation smooth|linear], a tool track linearly,\n"
-         "                   sampled at the coarse time step. --test holds them out of training.",
+         "                   sampled at the coarse time step. --test holds them out of training.\n"
+         "  --script FILE.js: JavaScript that emits trajectories (docs/scripting.md), interrupted\n"
+         "                   after [--time-limit S] seconds (10); an error names its line and column.",
          runTrajectory},
         {"train", "tandem training of the training trajectories in worker threads",
          "stampforge-cli train PROJECT [--threads N] [--every K] [--resume]\n"
-         "                   [--detail-tolerance F] [--kinetic-ratio R] [--out PROJECT] [--json] [--quiet]\n"
+         "                   [--detail-tolerance F] [--kinetic-ratio R] [--stamp-radius R] [--stamp-samples N]\n"
+         "                   [--out PROJECT] [--json] [--quiet]\n"
          "  The accurate model solves on every K-th frame in contact; a frame becomes an example\n"
          "  unless it is like one kept before or the coarse body moves (kinetic energy above R\n"
-         "  times its elastic energy). Ctrl-C keeps the finished trajectories; --resume trains\n"
-         "  only those missing or made with another set-up.",
+         "  times its elastic energy), and each example's stamp is baked (radius 0: two tool\n"
+         "  radii; samples 0: from the skin's edge length). Ctrl-C keeps the finished\n"
+         "  trajectories; --resume trains only those missing or made with another set-up, and\n"
+         "  bakes the stamps again if the stamp settings changed.",
          runTrain},
         {"simulate", "run the coarse model along a probe trajectory",
          "stampforge-cli simulate PROJECT [--trajectory press|slide|NAME|FILE] [--frames N]\n"

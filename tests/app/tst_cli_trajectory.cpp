@@ -1,6 +1,7 @@
 // stampforge-cli trajectory: the contract fields (trajectories,
 // training_trajectories, test_trajectories, frames), a grid reproducible from
-// its seed, keyframes and tool tracks sampled at the coarse time step, list
+// its seed, keyframes and tool tracks sampled at the coarse time step, a
+// script's trajectories (its log on stderr, --test holding them out), list
 // and remove, names kept unique, and exit status 2 with the input and the
 // reason (a CSV row by its line) and a byte-identical project for every bad
 // request.
@@ -39,6 +40,7 @@ private slots:
     void gridReportsTheContractFields();
     void gridIsReproducibleFromItsSeed();
     void keyframesAndTracksAreSampledAtTheTimeStep();
+    void scriptAddsWhatItEmits();
     void listAndRemove();
     void storedToolRadiusIsUsed();
     void badRequestsExitTwoAndKeepTheProject_data();
@@ -133,6 +135,23 @@ void TestCliTrajectory::storedToolRadiusIsUsed() {
     QCOMPARE(r.json["tool_radius"].toDouble(), 0.07);
 }
 
+void TestCliTrajectory::scriptAddsWhatItEmits() {
+    const QString project = freshProject("script");
+    const QString script = file("two.js", "var p = sample('up', 2, 3);\n"
+                                          "press(p[0], 0.1, 1); emit('scripted');\n"
+                                          "slide(p[1], 0.1, 1, 2); emit('scripted');\n"
+                                          "log('two moves');\n");
+    const Result r = run({"trajectory", project, "--script", script, "--test", "--json"});
+    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(r.json["added"].toArray(), (QJsonArray{"scripted", "scripted-2"}));
+    QCOMPARE(r.json["test_trajectories"].toInt(), 2);
+    QVERIFY2(r.err.contains("two.js: two moves"), r.err.constData());
+    const sf::Project p = sf::loadProject(project.toStdString());
+    QCOMPARE(p.trajectories[0].source, sf::TrajectorySource::Script);
+    QCOMPARE(p.trajectories[0].sourceDetail, std::string("two.js"));
+    QCOMPARE(p.trajectories[0].frameCount(), 100);
+}
+
 void TestCliTrajectory::badRequestsExitTwoAndKeepTheProject_data() {
     QTest::addColumn<QStringList>("options");
     QTest::addColumn<QString>("message");
@@ -158,6 +177,15 @@ void TestCliTrajectory::badRequestsExitTwoAndKeepTheProject_data() {
     QTest::newRow("file named press") << QStringList{"--csv", file("press.csv", "0,0,0,0\n1,0,0,0\n")}
                                       << "generates one anew";
     QTest::newRow("interpolation") << QStringList{"--keyframes", back, "--interpolation", "cubic"} << "--interpolation";
+    QTest::newRow("script syntax") << QStringList{"--script", file("syntax.js", "var a = 1;\nvar b = a +;\n")}
+                                   << "syntax.js:2:12: SyntaxError";
+    QTest::newRow("script runtime") << QStringList{"--script", file("runtime.js", "moveTo([0,0,9], 0);\n  nosuch();\n")}
+                                    << "runtime.js:2:3: ReferenceError";
+    QTest::newRow("script timeout") << QStringList{"--script", file("loop.js", "moveTo([0,0,9], 0); moveTo([0,0,8], 1); emit('x');\nfor (;;) {}\n"),
+                                                   "--time-limit", "0.3"}
+                                    << "loop.js: interrupted: it ran longer than the time limit of 0.3 s";
+    QTest::newRow("script missing") << QStringList{"--script", dir_.filePath("none.js")} << "none.js";
+    QTest::newRow("time limit without script") << QStringList{"--generate", "press", "--time-limit", "1"} << "--time-limit";
 }
 
 void TestCliTrajectory::badRequestsExitTwoAndKeepTheProject() {

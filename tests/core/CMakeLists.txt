@@ -28,3 +28,4 @@ stampforge_add_test(tst_upaxis
   LABEL core)
 stampforge_add_test(tst_skinbuilder SOURCES tst_skinbuilder.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_stamps SOURCES tst_stamps.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_trajectoryscript SOURCES tst_trajectoryscript.cpp ShapeFixtures.cpp LIBS stampforge_script stampforge_core LABEL core)
