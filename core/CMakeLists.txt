@@ -114,4 +114,5 @@ target_sources(stampforge_core PRIVATE
   train/Stamp.cpp
   train/StampBaker.cpp
   train/ExampleSelection.cpp
+  train/ShardMerge.cpp
 )

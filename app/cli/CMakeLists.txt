@@ -13,6 +13,7 @@ add_executable(stampforge-cli
   TrajectoryChoice.cpp
   TrajectoryCommand.cpp
   TrainCommand.cpp
+  MergeCommand.cpp
 )
 target_include_directories(stampforge-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge-cli PRIVATE stampforge_io stampforge_script stampforge_core Qt6::Core)

@@ -26,6 +26,7 @@ int runAccurate(const Args& args);
 int runSkin(const Args& args);
 int runTrajectory(const Args& args);
 int runTrain(const Args& args);
+int runMerge(const Args& args);
 
 const std::vector<Command>& commands();
 

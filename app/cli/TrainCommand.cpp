@@ -27,6 +27,28 @@ namespace {
 std::atomic<bool> gInterrupted{false};
 extern "C" void onInterrupt(int) { gInterrupted = true; }
 
+// "K/N" as a share: 0 <= K < N.
+TrainingShard shardNamed(const std::string& text) {
+    const auto slash = text.find('/');
+    TrainingShard shard{-1, 0};
+    try {
+        std::size_t used = 0;
+        if (slash != std::string::npos && slash > 0) {
+            shard.index = std::stoi(text.substr(0, slash), &used);
+            if (used != slash)
+                shard.index = -1;
+            shard.count = std::stoi(text.substr(slash + 1), &used);
+            if (used != text.size() - slash - 1)
+                shard.count = 0;
+        }
+    } catch (const std::exception&) {
+        shard = {-1, 0};
+    }
+    if (shard.count < 1 || shard.count > kMaxShards || shard.index < 0 || shard.index >= shard.count)
+        throw InvalidParameter("--shard", "'" + text + "' is not K/N with 0 <= K < N <= " + std::to_string(kMaxShards));
+    return shard;
+}
+
 QJsonObject describe(const TrajectoryTraining& t, int kept, bool reused) {
     QJsonArray failed;
     for (const FailedFrame& f : t.failed)
@@ -46,13 +68,15 @@ QJsonObject describe(const TrajectoryTraining& t, int kept, bool reused) {
                        {"detail_over_motion", t.split.detailOverMotion()},
                        {"kinetic_over_elastic_median", median(motion)},
                        {"kinetic_over_elastic_max", maximum(motion)},
+                       {"abandoned_at", t.abandonedAt},
                        {"reused", reused}};
 }
 
 } // namespace
 
 int runTrain(const Args& argv) {
-    const CliArgs args(argv, {"threads", "every", "detail-tolerance", "kinetic-ratio", "stamp-radius", "stamp-samples", "out"},
+    const CliArgs args(argv, {"threads", "every", "detail-tolerance", "kinetic-ratio", "stamp-radius", "stamp-samples", "frame-iterations", "shard",
+                        "out"},
                        {"resume", "json", "quiet"});
     if (args.positional().size() != 1)
         throw UsageError{"train: expects one project (stampforge-cli train PROJECT)"};
@@ -65,11 +89,15 @@ int runTrain(const Args& argv) {
     options.every = args.wholeParameter(kTrainEvery, int(kTrainEvery.defaultValue));
     options.detailTolerance = args.parameter(kDetailTolerance, options.detailTolerance);
     options.kineticRatio = args.parameter(kKineticRatio, options.kineticRatio);
+    options.frameIterations = args.wholeParameter(kTrainFrameIterations, options.frameIterations);
     options.stamps.radius = args.parameter(kStampRadius, options.stamps.radius);
     options.stamps.samples = args.wholeParameter(kStampSamples, options.stamps.samples);
-    int training = 0;
-    for (const Trajectory& t : project.trajectories)
-        training += t.role == TrajectoryRole::Training;
+    if (const auto shard = args.value("shard")) {
+        options.shard = shardNamed(*shard);
+        if (!args.value("out") || *args.value("out") == path)
+            throw UsageError{"train: --shard K/N writes a part of the run: give it its own file with --out PART"};
+    }
+    const std::size_t training = trainableTrajectories(project).size();
     if (training == 0)
         throw InvalidParameter(path, "has no training trajectory (stampforge-cli trajectory " + path +
                                          " --generate grid)");
@@ -80,8 +108,9 @@ int runTrain(const Args& argv) {
     // Progress: the frames of every trajectory to train, summed.
     const bool quiet = args.flag("quiet") || args.flag("json");
     qint64 totalFrames = 0; // an upper bound with --resume: the kept ones are not trained again
-    for (const Trajectory& t : project.trajectories)
-        totalFrames += t.role == TrajectoryRole::Training ? t.frameCount() : 0;
+    const std::vector<std::size_t> trainable = trainableTrajectories(project);
+    for (std::size_t o = 0; o < trainable.size(); ++o)
+        totalFrames += inShard(options.shard, int(o)) ? project.trajectories[trainable[o]].frameCount() : 0;
     Progress progress("train", int(std::min<qint64>(totalFrames, INT_MAX)), quiet);
     std::mutex progressMutex;
     std::vector<int> done(project.trajectories.size(), 0);
@@ -138,6 +167,9 @@ int runTrain(const Args& argv) {
     report.set("reused_trajectories", qint64(std::count(run.reused.begin(), run.reused.end(), true)));
     report.set("unfinished_trajectories", run.unfinished);
     report.set("rebaked_trajectories", run.rebaked);
+    if (options.shard.count > 1)
+        report.set("shard", QString::fromStdString(std::to_string(options.shard.index) + "/" +
+                                                   std::to_string(options.shard.count)));
     report.set("failed_frames", failedFrames);
     report.set("near_share", split.nearShare());
     report.set("detail_over_motion", split.detailOverMotion());

@@ -57,15 +57,25 @@ const std::vector<Command>& commands() {
          runTrajectory},
         {"train", "tandem training of the training trajectories in worker threads",
          "stampforge-cli train PROJECT [--threads N] [--every K] [--resume]\n"
-         "                   [--detail-tolerance F] [--kinetic-ratio R] [--stamp-radius R] [--stamp-samples N]\n"
-         "                   [--out PROJECT] [--json] [--quiet]\n"
+         "                   [--detail-tolerance F] [--kinetic-ratio R] [--frame-iterations N]\n"
+         "                   [--stamp-radius R] [--stamp-samples N]\n"
+         "                   [--shard K/N --out PART] [--out PROJECT] [--json] [--quiet]\n"
          "  The accurate model solves on every K-th frame in contact; a frame becomes an example\n"
          "  unless it is like one kept before or the coarse body moves (kinetic energy above R\n"
          "  times its elastic energy), and each example's stamp is baked (radius 0: two tool\n"
          "  radii; samples 0: from the skin's edge length). Ctrl-C keeps the finished\n"
          "  trajectories; --resume trains only those missing or made with another set-up, and\n"
-         "  bakes the stamps again if the stamp settings changed.",
+         "  bakes the stamps again if the stamp settings changed. A frame whose solve takes more\n"
+         "  than N Newton iterations (200) fails; 5 failed frames in a row end the trajectory,\n"
+         "  keeping its examples. --shard K/N trains only the\n"
+         "  training trajectories whose ordinal is K modulo N, into PART (merge folds them in).",
          runTrain},
+        {"merge", "fold the parts of a sharded training run into the project",
+         "stampforge-cli merge PROJECT PART... [--out PROJECT] [--json]\n"
+         "  Every part of one run (train --shard K/N --out PART), each share once, trained for\n"
+         "  this project's set-up and trajectories: the result is the one a single run makes.\n"
+         "  A missing, duplicated, foreign or corrupt part is refused; the project is unchanged.",
+         runMerge},
         {"simulate", "run the coarse model along a probe trajectory",
          "stampforge-cli simulate PROJECT [--trajectory press|slide|NAME|FILE] [--frames N]\n"
          "                   [--depth F] [--radius R] [--friction MU] [--settle S] [--store]\n"

@@ -383,9 +383,9 @@ void MainWindow::createDocks() {
     tabifyDockWidget(findChild<QDockWidget*>("propertiesDock"), findChild<QDockWidget*>("skinDock"));
     tabifyDockWidget(findChild<QDockWidget*>("skinDock"), findChild<QDockWidget*>("coarseDock"));
     trajectoryPanel_ = new widgets::TrajectoryPanel(this);
-    addDock(tr("Trajectories"), "trajectoryDock", scrolled(trajectoryPanel_), Qt::RightDockWidgetArea);
+    addDock(tr("Paths"), "trajectoryDock", scrolled(trajectoryPanel_), Qt::RightDockWidgetArea);
     trainingPanel_ = new widgets::TrainingPanel(this);
-    addDock(tr("Training"), "trainingDock", scrolled(trainingPanel_), Qt::RightDockWidgetArea);
+    addDock(tr("Train"), "trainingDock", scrolled(trainingPanel_), Qt::RightDockWidgetArea);
     stampBrowser_ = new widgets::StampBrowser(this);
     addDock(tr("Stamps"), "stampDock", scrolled(stampBrowser_), Qt::RightDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget*>("coarseDock"), findChild<QDockWidget*>("accurateDock"));

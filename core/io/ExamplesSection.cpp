@@ -9,9 +9,11 @@
 #include "io/CborFields.h"
 #include "io/GridFields.h"
 #include "io/PackedArrays.h"
+#include "train/TandemTrainer.h"
 
 #include <QCborArray>
 
+#include <algorithm>
 #include <climits>
 
 namespace sf::io {
@@ -44,7 +46,7 @@ QCborMap trajectoryMap(const TrajectoryTraining& t, int skinVertices) {
     const double split[4] = {t.split.nearEnergy, t.split.farEnergy, t.split.detailSquares,
                              t.split.motionSquares};
     const qint64 uSize = t.examples.empty() ? 0 : qint64(t.examples.front().u.size());
-    return QCborMap{{"trajectory", QString::fromStdString(t.trajectory)},
+    QCborMap map{{"trajectory", QString::fromStdString(t.trajectory)},
                     {"u_size", uSize},
                     {"digest", digestText(t.digest)},
                     {"frames", t.frames},
@@ -64,6 +66,9 @@ QCborMap trajectoryMap(const TrajectoryTraining& t, int skinVertices) {
                     {"detail_masks", packBits(masks)},
                     {"detail_steps", packFloats(steps.data(), steps.size())},
                     {"detail_values", packInt16s(quantised.data(), quantised.size())}};
+    if (t.abandonedAt >= 0)
+        map.insert(QStringLiteral("abandoned_at"), t.abandonedAt);
+    return map;
 }
 
 // Per example its sparse detail, from the quantised encoding of "examples"
@@ -132,6 +137,8 @@ TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices
     const std::vector<double> residuals = readDoubles(s, "failed_residuals", failed);
     for (std::size_t i = 0; i < failed; ++i)
         t.failed.push_back({failedFrames[i], residuals[i]});
+    if (s.has("abandoned_at"))
+        t.abandonedAt = int(s.count("abandoned_at", std::uint64_t(std::max(0, t.frames - 1))));
     const std::vector<double> split = readDoubles(s, "detail_split", 4);
     t.split = {split[0], split[1], split[2], split[3]};
     const std::uint64_t n = s.count("example_count", std::uint64_t(t.solvedFrames));
@@ -171,6 +178,14 @@ void decodeAny(const FieldReader& section, Project& project, bool floatDetails) 
     set.detailTolerance = section.number("detail_tolerance");
     set.kineticRatio = section.number("kinetic_ratio");
     set.skinVertices = int(section.count("skin_vertices", INT_MAX));
+    if (section.has("frame_iterations"))
+        set.frameIterations = int(section.count("frame_iterations", std::uint64_t(kTrainFrameIterations.maximum)));
+    if (section.has("shard_count")) {
+        set.shardCount = int(section.count("shard_count", std::uint64_t(kMaxShards)));
+        if (set.shardCount < 2)
+            section.fail("the field 'shard_count' must be at least 2");
+        set.shardIndex = int(section.count("shard_index", std::uint64_t(set.shardCount) - 1));
+    }
     for (const FieldReader& t : section.list("list", "trained trajectory"))
         set.trajectories.push_back(readTrajectoryTraining(t, set.skinVertices, floatDetails));
     // One coarse grid made them all: every u has the same size.
@@ -194,12 +209,19 @@ void encodeExamples(QCborStreamWriter& out, const Project& project) {
     QCborArray list;
     for (const TrajectoryTraining& t : set.trajectories)
         list.append(trajectoryMap(t, set.skinVertices));
-    write(out, QCborMap{{"setup_digest", digestText(set.setupDigest)},
-                        {"every", set.every},
-                        {"detail_tolerance", set.detailTolerance},
-                        {"kinetic_ratio", set.kineticRatio},
-                        {"skin_vertices", set.skinVertices},
-                        {"list", list}});
+    QCborMap map{{"setup_digest", digestText(set.setupDigest)},
+                 {"every", set.every},
+                 {"detail_tolerance", set.detailTolerance},
+                 {"kinetic_ratio", set.kineticRatio},
+                 {"skin_vertices", set.skinVertices},
+                 {"list", list}};
+    if (set.frameIterations > 0)
+        map.insert(QStringLiteral("frame_iterations"), set.frameIterations);
+    if (set.shardCount > 1) { // a part of a sharded run only: a whole set's file is as before
+        map.insert(QStringLiteral("shard_index"), set.shardIndex);
+        map.insert(QStringLiteral("shard_count"), set.shardCount);
+    }
+    write(out, map);
 }
 
 void decodeExamples(const FieldReader& section, Project& project) { decodeAny(section, project, false); }

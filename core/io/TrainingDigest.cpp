@@ -49,6 +49,8 @@ std::uint64_t trainingSetupDigest(const Project& project, const TrainingOptions&
     addDoubles(hash, {double(options.every), options.detailTolerance, options.kineticRatio,
                       options.similarity.correlation, options.similarity.sizeRatio,
                       options.similarity.contactDistance});
+    if (options.frameIterations != 0) // absent from the digests of before the budget
+        addDoubles(hash, {double(options.frameIterations)});
     return first64(hash);
 }
 
@@ -76,6 +78,7 @@ bool trainingIsStale(const Project& project) {
     options.every = set.every;
     options.detailTolerance = set.detailTolerance;
     options.kineticRatio = set.kineticRatio;
+    options.frameIterations = set.frameIterations;
     if (trainingSetupDigest(project, options) != set.setupDigest)
         return true;
     for (const TrajectoryTraining& t : set.trajectories) {

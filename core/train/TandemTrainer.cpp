@@ -41,6 +41,11 @@ TandemTrainer::TandemTrainer(const Project& project, const TrainingOptions& opti
     kTrainEvery.check(options.every);
     kDetailTolerance.check(options.detailTolerance);
     kKineticRatio.check(options.kineticRatio);
+    kTrainFrameIterations.check(options.frameIterations);
+    if (options.shard.count < 1 || options.shard.count > kMaxShards || options.shard.index < 0 ||
+        options.shard.index >= options.shard.count)
+        throw InvalidParameter("shard", std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count) +
+                                            " is not a share: K/N needs 0 <= K < N <= " + std::to_string(kMaxShards));
     StampBaker(project.skin, options.stamps, project.probe.radiusFor(project.skin)); // checks the settings
 }
 
@@ -84,6 +89,8 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     const Eigen::VectorXd& x0 = tandem.coarse().model().restPositions();
     SolveControl control;
     control.cancel = cancel;
+    control.iterationBudget = options_.frameIterations;
+    int failedInRow = 0;
 
     TrajectoryTraining out;
     out.trajectory = trajectory.name;
@@ -106,8 +113,13 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
             return std::nullopt;
         if (!frame.accurate.converged) {
             out.failed.push_back({f, frame.accurate.relativeResidual});
+            if (++failedInRow == kAbandonAfterFailures) {
+                out.abandonedAt = f;
+                break;
+            }
             continue;
         }
+        failedInRow = 0;
         ++out.solvedFrames;
         const Eigen::Vector3d c = frame.coarse.contactPoint;
         for (std::size_t j = 0; j < rest.size(); ++j) {
@@ -200,17 +212,22 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
     run.set.every = options.every;
     run.set.detailTolerance = options.detailTolerance;
     run.set.kineticRatio = options.kineticRatio;
+    run.set.frameIterations = options.frameIterations;
     run.set.skinVertices = int(project.skin.positions.size());
     run.set.stampSettings = options.stamps;
+    run.set.shardIndex = options.shard.index;
+    run.set.shardCount = options.shard.count;
     const bool sameStamps = previous && previous->stampSettings == options.stamps;
     std::vector<TrainingJob> jobs;
     std::vector<std::optional<TrajectoryTraining>> slots; // per training trajectory, in order
     std::vector<bool> slotReused;
     std::vector<int> jobSlot;
-    for (std::size_t t = 0; t < project.trajectories.size(); ++t) {
-        const Trajectory& trajectory = project.trajectories[t];
-        if (trajectory.role != TrajectoryRole::Training || trajectory.poses.empty())
+    const std::vector<std::size_t> trainable = trainableTrajectories(project);
+    for (std::size_t ordinal = 0; ordinal < trainable.size(); ++ordinal) {
+        if (!inShard(options.shard, int(ordinal)))
             continue;
+        const std::size_t t = trainable[ordinal];
+        const Trajectory& trajectory = project.trajectories[t];
         std::optional<TrajectoryTraining> match;
         if (sameSetup)
             for (const TrajectoryTraining& r : previous->trajectories)
@@ -248,6 +265,14 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
             run.reused.push_back(slotReused[i]);
         }
     return run;
+}
+
+std::vector<std::size_t> trainableTrajectories(const Project& project) {
+    std::vector<std::size_t> out;
+    for (std::size_t t = 0; t < project.trajectories.size(); ++t)
+        if (project.trajectories[t].role == TrajectoryRole::Training && !project.trajectories[t].poses.empty())
+            out.push_back(t);
+    return out;
 }
 
 TrainingSet stillCurrent(TrainingSet set, const Project& project, std::uint64_t setupDigest,

@@ -67,13 +67,40 @@ inline constexpr ParameterInfo kKineticRatio{
                "this fraction of its elastic energy: the quasi-static accurate model has no "
                "inertia, so the detail of a swinging body would hold the swing. 0: keep all."};
 
+// Normal frames converge in 4-15 Newton iterations (Wuson, bumpy capsule);
+// a frame the accurate model cannot follow (a tool that starts inside another
+// part of an open mesh) took 13 s of halved load steps each, unbounded.
+inline constexpr ParameterInfo kTrainFrameIterations{
+    .key = "frame_iterations",
+    .label = "Newton budget",
+    .unit = "iterations per frame",
+    .minimum = 0,
+    .maximum = 1e6,
+    .minimumIncluded = true,
+    .maximumIncluded = true,
+    .defaultValue = 200,
+    .tooltip = "Newton iterations an accurate solve may take in one frame (all its load steps); "
+               "past them the frame is reported as failed. 0: no limit."};
+// A trajectory stops training after this many failed frames in a row,
+// keeping what it has (the accurate model has lost the coarse one).
+inline constexpr int kAbandonAfterFailures = 5;
+
+// One share of the training trajectories (TrainingSet::shardIndex).
+struct TrainingShard {
+    int index = 0, count = 1;
+    bool operator==(const TrainingShard&) const = default;
+};
+inline constexpr int kMaxShards = 100000;
+
 struct TrainingOptions {
     int threads = 0; // 0: one per core
     int every = 1;
     double detailTolerance = kDetailTolerance.defaultValue;
     double kineticRatio = kKineticRatio.defaultValue;
+    int frameIterations = int(kTrainFrameIterations.defaultValue);
     SimilarityRule similarity; // contactDistance 0: a tenth of the project's tool radius
     StampSettings stamps;      // not part of the set-up: a change re-bakes, it does not retrain
+    TrainingShard shard;       // not part of the set-up either: which trajectories this run trains
     bool operator==(const TrainingOptions&) const = default;
 };
 
@@ -144,6 +171,13 @@ TrainingRun trainProject(const Project& project, const TrainingOptions& options,
                          std::uint64_t setupDigest, const std::vector<std::uint64_t>& trajectoryDigests,
                          const TrainingSet* previous, bool resume, const TrainingProgressFn& progress,
                          const std::atomic<bool>* cancel);
+
+// The project's trajectories that training trains (training ones with
+// poses), by index, in order: a trajectory's ordinal is its place here.
+std::vector<std::size_t> trainableTrajectories(const Project& project);
+
+// Whether the trajectory of this ordinal is in `shard`'s share.
+inline bool inShard(const TrainingShard& shard, int ordinal) { return ordinal % shard.count == shard.index; }
 
 // The part of `set` still current for a project whose set-up and
 // trajectories now have these digests (say, after edits made while it

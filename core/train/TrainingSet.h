@@ -76,13 +76,14 @@ struct TrajectoryTraining {
     int skippedSimilar = 0; // frames like an example kept before them
     int skippedMoving = 0;  // frames whose coarse model was far from rest
     std::vector<FailedFrame> failed;
+    int abandonedAt = -1; // the frame after which it stopped: kAbandonAfterFailures failed in a row
     DetailSplit split;
     double seconds = 0.0; // wall time to train it (not compared: it varies)
     bool operator==(const TrajectoryTraining& o) const {
         return trajectory == o.trajectory && digest == o.digest && examples == o.examples &&
                stamps == o.stamps && frames == o.frames && contactFrames == o.contactFrames && solvedFrames == o.solvedFrames &&
                skippedSimilar == o.skippedSimilar && skippedMoving == o.skippedMoving &&
-               failed == o.failed && split == o.split;
+               failed == o.failed && abandonedAt == o.abandonedAt && split == o.split;
     }
 };
 
@@ -91,8 +92,13 @@ struct TrainingSet {
     // The options it was trained with (TrainingOptions): the digest's part.
     int every = 1;
     double detailTolerance = 0.0, kineticRatio = 0.0;
+    int frameIterations = 0; // the Newton budget per frame; 0: none (files of before it)
     int skinVertices = 0; // of the skin then: the details' indices are below it
     StampSettings stampSettings; // the stamps were baked with (a re-bake needs no training)
+    // A part of a sharded run (train --shard K/N) holds the results of the
+    // training trajectories whose ordinal among them, in project order, is K
+    // modulo N; a whole set is part 0 of 1.
+    int shardIndex = 0, shardCount = 1;
     std::vector<TrajectoryTraining> trajectories; // in the project's order of training trajectories
     bool operator==(const TrainingSet&) const = default;
 };

@@ -1,8 +1,9 @@
 // stampforge-cli train: the contract fields (examples, skipped, data_bytes,
 // train_s, threads, failed_frames, trajectories), the same project bytes with
 // --threads 1 and 2, --resume keeping what is current, show reporting the
-// examples and whether they are stale, and exit status 2 with the project
-// unchanged for a project that cannot train.
+// examples and stamps and whether they are stale, shards merged to the same
+// project bytes as one run, and exit status 2 with the project unchanged for
+// a project that cannot train and for a bad part.
 #include "CliRunner.h"
 #include "io/ProjectFile.h"
 
@@ -36,6 +37,7 @@ private slots:
     void threadCountDoesNotChangeTheProject();
     void resumeKeepsWhatIsCurrent();
     void projectsThatCannotTrainAreRefused();
+    void shardsMergeToTheSingleRun();
 };
 
 void TestCliTrain::initTestCase() {
@@ -70,6 +72,8 @@ void TestCliTrain::trainReportsTheContractFields() {
     QCOMPARE(examples, r.json["examples"].toInt());
     const Result show = run({"show", project, "--json"});
     QCOMPARE(show.json["examples"].toInt(), r.json["examples"].toInt());
+    QCOMPARE(r.json["stamps"].toInt(), r.json["examples"].toInt()); // one each
+    QCOMPARE(show.json["stamps"].toInt(), r.json["stamps"].toInt());
     QCOMPARE(show.json["trained_trajectories"].toInt(), 2);
     QCOMPARE(show.json["test_trajectories"].toInt(), 1);
     QCOMPARE(show.json["training_stale"].toBool(), false);
@@ -128,6 +132,55 @@ void TestCliTrain::projectsThatCannotTrainAreRefused() {
     r = run({"train", copyOf(ready_, "every0"), "--every", "0"});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains("--every"), r.err.constData());
+}
+
+// Two trajectories in three shards (one part trains nothing): merged in any
+// order, the project file is the one a single run writes, byte for byte; a
+// missing, corrupt or foreign part is refused and the project kept.
+void TestCliTrain::shardsMergeToTheSingleRun() {
+    const QString single = copyOf(ready_, "single");
+    QCOMPARE(run({"train", single, "--json"}).exitCode, 0);
+    const QString project = copyOf(ready_, "sharded");
+    QStringList parts;
+    for (int k = 0; k < 3; ++k) {
+        const QString part = dir_.filePath(QString("part%1.sfproj").arg(k));
+        const Result r = run({"train", project, "--shard", QString("%1/3").arg(k), "--out", part, "--json"});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.json["shard"].toString(), QString("%1/3").arg(k));
+        QCOMPARE(r.json["trained_trajectories"].toInt(), k < 2 ? 1 : 0);
+        parts.append(part);
+    }
+    const QByteArray before = bytes(project);
+    const auto refused = [&](const QStringList& given, const char* reason) {
+        const Result r = run(QStringList{"merge", project} + given);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(reason), r.err.constData());
+        QCOMPARE(bytes(project), before);
+    };
+    refused({parts[0], parts[2]}, "shard 1 of 3 is missing");
+    refused({parts[0], parts[0], parts[1], parts[2]}, "are both shard 0/3");
+    refused({single}, "not a part of a sharded");
+    const QString corrupt = dir_.filePath("corrupt.sfproj");
+    {
+        QByteArray b = bytes(parts[1]);
+        b[b.size() / 2] = char(b[b.size() / 2] ^ 0x40);
+        QFile f(corrupt);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(b);
+    }
+    refused({parts[0], corrupt, parts[2]}, "corrupt.sfproj");
+    const QString other = copyOf(ready_, "other");
+    QCOMPARE(run({"grid", other, "--cells", "5", "--accurate-cells", "10", "--support", "bottom",
+                  "--youngs-modulus", "45000"}).exitCode, 0);
+    const Result foreign = run({"merge", other, parts[0], parts[1], parts[2]});
+    QCOMPARE(foreign.exitCode, 2);
+    QVERIFY2(foreign.err.contains("another set-up"), foreign.err.constData());
+
+    const Result merged = run({"merge", project, parts[2], parts[0], parts[1], "--json"});
+    QCOMPARE(merged.exitCode, 0);
+    QCOMPARE(merged.json["parts"].toInt(), 3);
+    QVERIFY(merged.json["stamps"].toInt() > 0);
+    QCOMPARE(bytes(project), bytes(single));
 }
 
 QTEST_GUILESS_MAIN(TestCliTrain)

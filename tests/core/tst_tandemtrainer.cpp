@@ -8,6 +8,7 @@
 #include "mesh/Voxeliser.h"
 #include "sim/fem/Supports.h"
 #include "mesh/OutwardNormals.h"
+#include "train/ShardMerge.h"
 #include "train/StampBaker.h"
 #include "train/TandemTrainer.h"
 #include "train/TrajectoryGenerator.h"
@@ -89,6 +90,7 @@ private slots:
     void trajectoryTrainedTwiceAddsNothing();
     void stampsReproduceTheirExamplesNearTheContact();
     void stampSettingsRebakeWithoutTraining();
+    void shardsMergeToTheWholeRun();
     void similarityRule();
     void failedFramesAreReportedAndKeptOut();
     void projectWithoutGridsIsRefused();
@@ -273,6 +275,47 @@ void TestTandemTrainer::stampSettingsRebakeWithoutTraining() {
     const TrainingRun same = trainProject(project_, options, 7, digestsOf(project_), &run.set, true, {}, nullptr);
     QCOMPARE(same.rebaked, 0);
     QVERIFY(same.set == run.set);
+}
+
+// Shards 0/3, 1/3 and 2/3 (one trajectory each) merge to the set one run
+// makes; a missing, duplicated, foreign or unfinished part is refused.
+void TestTandemTrainer::shardsMergeToTheWholeRun() {
+    std::vector<TrainingPart> parts;
+    for (int k = 0; k < 3; ++k) {
+        TrainingOptions options;
+        options.threads = 1;
+        options.shard = {k, 3};
+        const TrainingSet part = trainProject(project_, options, 7, digestsOf(project_), nullptr, false, {}, nullptr).set;
+        QCOMPARE(part.shardIndex, k);
+        QCOMPARE(part.shardCount, 3);
+        QCOMPARE(part.trajectories.size(), std::size_t(1));
+        parts.push_back({"part" + std::to_string(k), part});
+    }
+    // In any order of the parts.
+    std::vector<TrainingPart> shuffled = {parts[2], parts[0], parts[1]};
+    QVERIFY(mergeShards(project_, 7, digestsOf(project_), shuffled) == whole_);
+    auto refused = [&](const std::vector<TrainingPart>& p, std::uint64_t setup, const char* reason) {
+        try {
+            mergeShards(project_, setup, digestsOf(project_), p);
+        } catch (const InvalidParameter& e) {
+            QVERIFY2(QString(e.what()).contains(reason), e.what());
+            return;
+        }
+        QFAIL(reason);
+    };
+    refused({parts[0], parts[2]}, 7, "shard 1 of 3 is missing");
+    refused({parts[0], parts[1], parts[1], parts[2]}, 7, "are both shard 1/3");
+    refused(parts, 8, "another project or another set-up");
+    refused({{"whole", whole_}}, 7, "not a part of a sharded");
+    std::vector<TrainingPart> unfinished = parts;
+    unfinished[1].set.trajectories.clear();
+    refused(unfinished, 7, "no result for trajectory 'grid-02'");
+    std::vector<TrainingPart> otherRun = parts;
+    otherRun[2].set.every = 2;
+    refused(otherRun, 7, "another run");
+    std::vector<TrainingPart> extra = parts;
+    extra[0].set.trajectories.push_back(parts[1].set.trajectories[0]);
+    refused(extra, 7, "not its share");
 }
 
 void TestTandemTrainer::similarityRule() {

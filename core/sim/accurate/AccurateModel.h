@@ -65,6 +65,10 @@ struct SolveProgress {
 struct SolveControl {
     const std::atomic<bool>* cancel = nullptr;
     std::function<void(const SolveProgress&)> progress;
+    // Newton iterations the solve may take over all its load steps; past them
+    // it stops unconverged (overBudget). 0: no limit. An iteration count, not
+    // a time, so that what converges does not depend on the machine.
+    int iterationBudget = 0;
 };
 
 struct AccurateSolveStats {
@@ -78,6 +82,7 @@ struct AccurateSolveStats {
     int cgIterations = 0;        // preconditioned CG iterations on directions reusing a factor
     int loadSteps = 0;         // converged ones
     int loadHalvings = 0;
+    bool overBudget = false;   // stopped by SolveControl::iterationBudget
     double loadFraction = 0.0; // 1 when converged
     // Of the state returned, against the frame's full targets and loads: when
     // the solve failed, the kept state's distance from the frame's equilibrium.

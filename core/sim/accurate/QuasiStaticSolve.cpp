@@ -104,7 +104,7 @@ AccurateSolveStats AccurateModel::solve(const TandemTargets& targets, const Solv
             increment *= 2.0; // the halving was local: grow back
         } else {
             x_ = start_;
-            if (stats.cancelled || !scales || ++stats.loadHalvings > settings_.loadHalvings)
+            if (stats.cancelled || stats.overBudget || !scales || ++stats.loadHalvings > settings_.loadHalvings)
                 break; // a step with nothing to scale would only repeat itself
             increment *= 0.5;
         }
@@ -354,6 +354,10 @@ bool AccurateModel::newton(const SolveControl& control, AccurateSolveStats& stat
             return false;
         if (control.cancel && control.cancel->load()) {
             stats.cancelled = true;
+            return false;
+        }
+        if (control.iterationBudget > 0 && stats.newtonIterations >= control.iterationBudget) {
+            stats.overBudget = true;
             return false;
         }
         const int projectedBefore = stats.projectedIterations;
