@@ -9,6 +9,7 @@ STAMPFORGE_PACKAGES=(
   libopenblas0-pthread # its BLAS (Debian switches libblas.so.3 to it): 2-3x faster factors
   xvfb xauth libgl1-mesa-dri
   assimp-testmodels   # real-world meshes for the import tests
+  slurm-wlm munge     # a one-node cluster for the sharded-training test (tests/slurm)
 )
 
 stampforge_install_deps() {

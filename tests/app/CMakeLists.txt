@@ -54,3 +54,10 @@ stampforge_add_test(tst_trainingtools
   LIBS stampforge_gui
   LABEL app
   TIMEOUT 900)
+
+# Sharded training on a one-node Slurm cluster (skipped, and saying so, where
+# Slurm is not installed).
+add_test(NAME tst_slurm_training
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm/tst_slurm_training.sh $<TARGET_FILE:stampforge-cli>)
+set_tests_properties(tst_slurm_training PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 600
+  RUN_SERIAL TRUE)
