@@ -63,6 +63,7 @@ QJsonObject describe(const TrajectoryTraining& t, int kept, bool reused) {
                        {"examples", kept},
                        {"skipped_similar", t.skippedSimilar},
                        {"skipped_moving", t.skippedMoving},
+                       {"skipped_small", t.skippedSmall},
                        {"failed_frames", failed},
                        {"near_share", t.split.nearShare()},
                        {"detail_over_motion", t.split.detailOverMotion()},
@@ -149,7 +150,7 @@ int runTrain(const Args& argv) {
     for (std::size_t t = 0; t < run.set.trajectories.size(); ++t) {
         const TrajectoryTraining& r = run.set.trajectories[t];
         raw += int(r.examples.size());
-        skipped += r.skippedSimilar + r.skippedMoving;
+        skipped += r.skippedSimilar + r.skippedMoving + r.skippedSmall;
         failedFrames += int(r.failed.size());
         split += r.split;
         list.append(describe(r, keptPer[t], run.reused[t]));

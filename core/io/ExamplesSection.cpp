@@ -68,6 +68,8 @@ QCborMap trajectoryMap(const TrajectoryTraining& t, int skinVertices) {
                     {"detail_values", packInt16s(quantised.data(), quantised.size())}};
     if (t.abandonedAt >= 0)
         map.insert(QStringLiteral("abandoned_at"), t.abandonedAt);
+    if (t.skippedSmall > 0)
+        map.insert(QStringLiteral("skipped_small"), t.skippedSmall);
     return map;
 }
 
@@ -132,6 +134,8 @@ TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices
     t.solvedFrames = int(s.count("solved_frames", std::uint64_t(t.contactFrames)));
     t.skippedSimilar = int(s.count("skipped_similar", std::uint64_t(t.solvedFrames)));
     t.skippedMoving = int(s.count("skipped_moving", std::uint64_t(t.solvedFrames)));
+    if (s.has("skipped_small"))
+        t.skippedSmall = int(s.count("skipped_small", std::uint64_t(t.solvedFrames)));
     const std::uint64_t failed = s.count("failed_count", std::uint64_t(t.contactFrames - t.solvedFrames));
     const std::vector<int> failedFrames = readInts(s, "failed_frames", failed, 0, t.frames - 1);
     const std::vector<double> residuals = readDoubles(s, "failed_residuals", failed);

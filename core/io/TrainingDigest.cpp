@@ -48,7 +48,7 @@ std::uint64_t trainingSetupDigest(const Project& project, const TrainingOptions&
         hash.addData(packInts(t.data(), 3));
     addDoubles(hash, {double(options.every), options.detailTolerance, options.kineticRatio,
                       options.similarity.correlation, options.similarity.sizeRatio,
-                      options.similarity.contactDistance});
+                      options.similarity.contactDistance, options.similarity.smallestShare});
     if (options.frameIterations != 0) // absent from the digests of before the budget
         addDoubles(hash, {double(options.frameIterations)});
     return first64(hash);

@@ -10,7 +10,7 @@ bool similarStates(const TrainingExample& a, const TrainingExample& b, const Sim
     const double na = a.u.norm(), nb = b.u.norm();
     if (!(na > 0.0) || !(nb > 0.0))
         return !(na > 0.0) && !(nb > 0.0);
-    if (std::abs(nb / na - 1.0) > rule.sizeRatio)
+    if (std::max(na, nb) > (1.0 + rule.sizeRatio) * std::min(na, nb))
         return false;
     return a.u.dot(b.u) / (na * nb) >= rule.correlation;
 }

@@ -3,11 +3,17 @@
 // that adds nothing new is skipped. A state is like a kept example when
 //   - their coarse displacements point the same way: the correlation of the
 //     normalised u is at least `correlation`,
-//   - with a similar size: | |u| / |u_kept| - 1 | <= sizeRatio, and
+//   - with a similar size: the larger |u| is at most 1 + sizeRatio times the
+//     smaller, and
 //   - their contact points are within `contactDistance` of each other.
-// Within a trajectory the trainer skips frames like an example it kept
-// before; across trajectories selectExamples skips examples like one of an
-// earlier trajectory (in the project's order), so the selection does not
+// The run time scales an example's detail by |u| / |u_i| (method.md), so
+// states of one direction whose sizes differ by less than a factor 2 add
+// little: with these defaults a press keeps about 3 states (at a fifth, two
+// fifths and four fifths of its deepest, say), the paper's 119 examples from
+// about 40 interactions. Within a trajectory the trainer leaves out states
+// below `smallestShare` of its largest |u| and then those like a state kept
+// before them; across trajectories selectExamples skips examples like one of
+// an earlier trajectory (in the project's order), so the selection does not
 // depend on which trajectory finished first, and training a trajectory twice
 // adds nothing the second time.
 
@@ -18,8 +24,9 @@
 namespace sf {
 
 struct SimilarityRule {
-    double correlation = 0.999;
-    double sizeRatio = 0.02;
+    double correlation = 0.95;
+    double sizeRatio = 1.0;
+    double smallestShare = 0.2;
     double contactDistance = 0.0; // m; the trainer's default: a tenth of the tool radius
     bool operator==(const SimilarityRule&) const = default;
 };

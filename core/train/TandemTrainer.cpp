@@ -91,6 +91,8 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     control.cancel = cancel;
     control.iterationBudget = options_.frameIterations;
     int failedInRow = 0;
+    std::vector<TrainingExample> candidates; // the solved frames near rest, in frame order
+    double largest = 0.0;                    // their largest |u|
 
     TrajectoryTraining out;
     out.trajectory = trajectory.name;
@@ -100,7 +102,14 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     for (int f = 0; f < trajectory.frameCount(); ++f) {
         if (cancelled(cancel, abort))
             return std::nullopt;
+        auto tick = std::chrono::steady_clock::now();
+        const auto lap = [&tick](double& stage) {
+            const auto now = std::chrono::steady_clock::now();
+            stage += std::chrono::duration<double>(now - tick).count();
+            tick = now;
+        };
         const TandemFrame& frame = tandem.advanceCoarse(trajectory.poses[std::size_t(f)]);
+        lap(out.coarseSeconds);
         if (progress)
             progress({index, job.trajectoryIndex, f + 1, trajectory.frameCount(), false});
         if (frame.contactVertices.empty())
@@ -109,6 +118,7 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
         if (inContact++ % options_.every != 0)
             continue;
         tandem.solveAccurate(control);
+        lap(out.accurateSeconds);
         if (frame.accurate.cancelled)
             return std::nullopt;
         if (!frame.accurate.converged) {
@@ -140,11 +150,6 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
         example.u = model.positions() - x0;
         example.contactPoint = c;
         example.contactNormal = frame.coarse.contactNormal;
-        if (std::any_of(out.examples.begin(), out.examples.end(),
-                        [&](const TrainingExample& kept) { return similarStates(kept, example, similarity); })) {
-            ++out.skippedSimilar;
-            continue;
-        }
         std::vector<Eigen::Vector3d> kept;
         for (std::size_t j = 0; j < rest.size(); ++j)
             if (frame.detail[j].norm() > tolerance) {
@@ -152,8 +157,26 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
                 kept.push_back(frame.detail[j]);
             }
         example.detail.values = quantise(kept);
+        largest = std::max(largest, example.u.norm());
+        candidates.push_back(std::move(example));
+    }
+    // Once the trajectory is through, its largest state is known: the states
+    // well below it are left out (the run time scales larger ones down), and
+    // of the rest each one like a state kept before it.
+    for (TrainingExample& example : candidates) {
+        if (example.u.norm() < similarity.smallestShare * largest) {
+            ++out.skippedSmall;
+            continue;
+        }
+        if (std::any_of(out.examples.begin(), out.examples.end(),
+                        [&](const TrainingExample& k) { return similarStates(k, example, similarity); })) {
+            ++out.skippedSimilar;
+            continue;
+        }
+        auto tick = std::chrono::steady_clock::now();
         // Baked from the stored (quantised) detail, so that a re-bake gives the same stamp.
         out.stamps.push_back(baker.bake(example));
+        out.stampSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();
         out.examples.push_back(std::move(example));
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

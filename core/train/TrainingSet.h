@@ -75,14 +75,17 @@ struct TrajectoryTraining {
     int frames = 0, contactFrames = 0, solvedFrames = 0;
     int skippedSimilar = 0; // frames like an example kept before them
     int skippedMoving = 0;  // frames whose coarse model was far from rest
+    int skippedSmall = 0;   // frames whose |u| was well below the trajectory's largest
     std::vector<FailedFrame> failed;
     int abandonedAt = -1; // the frame after which it stopped: kAbandonAfterFailures failed in a row
     DetailSplit split;
-    double seconds = 0.0; // wall time to train it (not compared: it varies)
+    // Wall times (not compared, not saved: they vary): in all, and of its
+    // stages, the coarse steps, the accurate solves and the stamp baking.
+    double seconds = 0.0, coarseSeconds = 0.0, accurateSeconds = 0.0, stampSeconds = 0.0;
     bool operator==(const TrajectoryTraining& o) const {
         return trajectory == o.trajectory && digest == o.digest && examples == o.examples &&
                stamps == o.stamps && frames == o.frames && contactFrames == o.contactFrames && solvedFrames == o.solvedFrames &&
-               skippedSimilar == o.skippedSimilar && skippedMoving == o.skippedMoving &&
+               skippedSimilar == o.skippedSimilar && skippedMoving == o.skippedMoving && skippedSmall == o.skippedSmall &&
                failed == o.failed && abandonedAt == o.abandonedAt && split == o.split;
     }
 };

@@ -8,6 +8,7 @@
 #include "mesh/Voxeliser.h"
 #include "sim/fem/Supports.h"
 #include "mesh/OutwardNormals.h"
+#include "mesh/SurfaceRegion.h"
 #include "train/ShardMerge.h"
 #include "train/StampBaker.h"
 #include "train/TandemTrainer.h"
@@ -91,6 +92,7 @@ private slots:
     void stampsReproduceTheirExamplesNearTheContact();
     void stampSettingsRebakeWithoutTraining();
     void shardsMergeToTheWholeRun();
+    void smallStatesAreLeftOut();
     void similarityRule();
     void failedFramesAreReportedAndKeptOut();
     void projectWithoutGridsIsRefused();
@@ -104,13 +106,18 @@ void TestTandemTrainer::oneAndTwoThreadsGiveTheSameBits() {
     const TrainingSet& one = whole_;
     const TrainingSet two = trained(project_, 2);
     QCOMPARE(one.trajectories.size(), std::size_t(3)); // the test press is not trained
-    int examples = 0;
+    int examples = 0, small = 0;
     for (const TrajectoryTraining& t : one.trajectories) {
         QVERIFY(t.contactFrames > 0);
         QCOMPARE(t.solvedFrames + int(t.failed.size()), t.contactFrames);
         QVERIFY(t.contactFrames < t.frames); // the approach is stepped coarsely only
         examples += int(t.examples.size());
+        double largest = 0.0;
+        for (const TrainingExample& e : t.examples)
+            largest = std::max(largest, e.u.norm());
+        small += t.skippedSmall;
         for (const TrainingExample& e : t.examples) {
+            QVERIFY(e.u.norm() >= SimilarityRule{}.smallestShare * largest); // the small ones are left out
             QCOMPARE(e.u.size(), Eigen::Index(3 * project_.coarse->grid.nodeCount()));
             QVERIFY(e.kineticEnergy <= kKineticRatio.defaultValue * e.elasticEnergy);
             QVERIFY(std::is_sorted(e.detail.vertices.begin(), e.detail.vertices.end()));
@@ -121,6 +128,7 @@ void TestTandemTrainer::oneAndTwoThreadsGiveTheSameBits() {
               t.skippedMoving, t.split.nearShare(), t.split.detailOverMotion());
     }
     QVERIFY(examples > 3);
+    qInfo("%d frames left out as small", small);
     QVERIFY(one == two);
     // The stand-in digests are what each result records.
     QCOMPARE(one.setupDigest, std::uint64_t(7));
@@ -318,19 +326,64 @@ void TestTandemTrainer::shardsMergeToTheWholeRun() {
     refused(extra, 7, "not its share");
 }
 
+// A slow press: its first frames in contact are far smaller than its
+// deepest, and are left out; without the rule they are kept.
+void TestTandemTrainer::smallStatesAreLeftOut() {
+    Project slow = project_;
+    slow.trajectories.resize(1);
+    GeneratorSettings g;
+    g.toolRadius = 0.015;
+    g.depthFraction = 0.08;
+    g.frames = 80;
+    g.frameSeconds = slow.coarse->settings.timeStep;
+    std::string why;
+    slow.trajectories = gridTrajectories(slow.skin, UpAxis::PlusZ, *parseSurfaceRegion("up", why), 1, g);
+    TrainingOptions options;
+    options.threads = 1;
+    const TrajectoryTraining with =
+        trainProject(slow, options, 7, digestsOf(slow), nullptr, false, {}, nullptr).set.trajectories.at(0);
+    options.similarity.smallestShare = 0.0;
+    const TrajectoryTraining without =
+        trainProject(slow, options, 7, digestsOf(slow), nullptr, false, {}, nullptr).set.trajectories.at(0);
+    QVERIFY(with.skippedSmall > 0);
+    QCOMPARE(without.skippedSmall, 0);
+    QVERIFY(without.examples.size() > with.examples.size());
+    double largest = 0.0;
+    for (const TrainingExample& e : without.examples)
+        largest = std::max(largest, e.u.norm());
+    int small = 0;
+    for (const TrainingExample& e : without.examples)
+        small += e.u.norm() < 0.2 * largest;
+    QVERIFY(small > 0);
+    for (const TrainingExample& e : with.examples)
+        QVERIFY(e.u.norm() >= 0.2 * largest * (1 - 1e-12));
+}
+
 void TestTandemTrainer::similarityRule() {
     SimilarityRule rule;
     rule.contactDistance = 1e-3;
     Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(30, -1.0, 2.0);
     const Eigen::Vector3d c(0, 0, 1);
     const TrainingExample a = state(u, c);
-    QVERIFY(similarStates(a, state(1.01 * u, c), rule));                        // 1% larger
-    QVERIFY(!similarStates(a, state(1.05 * u, c), rule));                       // 5% larger
+    // Sizes within a factor 2 (the default), either way.
+    QVERIFY(similarStates(a, state(1.9 * u, c), rule));
+    QVERIFY(similarStates(state(1.9 * u, c), a, rule));
+    QVERIFY(similarStates(a, state(0.55 * u, c), rule));
+    QVERIFY(!similarStates(a, state(2.1 * u, c), rule));
+    QVERIFY(!similarStates(a, state(0.45 * u, c), rule));
     QVERIFY(!similarStates(a, state(u, c + Eigen::Vector3d(2e-3, 0, 0)), rule)); // elsewhere
     Eigen::VectorXd turned = u;
-    turned[0] += 0.3 * u.norm(); // another direction, about the same size
+    turned[0] += 0.4 * u.norm(); // another direction (correlation 0.93), the same size
     turned *= u.norm() / turned.norm();
+    QVERIFY(u.dot(turned) / (u.norm() * turned.norm()) < 0.95);
     QVERIFY(!similarStates(a, state(turned, c), rule));
+    Eigen::VectorXd close = u;
+    close[0] += 0.1 * u.norm(); // nearly the same direction (0.995)
+    QVERIFY(similarStates(a, state(close, c), rule));
+    SimilarityRule strict = rule; // the rule's own thresholds, not the defaults'
+    strict.sizeRatio = 0.02;
+    QVERIFY(similarStates(a, state(1.01 * u, c), strict));
+    QVERIFY(!similarStates(a, state(1.05 * u, c), strict));
     QVERIFY(!similarStates(a, state(-u, c), rule)); // the opposite press
     QVERIFY(similarStates(state(0 * u, c), state(0 * u, c), rule));
     QVERIFY(!similarStates(a, state(0 * u, c), rule));
