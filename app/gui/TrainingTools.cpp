@@ -15,6 +15,9 @@
 
 #include <QLocale>
 
+#include <algorithm>
+#include <limits>
+
 namespace sf::gui {
 namespace {
 
@@ -59,6 +62,8 @@ TrainingTools::TrainingTools(ProjectDocument* document, widgets::Viewport* viewp
             });
     connect(job_, &TrainingJob::finished, this, &TrainingTools::apply);
     connect(stamps_, &widgets::StampBrowser::stampSelected, this, &TrainingTools::showStamp);
+    connect(stamps_, &widgets::StampBrowser::coverageToggled, this, &TrainingTools::showCoverage);
+    connect(trajectories_, &widgets::TrajectoryPanel::frameShown, this, &TrainingTools::showTrajectoryFrame);
     connect(stamps_, &widgets::StampBrowser::editRequested, this,
             [this](const widgets::StampRef& s, const StampEdit& edit, const QString& what) {
                 document_->undoStack()->push(new EditStampCommand(document_, s.trajectory, s.example, edit,
@@ -282,8 +287,50 @@ void TrainingTools::apply(const TrainingJobResult& result) {
     emit trained(true);
 }
 
+// The coverage map: each skin vertex's distance to the nearest contact point
+// of a kept example, in mm (lighter: farther, where the set is thin).
+void TrainingTools::showCoverage(bool shown) {
+    const Project& p = document_->project();
+    if (!shown || !p.training) {
+        if (!stamps_->selected().valid())
+            viewport_->clearDetail();
+        return;
+    }
+    const std::vector<ExampleRef> kept = selectExamples(*p.training, similarityRuleFor(p, TrainingOptions{}));
+    if (kept.empty())
+        return;
+    std::vector<double> distance(p.skin.positions.size(), 0.0);
+    double largest = 0.0;
+    for (std::size_t j = 0; j < distance.size(); ++j) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const ExampleRef& r : kept)
+            nearest = std::min(nearest, (p.skin.positions[j] - p.training->trajectories[std::size_t(r.trajectory)]
+                                                                   .examples[std::size_t(r.example)].contactPoint)
+                                            .norm());
+        distance[j] = 1e3 * nearest;
+        largest = std::max(largest, distance[j]);
+    }
+    viewport_->setSkinHeatMap(distance, largest > 0.0 ? largest : 1.0, tr("Distance to a trained contact (mm)"));
+}
+
+// Playback: the tool where the trajectory has it in that frame.
+void TrainingTools::showTrajectoryFrame(int trajectory, int frame) {
+    const Project& p = document_->project();
+    if (trajectory < 0 || std::size_t(trajectory) >= p.trajectories.size())
+        return;
+    const Trajectory& t = p.trajectories[std::size_t(trajectory)];
+    if (frame < 0 || frame >= t.frameCount())
+        return;
+    const double radius = t.toolRadius > 0.0 ? t.toolRadius : p.probe.radiusFor(p.skin);
+    viewport_->setToolSphere(t.poses[std::size_t(frame)].position, radius, true);
+}
+
 void TrainingTools::showStamp(const widgets::StampRef& stamp) {
     const Project& p = document_->project();
+    if (!stamp.valid() && stamps_->coverageShown()) {
+        showCoverage(true);
+        return;
+    }
     if (!stamp.valid() || !p.training || std::size_t(stamp.trajectory) >= p.training->trajectories.size()) {
         viewport_->clearDetail();
         viewport_->setToolSphere(Eigen::Vector3d::Zero(), 0.0, false);

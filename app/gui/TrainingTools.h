@@ -54,6 +54,8 @@ private:
     void apply(const TrainingJobResult& result);
     void showTrainingRows();
     void showStamp(const widgets::StampRef& stamp);
+    void showCoverage(bool shown);
+    void showTrajectoryFrame(int trajectory, int frame);
     void refreshWorkflow();
 
     ProjectDocument* document_;

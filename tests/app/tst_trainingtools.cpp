@@ -2,7 +2,8 @@
 // dock (undoable), a tiny project trained from the Training dock with every
 // progress bar reaching 100%, the stamps listed in the Stamps dock, a stamp
 // selected drawing its detail on the skin (the image changes near its
-// contact point), a stamp edit undone, and a cancelled run keeping the
+// contact point), a stamp edit undone, the coverage map, a trajectory played
+// back (the tool moves along it), and a cancelled run keeping the
 // trajectories it finished.
 #include "../core/ShapeFixtures.h"
 
@@ -19,6 +20,9 @@
 #include "viewport/Viewport.h"
 
 #include <QComboBox>
+#include <QLabel>
+#include <QSlider>
+#include <QTreeWidget>
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QPushButton>
@@ -171,6 +175,40 @@ private slots:
         QCOMPARE(project().training->trajectories[std::size_t(chosen.trajectory)].examples.size(), examples - 1);
         window_->document()->undoStack()->undo();
         QCOMPARE(project().training->trajectories[std::size_t(chosen.trajectory)].examples.size(), examples);
+
+        // The coverage map: the skin coloured by the distance to the trained contacts.
+        list->setCurrentRow(-1);
+        QVERIFY(!stamps()->selected().valid());
+        QVERIFY(!view->heatMapShown());
+        stamps()->setCoverageShown(true);
+        QVERIFY(view->heatMapShown());
+        stamps()->setCoverageShown(false);
+        QVERIFY(!view->heatMapShown());
+
+        // Playback: the tool where the trajectory has it.
+        auto* paths_list = paths()->findChild<QTreeWidget*>("trajectoryList");
+        paths_list->setCurrentItem(paths_list->topLevelItem(0));
+        auto* timeline = paths()->findChild<QSlider*>("trajectoryTimeline");
+        QCOMPARE(timeline->maximum(), 23);
+        const Trajectory& played = project().trajectories[0];
+        timeline->setValue(5); // coming down, clear of the skin
+        const QImage early = view->grabFramebuffer();
+        timeline->setValue(12); // pressed in
+        const QImage deep = view->grabFramebuffer();
+        const std::optional<QPointF> tool = view->projectToWidget(played.poses[12].position);
+        QVERIFY(tool);
+        int moved = 0;
+        for (int dy = -10; dy <= 10; ++dy)
+            for (int dx = -10; dx <= 10; ++dx) {
+                const QPoint p(int(tool->x() * ratio) + dx, int(tool->y() * ratio) + dy);
+                if (deep.rect().contains(p) && early.pixel(p) != deep.pixel(p))
+                    ++moved;
+            }
+        QVERIFY2(moved > 20, qPrintable(QString::number(moved)));
+        QCOMPARE(paths()->findChild<QLabel*>("trajectoryFrame")->text(), QString("13 / 24"));
+        paths()->setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(!paths()->playing(), 5000); // plays to the end and stops
+        QCOMPARE(timeline->value(), 23);
 
         // Saved and opened again: the same trained data.
         const QString saved = dir_.filePath("trained.sfproj");

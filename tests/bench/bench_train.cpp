@@ -130,6 +130,6 @@ int main(int argc, char** argv) {
     if (which != "wedge")
         run({"meniscus", sceneProject(ellipsoid(40, 80, {0.02, 0.015, 0.008}), 6, GeneratedMove::Press, count, 150)});
     if (which != "meniscus")
-        run({"wedge", sceneProject(wedge(60, 120), 7, GeneratedMove::Slide, count, 150)});
+        run({"wedge", sceneProject(wedge(60, 120), 9, GeneratedMove::Slide, count, 150)});
     return 0;
 }

@@ -58,6 +58,11 @@ StampBrowser::StampBrowser(QWidget* parent) : QWidget(parent) {
     region_->setToolTip(tr("Only the stamps whose contact point lies in this region: up, all, "
                            "box:X0,Y0,Z0,X1,Y1,Z1 or facing:NX,NY,NZ,COS"));
     filters->addRow(tr("Region"), region_);
+    coverage_ = new QCheckBox(tr("Coverage map"), this);
+    coverage_->setObjectName("stampCoverage");
+    coverage_->setToolTip(tr("Colour the skin by its distance to the nearest trained contact point: "
+                             "light where the training set is thin and trajectories should be added"));
+    filters->addRow(coverage_);
     legend_ = new QLabel(this);
     legend_->setObjectName("stampLegend");
     legend_->setToolTip(tr("The detail along each stamp's normal: blue in, red out; one scale for all"));
@@ -106,6 +111,7 @@ StampBrowser::StampBrowser(QWidget* parent) : QWidget(parent) {
     delete_->setToolTip(tr("Remove the example and its stamp from the trained data (undoable)"));
     column->addWidget(delete_);
 
+    connect(coverage_, &QCheckBox::toggled, this, &StampBrowser::coverageToggled);
     connect(sort_, &QComboBox::currentIndexChanged, this, &StampBrowser::rebuild);
     connect(trajectory_, &QComboBox::currentIndexChanged, this, &StampBrowser::rebuild);
     connect(minimum_, &QDoubleSpinBox::editingFinished, this, &StampBrowser::rebuild);
@@ -221,6 +227,10 @@ void StampBrowser::select(const StampRef& stamp) {
 }
 
 int StampBrowser::listedCount() const { return list_->count(); }
+
+bool StampBrowser::coverageShown() const { return coverage_->isChecked(); }
+
+void StampBrowser::setCoverageShown(bool shown) { coverage_->setChecked(shown); }
 
 void StampBrowser::showEditor() {
     const StampRef ref = selected();

@@ -44,11 +44,15 @@ public:
     int listedCount() const;
     // The scale the thumbnails share (m): the largest normal displacement listed.
     double sharedScale() const { return scale_; }
+    bool coverageShown() const;
+    void setCoverageShown(bool shown);
 
 signals:
     void stampSelected(const sf::widgets::StampRef& stamp);
     void editRequested(const sf::widgets::StampRef& stamp, const sf::StampEdit& edit, const QString& what);
     void deleteRequested(const sf::widgets::StampRef& stamp);
+    // The coverage map asked for (or no longer).
+    void coverageToggled(bool shown);
 
 private:
     void rebuild();
@@ -70,6 +74,7 @@ private:
     QDoubleSpinBox* crop_;
     QCheckBox* enabled_;
     QPushButton* delete_;
+    QCheckBox* coverage_;
 };
 
 } // namespace sf::widgets

@@ -9,9 +9,16 @@
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QLabel>
+#include <QSlider>
 #include <QSpinBox>
+#include <QStyle>
+#include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace sf::widgets {
 namespace {
@@ -48,6 +55,28 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
     rowButtons->addWidget(remove_);
     rowButtons->addWidget(toggleRole_);
     column->addLayout(rowButtons);
+    // Playback: the tool along the selected trajectory, at its own pace.
+    auto* playback = new QHBoxLayout;
+    play_ = new QToolButton(this);
+    play_->setObjectName("playTrajectory");
+    play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+    play_->setToolTip(tr("Play the selected trajectory in the viewport (the tool moves along it)"));
+    step_ = new QToolButton(this);
+    step_->setObjectName("stepTrajectory");
+    step_->setIcon(style()->standardIcon(QStyle::SP_MediaSkipForward));
+    step_->setToolTip(tr("One frame on"));
+    timeline_ = new QSlider(Qt::Horizontal, this);
+    timeline_->setObjectName("trajectoryTimeline");
+    timeline_->setToolTip(tr("Drag to move the tool along the selected trajectory"));
+    frameText_ = new QLabel(this);
+    frameText_->setObjectName("trajectoryFrame");
+    frameText_->setMinimumWidth(90);
+    playback->addWidget(play_);
+    playback->addWidget(step_);
+    playback->addWidget(timeline_, 1);
+    playback->addWidget(frameText_);
+    column->addLayout(playback);
+    player_ = new QTimer(this);
 
     auto* form = new QFormLayout;
     column->addLayout(form);
@@ -116,17 +145,70 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
             emit roleToggled(currentTrajectory());
     });
     connect(list_, &QTreeWidget::currentItemChanged, this, [this] {
+        setPlaying(false);
         updateButtons();
+        updateTimeline();
         emit trajectorySelected(currentTrajectory());
     });
+    connect(timeline_, &QSlider::valueChanged, this, [this](int frame) {
+        const int t = currentTrajectory();
+        if (t < 0)
+            return;
+        frameText_->setText(tr("%1 / %2").arg(frame + 1).arg(trajectoryFrames_[std::size_t(t)]));
+        emit frameShown(t, frame);
+    });
+    connect(play_, &QToolButton::clicked, this, [this] { setPlaying(!playing()); });
+    connect(step_, &QToolButton::clicked, this, [this] {
+        setPlaying(false);
+        timeline_->setValue(std::min(timeline_->maximum(), timeline_->value() + 1));
+    });
+    connect(player_, &QTimer::timeout, this, [this] {
+        if (timeline_->value() >= timeline_->maximum())
+            setPlaying(false);
+        else
+            timeline_->setValue(timeline_->value() + 1);
+    });
     updateButtons();
+    updateTimeline();
+}
+
+int TrajectoryPanel::playbackFrame() const { return timeline_->value(); }
+
+bool TrajectoryPanel::playing() const { return player_->isActive(); }
+
+void TrajectoryPanel::setPlaying(bool playing) {
+    const int t = currentTrajectory();
+    if (playing && t >= 0) {
+        if (timeline_->value() >= timeline_->maximum())
+            timeline_->setValue(0);
+        player_->start(std::max(1, int(1000.0 * trajectoryFrameSeconds_[std::size_t(t)])));
+    } else {
+        player_->stop();
+    }
+    play_->setIcon(style()->standardIcon(player_->isActive() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+}
+
+void TrajectoryPanel::updateTimeline() {
+    const int t = currentTrajectory();
+    const bool has = t >= 0 && trajectoryFrames_[std::size_t(t)] > 0;
+    const QSignalBlocker block(timeline_);
+    timeline_->setRange(0, has ? trajectoryFrames_[std::size_t(t)] - 1 : 0);
+    timeline_->setValue(0);
+    for (QWidget* w : std::initializer_list<QWidget*>{timeline_, play_, step_})
+        w->setEnabled(has);
+    frameText_->setText(has ? tr("1 / %1").arg(trajectoryFrames_[std::size_t(t)]) : QString());
 }
 
 void TrajectoryPanel::showTrajectories(const std::vector<Trajectory>& trajectories) {
     const int current = currentTrajectory();
     const QSignalBlocker block(list_);
     list_->clear();
+    setPlaying(false);
+    trajectoryFrames_.clear();
+    trajectoryFrameSeconds_.clear();
     for (const Trajectory& t : trajectories) {
+        trajectoryFrames_.push_back(t.frameCount());
+        trajectoryFrameSeconds_.push_back(t.frameSeconds);
         auto* item = new QTreeWidgetItem(list_);
         item->setText(0, QString::fromStdString(t.name));
         item->setText(1, t.role == TrajectoryRole::Test ? tr("test") : tr("training"));
@@ -137,6 +219,7 @@ void TrajectoryPanel::showTrajectories(const std::vector<Trajectory>& trajectori
     if (current >= 0 && current < list_->topLevelItemCount())
         list_->setCurrentItem(list_->topLevelItem(current));
     updateButtons();
+    updateTimeline();
 }
 
 int TrajectoryPanel::currentTrajectory() const {

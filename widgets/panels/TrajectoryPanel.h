@@ -14,9 +14,13 @@
 
 class QCheckBox;
 class QComboBox;
+class QLabel;
 class QLineEdit;
 class QPushButton;
+class QSlider;
 class QSpinBox;
+class QTimer;
+class QToolButton;
 class QTreeWidget;
 
 namespace sf::widgets {
@@ -43,6 +47,10 @@ public:
     // The selected trajectory's index, or -1.
     int currentTrajectory() const;
     GenerateRequest request() const;
+    // Playback of the selected trajectory: the frame on the timeline.
+    int playbackFrame() const;
+    bool playing() const;
+    void setPlaying(bool playing);
 
 signals:
     void generateRequested(const sf::widgets::GenerateRequest& request);
@@ -50,9 +58,12 @@ signals:
     // Training to test or back.
     void roleToggled(int index);
     void trajectorySelected(int index);
+    // The timeline moved (scrubbed, stepped or played) to `frame` of trajectory `index`.
+    void frameShown(int index, int frame);
 
 private:
     void updateButtons();
+    void updateTimeline();
 
     QTreeWidget* list_;
     QPushButton* remove_;
@@ -66,6 +77,13 @@ private:
     QSpinBox* frames_;
     QCheckBox* test_;
     QPushButton* generate_;
+    QSlider* timeline_;
+    QToolButton* play_;
+    QToolButton* step_;
+    QLabel* frameText_;
+    QTimer* player_;
+    std::vector<int> trajectoryFrames_;          // per trajectory
+    std::vector<double> trajectoryFrameSeconds_; // per trajectory
 };
 
 } // namespace sf::widgets
