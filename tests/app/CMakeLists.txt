@@ -50,7 +50,7 @@ stampforge_add_test(tst_importfuzz SOURCES tst_importfuzz.cpp ../core/MeshFixtur
 add_dependencies(tst_importfuzz stampforge-cli)
 
 stampforge_add_test(tst_trainingtools
-  SOURCES tst_trainingtools.cpp ../core/ShapeFixtures.cpp
+  SOURCES tst_trainingtools.cpp ../core/ShapeFixtures.cpp ../core/TrainingFixtures.cpp
   LIBS stampforge_gui
   LABEL app
   TIMEOUT 900)

@@ -6,17 +6,16 @@
 // back (the tool moves along it), and a cancelled run keeping the
 // trajectories it finished.
 #include "../core/ShapeFixtures.h"
+#include "../core/TrainingFixtures.h"
 
 #include "MainWindow.h"
 #include "ProjectDocument.h"
 #include "TrainingTools.h"
 
 #include "io/ProjectFile.h"
-#include "mesh/Voxeliser.h"
 #include "panels/StampBrowser.h"
 #include "panels/TrainingPanel.h"
 #include "panels/TrajectoryPanel.h"
-#include "sim/fem/Supports.h"
 #include "viewport/Viewport.h"
 
 #include <QComboBox>
@@ -39,25 +38,8 @@ namespace {
 // A 5 cm ball held at its bottom, 4 coarse cells across, the accurate grid
 // twice as fine (as the trainer's own test).
 Project ballProject() {
-    Project p;
+    Project p = test::heldProject(test::icosphere(2, 0.05), 4);
     p.name = "ball";
-    p.skin = test::icosphere(2, 0.05);
-    p.skinSource = {"ball.obj", "obj", {}};
-    HexGridOptions options;
-    options.cellsAlongLongestAxis = 4;
-    CoarseSetup coarse;
-    coarse.gridOptions = options;
-    coarse.grid = buildHexGrid(p.skin, options).grid;
-    coarse.supports = {bottomSupport()};
-    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
-    AccurateSetup accurate;
-    accurate.gridOptions = options;
-    accurate.gridOptions.cellsAlongLongestAxis = 8;
-    accurate.grid = buildNestedHexGrid(p.skin, coarse.grid, 2, options).grid;
-    accurate.settings.fixedNodes = heldNodes(accurate.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
-    accurate.settings.material = coarse.settings.material;
-    p.coarse = coarse;
-    p.accurate = accurate;
     p.probe.radius = 0.015;
     return p;
 }

@@ -10,10 +10,9 @@
 // (coarse steps, accurate solves, stamp baking), and what the examples and
 // stamps take in the project file.
 #include "../core/ShapeFixtures.h"
+#include "../core/TrainingFixtures.h"
 #include "io/ProjectSections.h"
 #include "io/TrainingDigest.h"
-#include "mesh/Voxeliser.h"
-#include "sim/fem/Supports.h"
 #include "train/ExampleSelection.h"
 #include "train/TandemTrainer.h"
 #include "train/TrajectoryGenerator.h"
@@ -52,30 +51,13 @@ IndexedMesh wedge(int rings, int segments) {
 }
 
 Project sceneProject(IndexedMesh skin, int coarseCells, GeneratedMove move, int trajectories, int frames) {
-    Project p;
-    p.name = "bench";
-    p.skin = std::move(skin);
-    HexGridOptions options;
-    options.cellsAlongLongestAxis = coarseCells;
-    CoarseSetup coarse;
-    coarse.gridOptions = options;
-    coarse.grid = buildHexGrid(p.skin, options).grid;
-    coarse.supports = {bottomSupport()};
-    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
-    AccurateSetup accurate;
-    accurate.gridOptions = options;
-    accurate.gridOptions.cellsAlongLongestAxis = 2 * coarseCells;
-    accurate.grid = buildNestedHexGrid(p.skin, coarse.grid, 2, options).grid;
-    accurate.settings.fixedNodes = heldNodes(accurate.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
-    accurate.settings.material = coarse.settings.material;
-    p.coarse = coarse;
-    p.accurate = accurate;
+    Project p = test::heldProject(std::move(skin), coarseCells);
     GeneratorSettings g;
     g.move = move;
     g.toolRadius = p.probe.radiusFor(p.skin) * 0.5;
     g.depthFraction = 0.15;
     g.frames = frames;
-    g.frameSeconds = coarse.settings.timeStep;
+    g.frameSeconds = p.coarse->settings.timeStep;
     std::string why;
     p.trajectories = gridTrajectories(p.skin, UpAxis::PlusZ, *parseSurfaceRegion("up", why), trajectories, g);
     p.probe.radius = g.toolRadius;
@@ -130,6 +112,6 @@ int main(int argc, char** argv) {
     if (which != "wedge")
         run({"meniscus", sceneProject(ellipsoid(40, 80, {0.02, 0.015, 0.008}), 6, GeneratedMove::Press, count, 150)});
     if (which != "meniscus")
-        run({"wedge", sceneProject(wedge(60, 120), 9, GeneratedMove::Slide, count, 150)});
+        run({"wedge", sceneProject(wedge(60, 120), 8, GeneratedMove::Slide, count, 150)});
     return 0;
 }

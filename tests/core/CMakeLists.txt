@@ -20,7 +20,7 @@ stampforge_add_test(tst_accuratesolver SOURCES tst_accuratesolver.cpp Allocation
 stampforge_add_test(tst_accuratelocking SOURCES tst_accuratelocking.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_accuratestage SOURCES tst_accuratestage.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_tandem SOURCES tst_tandem.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core)
-stampforge_add_test(tst_tandemtrainer SOURCES tst_tandemtrainer.cpp ShapeFixtures.cpp LIBS stampforge_core LABEL core TIMEOUT 600)
+stampforge_add_test(tst_tandemtrainer SOURCES tst_tandemtrainer.cpp ShapeFixtures.cpp TrainingFixtures.cpp LIBS stampforge_core LABEL core TIMEOUT 600)
 stampforge_add_test(tst_accuratecoarseagreement SOURCES tst_accuratecoarseagreement.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_upaxis
   SOURCES tst_upaxis.cpp MeshFixtures.cpp ShapeFixtures.cpp

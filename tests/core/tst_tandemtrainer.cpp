@@ -4,6 +4,7 @@
 // skip rules, failed frames kept apart from the converged ones, and frames
 // without contact stepped coarsely only.
 #include "ShapeFixtures.h"
+#include "TrainingFixtures.h"
 #include "common/Error.h"
 #include "mesh/Voxeliser.h"
 #include "sim/fem/Supports.h"
@@ -26,27 +27,13 @@ namespace {
 // twice as fine; three slow presses at points spread over its top, and a
 // test press that must not be trained.
 Project ballProject() {
-    Project p;
-    p.skin = test::icosphere(2, 0.05);
-    HexGridOptions options;
-    options.cellsAlongLongestAxis = 4;
-    CoarseSetup coarse;
-    coarse.gridOptions = options;
-    coarse.grid = buildHexGrid(p.skin, options).grid;
-    coarse.supports = {bottomSupport()};
-    coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
-    AccurateSetup accurate;
-    accurate.grid = buildNestedHexGrid(p.skin, coarse.grid, 2, options).grid;
-    accurate.settings.fixedNodes = heldNodes(accurate.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
-    accurate.settings.material = coarse.settings.material;
-    p.coarse = coarse;
-    p.accurate = accurate;
+    Project p = test::heldProject(test::icosphere(2, 0.05), 4);
     p.probe.radius = 0.015;
     GeneratorSettings g;
     g.toolRadius = 0.015;
     g.depthFraction = 0.08;
     g.frames = 24;
-    g.frameSeconds = coarse.settings.timeStep;
+    g.frameSeconds = p.coarse->settings.timeStep;
     std::string why;
     p.trajectories = gridTrajectories(p.skin, UpAxis::PlusZ, *parseSurfaceRegion("up", why), 3, g);
     Trajectory held = p.trajectories.front();
