@@ -53,6 +53,10 @@ TrainingTools::TrainingTools(ProjectDocument* document, widgets::Viewport* viewp
     });
     connect(training_, &widgets::TrainingPanel::startRequested, this, &TrainingTools::startTraining);
     connect(training_, &widgets::TrainingPanel::cancelRequested, this, &TrainingTools::cancelTraining);
+    connect(training_, &widgets::TrainingPanel::discardRequested, this, [this] {
+        if (document_->project().training && !job_->running())
+            document_->undoStack()->push(new SetTrainingCommand(document_, std::nullopt, tr("Discard trained data")));
+    });
     connect(job_, &TrainingJob::progressed, this,
             [this] {
                 std::vector<int> done;
@@ -118,6 +122,7 @@ void TrainingTools::refresh() {
         summary = tr("Not trained yet.");
     }
     training_->showSummary(summary);
+    training_->setDiscardable(has && p.training.has_value());
     training_->setEnabled(has);
     refreshWorkflow();
 }

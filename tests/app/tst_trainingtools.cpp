@@ -196,6 +196,15 @@ private slots:
         const QString saved = dir_.filePath("trained.sfproj");
         QVERIFY(window_->saveProjectAs(saved));
         QVERIFY(loadProject(saved.toStdString()).training == project().training);
+
+        // Discarded, and back with undo.
+        const TrainingSet trainedSet = *project().training;
+        QTest::mouseClick(panel()->findChild<QPushButton*>("discardTraining"), Qt::LeftButton);
+        QVERIFY(!project().training);
+        QCOMPARE(stamps()->listedCount(), 0);
+        QVERIFY(!panel()->findChild<QPushButton*>("discardTraining")->isEnabled());
+        window_->document()->undoStack()->undo();
+        QVERIFY(project().training == trainedSet);
     }
 
     void cancelKeepsFinishedTrajectories() {

@@ -81,9 +81,16 @@ TrainingPanel::TrainingPanel(QWidget* parent) : QWidget(parent) {
     summary_->setObjectName("trainingSummary");
     summary_->setWordWrap(true);
     column->addWidget(summary_);
+    discard_ = new QPushButton(tr("Discard Trained Data"), this);
+    discard_->setObjectName("discardTraining");
+    discard_->setToolTip(tr("Remove the examples and stamps from the project (undoable), say when "
+                            "they are stale and will not be trained again"));
+    discard_->setEnabled(false);
+    column->addWidget(discard_);
     column->addStretch();
     connect(start_, &QPushButton::clicked, this, &TrainingPanel::startRequested);
     connect(cancel_, &QPushButton::clicked, this, &TrainingPanel::cancelRequested);
+    connect(discard_, &QPushButton::clicked, this, &TrainingPanel::discardRequested);
     setRunning(false);
 }
 
@@ -127,11 +134,15 @@ void TrainingPanel::setRunning(bool running) {
     threads_->setEnabled(!running);
     every_->setEnabled(!running);
     resume_->setEnabled(!running);
+    if (running)
+        discard_->setEnabled(false);
 }
 
 bool TrainingPanel::running() const { return cancel_->isEnabled(); }
 
 void TrainingPanel::showSummary(const QString& text) { summary_->setText(text); }
+
+void TrainingPanel::setDiscardable(bool discardable) { discard_->setEnabled(discardable && !running()); }
 
 QString TrainingPanel::summary() const { return summary_->text(); }
 

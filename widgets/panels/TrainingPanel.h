@@ -31,6 +31,8 @@ public:
     void setRunning(bool running);
     bool running() const;
     void showSummary(const QString& text);
+    // Whether there is trained data to discard.
+    void setDiscardable(bool discardable);
     QString summary() const;
 
     TrainingOptions options() const;
@@ -42,6 +44,7 @@ public:
 signals:
     void startRequested();
     void cancelRequested();
+    void discardRequested();
 
 private:
     QSpinBox* threads_;
@@ -49,6 +52,7 @@ private:
     QCheckBox* resume_;
     QPushButton* start_;
     QPushButton* cancel_;
+    QPushButton* discard_;
     QProgressBar* overall_;
     QTreeWidget* rows_;
     std::vector<QProgressBar*> bars_;
