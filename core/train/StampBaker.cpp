@@ -62,13 +62,17 @@ void fillHoles(std::vector<Eigen::Vector3d>& values, const std::vector<bool>& co
 
 } // namespace
 
-StampBaker::StampBaker(const IndexedMesh& skin, const StampSettings& settings, double toolRadius)
-    : skin_(skin), normals_(outwardVertexNormals(skin)), settings_(settings),
-      radius_(settings.radius > 0.0 ? settings.radius : kStampRadii * toolRadius) {
+void checkStampSettings(const StampSettings& settings) {
     kStampRadius.check(settings.radius);
     kStampSamples.check(settings.samples);
     if (settings.samples == 1)
         throw InvalidParameter(kStampSamples.key, "1 is too few: a chart needs at least 2 samples a side");
+}
+
+StampBaker::StampBaker(const IndexedMesh& skin, const StampSettings& settings, double toolRadius)
+    : skin_(skin), normals_(outwardVertexNormals(skin)), settings_(settings),
+      radius_(settings.radius > 0.0 ? settings.radius : kStampRadii * toolRadius) {
+    checkStampSettings(settings);
     if (!(radius_ > 0.0))
         throw InvalidParameter(kStampRadius.key, "the stamp radius must be positive");
 }

@@ -22,6 +22,10 @@ namespace sf {
 // The least cosine between a vertex's normal and the chart's for it to belong.
 inline constexpr double kChartNormalAgreement = 0.5;
 
+// Throws InvalidParameter for stamp settings out of range (a radius below 0,
+// samples outside [0, 256] or 1).
+void checkStampSettings(const StampSettings& settings);
+
 class StampBaker {
 public:
     // `toolRadius` gives the default radius (settings.radius 0).

@@ -46,7 +46,7 @@ TandemTrainer::TandemTrainer(const Project& project, const TrainingOptions& opti
         options.shard.index >= options.shard.count)
         throw InvalidParameter("shard", std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count) +
                                             " is not a share: K/N needs 0 <= K < N <= " + std::to_string(kMaxShards));
-    StampBaker(project.skin, options.stamps, project.probe.radiusFor(project.skin)); // checks the settings
+    checkStampSettings(options.stamps);
 }
 
 void rebakeStamps(const Project& project, const StampSettings& settings, TrajectoryTraining& training) {
