@@ -96,21 +96,12 @@ Trajectory fromTrack(const CliArgs& args, double frameSeconds, double toolRadius
         keyframed ? args.choice(kInterpolation, kInterpolation.defaultValue) : int(Interpolation::Linear);
     if (!keyframed && args.value("interpolation"))
         throw UsageError{"trajectory: --interpolation is for --keyframes (a tool track is resampled linearly)"};
-    KeyframeTrack track = readToolTrackCsv(file, Interpolation(interpolation));
-    Trajectory t;
+    Trajectory t = trajectoryFromTrack(readToolTrackCsv(file, Interpolation(interpolation)), frameSeconds,
+                                       keyframed ? TrajectorySource::Keyframes : TrajectorySource::Imported);
     t.name = args.value("name").value_or(QFileInfo(QString::fromStdString(file)).completeBaseName().toStdString());
-    t.frameSeconds = frameSeconds;
     t.toolRadius = toolRadius;
     t.role = role;
-    t.poses = sampleKeyframes(track, frameSeconds);
-    const std::string base = QFileInfo(QString::fromStdString(file)).fileName().toStdString();
-    t.sourceDetail = base + ", " + std::to_string(track.keyframes.size()) + " rows";
-    if (keyframed) {
-        t.source = TrajectorySource::Keyframes;
-        t.keyframes = std::move(track);
-    } else {
-        t.source = TrajectorySource::Imported;
-    }
+    t.sourceDetail = QFileInfo(QString::fromStdString(file)).fileName().toStdString() + ", " + t.sourceDetail;
     return t;
 }
 

@@ -34,6 +34,17 @@ std::string uniqueTrajectoryName(const std::vector<Trajectory>& existing, const 
             return name;
 }
 
+Trajectory trajectoryFromTrack(KeyframeTrack track, double frameSeconds, TrajectorySource source) {
+    Trajectory t;
+    t.frameSeconds = frameSeconds;
+    t.poses = sampleKeyframes(track, frameSeconds);
+    t.source = source;
+    t.sourceDetail = std::to_string(track.keyframes.size()) + " rows";
+    if (source == TrajectorySource::Keyframes)
+        t.keyframes = std::move(track);
+    return t;
+}
+
 Trajectory lineTrajectory(const Eigen::Vector3d& from, const Eigen::Vector3d& to, int frames) {
     if (frames < 2)
         throw InvalidParameter("frames", std::to_string(frames) + " is too few: a line needs >= 2");

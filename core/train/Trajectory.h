@@ -64,6 +64,11 @@ struct Trajectory {
 // or `wanted-2`, `wanted-3`, ...
 std::string uniqueTrajectoryName(const std::vector<Trajectory>& existing, const std::string& wanted);
 
+// The poses of a keyframe track sampled at `frameSeconds` (sampleKeyframes).
+// `source` is Keyframes (the track is kept, to be edited again) or Imported (a
+// recorded tool track: only its poses are kept). The track must be valid.
+Trajectory trajectoryFromTrack(KeyframeTrack track, double frameSeconds, TrajectorySource source);
+
 // From `from` to `to` in `frames` poses, at constant speed (frames >= 2).
 Trajectory lineTrajectory(const Eigen::Vector3d& from, const Eigen::Vector3d& to, int frames);
 
