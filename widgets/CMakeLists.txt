@@ -10,6 +10,7 @@ add_library(stampforge_widgets STATIC
   viewport/SceneStyle.cpp
   viewport/SkinPicking.cpp
   viewport/ToolSphere.cpp
+  viewport/LineOverlay.cpp
   viewport/DetailOverlay.cpp
   viewport/ColourLegend.cpp
   viewport/SequentialColours.cpp

@@ -13,6 +13,7 @@
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vtkCamera.h>
@@ -166,6 +167,8 @@ void Viewport::Impl::syncSize() {
     fitPending = fitPending || (fitted && skinLoaded);
     frameTimeText->GetTextProperty()->SetFontSize(static_cast<int>(13 * ratio));
     for (GridOverlay* overlay : {&grid, &accurateGrid, &stiffnessRegions})
+        overlay->setPixelRatio(ratio);
+    for (LineOverlay* overlay : {&trajectoryPath, &pathPreview, &glyphs})
         overlay->setPixelRatio(ratio);
     // A square corner of fixed size in logical pixels, whatever the window's size.
     const double side = kAxesSide * ratio;
@@ -352,6 +355,8 @@ const ColourLegend* Viewport::legend() const {
 
 void Viewport::clearSkin() {
     d->detail.clear();
+    for (LineOverlay* overlay : {&d->trajectoryPath, &d->pathPreview, &d->glyphs})
+        overlay->clear();
     d->legend->hide();
     d->renderer->RemoveActor(d->skinActor);
     d->skin->Initialize();
@@ -459,6 +464,46 @@ void Viewport::setHeatMapVisible(bool visible) {
     d->legend->setVisible(visible && d->detail.heatMapShown());
     update();
 }
+
+namespace {
+
+// A warm yellow for the path the tool follows, pink for the paths a generator
+// would add: apart from the cyan grid, the orange supports, the blue tool and the clay.
+constexpr std::array<unsigned char, 3> kPathColour{255, 214, 64};
+constexpr std::array<unsigned char, 3> kPreviewColour{255, 90, 170};
+constexpr std::array<std::array<unsigned char, 3>, 3> kAxisColours{{{235, 70, 60}, {80, 200, 90}, {70, 130, 255}}};
+
+} // namespace
+
+void Viewport::setTrajectoryPath(const std::vector<Eigen::Vector3d>& centres) {
+    d->trajectoryPath.set({LineStrip{centres, kPathColour}});
+    update();
+}
+
+void Viewport::setPathPreview(const std::vector<std::vector<Eigen::Vector3d>>& paths) {
+    std::vector<LineStrip> strips;
+    strips.reserve(paths.size());
+    for (const std::vector<Eigen::Vector3d>& path : paths)
+        strips.push_back({path, kPreviewColour});
+    d->pathPreview.set(strips);
+    update();
+}
+
+bool Viewport::trajectoryPathShown() const { return d->trajectoryPath.stripCount() > 0; }
+
+int Viewport::pathPreviewCount() const { return d->pathPreview.stripCount(); }
+
+void Viewport::setFrameGlyphs(const std::vector<FrameGlyph>& glyphs) {
+    std::vector<LineStrip> strips;
+    strips.reserve(3 * glyphs.size());
+    for (const FrameGlyph& g : glyphs)
+        for (int axis = 0; axis < 3; ++axis)
+            strips.push_back({{g.origin, g.origin + g.axes.col(axis)}, kAxisColours[std::size_t(axis)]});
+    d->glyphs.set(strips);
+    update();
+}
+
+int Viewport::frameGlyphCount() const { return d->glyphs.stripCount() / 3; }
 
 void Viewport::setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible) {
     d->tool.set(centre, radius, visible);

@@ -37,6 +37,13 @@ struct ViewRay {
     Eigen::Vector3d direction; // unit, away from the camera
 };
 
+// A tangent frame drawn at a point: the columns of `axes` (tangent, bitangent,
+// normal) are the three lines as drawn, lengths included.
+struct FrameGlyph {
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+};
+
 class Viewport : public QOpenGLWidget {
     Q_OBJECT
 public:
@@ -98,6 +105,18 @@ public:
 
     // The probe, drawn as a translucent sphere (hidden when `radius` is not positive).
     void setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible);
+
+    // Probe paths as lines through the tool's centres, showing faintly through the skin:
+    // the selected (or the training) trajectory's, and a generator's preview of the paths
+    // it would add (pink, one line each). Empty: none. Cleared by clearSkin.
+    void setTrajectoryPath(const std::vector<Eigen::Vector3d>& centres);
+    void setPathPreview(const std::vector<std::vector<Eigen::Vector3d>>& paths);
+    bool trajectoryPathShown() const;
+    int pathPreviewCount() const;
+    // The coverage glyphs: one tangent frame per example (tangent red, bitangent green,
+    // normal blue). Empty: none. Cleared by clearSkin.
+    void setFrameGlyphs(const std::vector<FrameGlyph>& glyphs);
+    int frameGlyphCount() const;
 
     // The accurate skin sa as a translucent ghost over the skin (one position per skin vertex;
     // other sizes are ignored), and a heat map of one value per skin vertex (0 to `maximum`,

@@ -6,6 +6,7 @@
 #include "viewport/ColourLegend.h"
 #include "viewport/DetailOverlay.h"
 #include "viewport/GridOverlay.h"
+#include "viewport/LineOverlay.h"
 #include "viewport/SkinGeometry.h"
 #include "viewport/ToolSphere.h"
 #include "viewport/Viewport.h"
@@ -74,6 +75,9 @@ struct Viewport::Impl {
     GridOverlay stiffnessRegions{renderer, xrayRenderer, GridOverlay::kStiffnessRegions};
     bool heatVisible = true; // the View menu's toggle; a heat map set while off stays hidden
     ToolSphere tool{renderer};
+    LineOverlay trajectoryPath{renderer, xrayRenderer, 2.5, 0.45};
+    LineOverlay pathPreview{renderer, xrayRenderer, 2.0, 0.4};
+    LineOverlay glyphs{renderer, xrayRenderer, 2.0, 0.3};
     DetailOverlay detail{renderer, skin, mapper};
     ColourLegend* legend; // the heat map's, a child widget over the scene
     vtkNew<vtkRenderer> axesRenderer;
