@@ -20,6 +20,9 @@ add_library(stampforge_widgets STATIC
   panels/CoarsePanel.cpp
   panels/AccuratePanel.cpp
   panels/TrajectoryPanel.cpp
+  panels/KeyframeDialog.cpp
+  panels/ScriptEditor.cpp
+  panels/ScriptHighlighter.cpp
   panels/TrainingPanel.cpp
   panels/StampBrowser.cpp
   panels/StampImages.cpp
@@ -31,7 +34,7 @@ add_library(stampforge_widgets STATIC
 target_include_directories(stampforge_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stampforge_widgets
   PUBLIC stampforge_core Qt6::Widgets Qt6::OpenGLWidgets
-  PRIVATE ${VTK_LIBRARIES})
+  PRIVATE stampforge_io ${VTK_LIBRARIES})
 set_target_properties(stampforge_widgets PROPERTIES AUTOMOC ON)
 stampforge_target_defaults(stampforge_widgets)
 vtk_module_autoinit(TARGETS stampforge_widgets MODULES ${VTK_LIBRARIES})

@@ -12,6 +12,7 @@ add_library(stampforge_gui STATIC
   TrainingEdit.cpp
   TrainingJob.cpp
   TrainingTools.cpp
+  PathTools.cpp
   CoarseTools.cpp
   GridPreview.cpp
   InteractiveProbe.cpp
@@ -25,7 +26,7 @@ add_library(stampforge_gui STATIC
   ToolIcons.cpp
 )
 target_include_directories(stampforge_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stampforge_gui PUBLIC stampforge_widgets stampforge_io Qt6::Widgets Qt6::Concurrent)
+target_link_libraries(stampforge_gui PUBLIC stampforge_widgets stampforge_io stampforge_script Qt6::Widgets Qt6::Concurrent)
 set_target_properties(stampforge_gui PROPERTIES AUTOMOC ON)
 stampforge_target_defaults(stampforge_gui)
 qt_add_resources(stampforge_gui "help"

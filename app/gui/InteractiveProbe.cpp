@@ -41,9 +41,25 @@ void InteractiveProbe::start(const Project& project) {
     viewport_->setInteraction(widgets::Viewport::Interaction::Probe);
 }
 
+void InteractiveProbe::setRecording(bool on) {
+    if (!worker_)
+        on = false;
+    recording_ = on;
+    if (worker_)
+        worker_->setRecording(on);
+}
+
+ProbeWorker::Recording InteractiveProbe::takeRecording() {
+    return worker_ ? worker_->takeRecording() : ProbeWorker::Recording{};
+}
+
 void InteractiveProbe::stop() {
     if (!worker_)
         return;
+    if (recording_) {
+        emit recordingEnded();
+        setRecording(false);
+    }
     QMetaObject::invokeMethod(worker_, &ProbeWorker::stop, Qt::BlockingQueuedConnection);
     thread_.quit();
     thread_.wait();

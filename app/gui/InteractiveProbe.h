@@ -34,12 +34,22 @@ public:
     void setDepthFraction(double fraction) { depthFraction_ = fraction; }
     // The frame shown last (number 0: none yet).
     const InteractiveFrame& shownFrame() const;
+    // Records the tool's poses at every step (ProbeWorker::setRecording) while the mode
+    // runs; takeRecording hands them over. Stopping the mode ends a recording (recordingEnded
+    // is sent first, while the recording can still be taken).
+    void setRecording(bool on);
+    bool recording() const { return recording_; }
+    ProbeWorker::Recording takeRecording();
+    double stepSeconds() const { return scene_.settings.timeStep; }
+    double toolRadius() const { return scene_.toolRadius; }
+
     // The thread the model steps on (for tests: never the GUI thread).
     const QThread* workerThread() const { return &thread_; }
 
 signals:
     void frameShown(const sf::ProbeFrame& frame);
     void stopped(); // the probe mode ended: what it showed is gone
+    void recordingEnded(); // the mode stops while recording: take the recording now
     void failed(const QString& message);
 
 private:
@@ -59,6 +69,7 @@ private:
     InteractiveFrame noFrame_;
 
     bool pressing_ = false;
+    bool recording_ = false;
     Eigen::Vector3d anchor_ = Eigen::Vector3d::Zero(); // picked skin point
     Eigen::Vector3d normal_ = Eigen::Vector3d::Zero(); // outward there
     double depth_ = 0.0;

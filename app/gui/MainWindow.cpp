@@ -16,6 +16,7 @@
 #include "UpAxisChoice.h"
 #include "UpAxisEdit.h"
 #include "SkinTools.h"
+#include "PathTools.h"
 #include "TrainingTools.h"
 
 #include "common/Error.h"
@@ -82,8 +83,13 @@ MainWindow::MainWindow(QWidget* parent)
     accurateTools_ =
         new AccurateTools(document_, viewport_, accuratePanel_, coarseTools_->probe(), this);
     skinTools_ = new SkinTools(document_, viewport_, skinPanel_, this);
-    trainingTools_ = new TrainingTools(document_, viewport_, workflow_, trajectoryPanel_, trainingPanel_,
-                                       stampBrowser_, this);
+    pathTools_ = new PathTools(document_, viewport_, workflow_, trajectoryPanel_, coarseTools_->probe(),
+                               [this] {
+                                   if (!coarseTools_->probeAction()->isChecked())
+                                       coarseTools_->probeAction()->trigger();
+                               },
+                               this);
+    trainingTools_ = new TrainingTools(document_, viewport_, workflow_, trainingPanel_, stampBrowser_, this);
     createMenus();
     statusCounts_ = new QLabel(this);
     statusProbe_ = new QLabel(this);
@@ -104,6 +110,10 @@ MainWindow::MainWindow(QWidget* parent)
     connect(document_, &ProjectDocument::skinChanged, this, &MainWindow::refreshFromDocument);
     connect(skinTools_, &SkinTools::logged, this, &MainWindow::log);
     connect(trainingTools_, &TrainingTools::logged, this, &MainWindow::log);
+    connect(pathTools_, &PathTools::logged, this, &MainWindow::log);
+    connect(pathTools_, &PathTools::failed, this, [this](const QString& t, const QString& m) {
+        showError(t, m, tr("The project is unchanged. Do what the message says and try again."));
+    });
     connect(trainingTools_, &TrainingTools::failed, this, [this](const QString& t, const QString& m) {
         showError(t, m, tr("The project is unchanged. Do what the message says and try again."));
     });
@@ -207,6 +217,7 @@ void MainWindow::showFirstOpenStage() {
 
 MainWindow::~MainWindow() {
     // While the viewport still exists: the probe hands it back at rest, solves end.
+    pathTools_->shutDown();
     coarseTools_->probe()->stop();
     accurateTools_->shutDown();
     skinTools_->shutDown();
@@ -750,6 +761,8 @@ QString MainWindow::unsavedChangesQuestion() const {
 }
 
 bool MainWindow::maybeSave() {
+    // A recording in progress becomes a trajectory first, so that the question covers it.
+    pathTools_->setRecording(false);
     if (!interactive_)
         return true;
     if (!document_->isModified()) {
@@ -864,6 +877,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     }
     importJob_->cancel();
     coarseWatcher_->waitForFinished();
+    pathTools_->shutDown();
     coarseTools_->probe()->stop();
     accurateTools_->shutDown();
     skinTools_->shutDown();

@@ -40,6 +40,7 @@ class MeshImportJob;
 class ProjectDocument;
 class RecoveryStore;
 class SkinTools;
+class PathTools;
 class TrainingTools;
 
 class MainWindow : public QMainWindow {
@@ -57,6 +58,7 @@ public:
     SkinTools* skinTools() const { return skinTools_; }
     widgets::SkinPanel* skinPanel() const { return skinPanel_; }
     TrainingTools* trainingTools() const { return trainingTools_; }
+    PathTools* pathTools() const { return pathTools_; }
     widgets::TrajectoryPanel* trajectoryPanel() const { return trajectoryPanel_; }
     widgets::TrainingPanel* trainingPanel() const { return trainingPanel_; }
     widgets::StampBrowser* stampBrowser() const { return stampBrowser_; }
@@ -146,6 +148,7 @@ private:
     widgets::TrainingPanel* trainingPanel_ = nullptr;
     widgets::StampBrowser* stampBrowser_ = nullptr;
     TrainingTools* trainingTools_ = nullptr;
+    PathTools* pathTools_ = nullptr;
     QLabel* statusProbe_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QLabel* statusCounts_ = nullptr;

@@ -61,6 +61,40 @@ void ProbeWorker::stop() {
     simulation_.reset();
 }
 
+void ProbeWorker::setRecording(bool on) {
+    std::lock_guard lock(recordMutex_);
+    if (on && !recording_) {
+        recorded_ = {};
+        recordedInUse_ = 0;
+        // A minute at 100 steps a second before the first reallocation: the step
+        // rarely grows the buffer.
+        recorded_.poses.reserve(6000);
+    }
+    recording_ = on;
+}
+
+ProbeWorker::Recording ProbeWorker::takeRecording() {
+    std::lock_guard lock(recordMutex_);
+    Recording out = std::move(recorded_);
+    out.poses.resize(recordedInUse_);
+    recorded_ = {};
+    recordedInUse_ = 0;
+    return out;
+}
+
+void ProbeWorker::record(const ToolPose& pose) {
+    std::lock_guard lock(recordMutex_);
+    if (!recording_ || (recorded_.poses.empty() && !toolActive_))
+        return;
+    if (recorded_.poses.size() >= kMaxRecordedPoses) {
+        recorded_.truncated = true;
+        return;
+    }
+    recorded_.poses.push_back(pose);
+    if (toolActive_)
+        recordedInUse_ = recorded_.poses.size();
+}
+
 ToolPose ProbeWorker::nextPose() {
     Eigen::Vector3d target, entry;
     bool active;
@@ -98,6 +132,7 @@ void ProbeWorker::tick() {
     if (!simulation_)
         return;
     const ToolPose pose = nextPose();
+    record(pose);
     const ProbeFrame probe = simulation_->advance(pose);
     if (!worthPublishing(probe, toolActive_))
         return;

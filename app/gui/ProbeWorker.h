@@ -52,6 +52,19 @@ public:
     // The GUI took the frame announced by the last frameReady.
     void frameConsumed() { announced_ = false; }
 
+    // Any thread. While recording, every step keeps its tool pose: a recording runs at
+    // the simulation's rate, whatever the GUI shows. takeRecording hands over what was
+    // kept from the first step the tool was in use to the last (the steps before and
+    // after, with the tool parked, are dropped) and starts afresh.
+    void setRecording(bool on);
+    struct Recording {
+        std::vector<ToolPose> poses;
+        bool truncated = false; // stopped at kMaxRecordedPoses
+    };
+    Recording takeRecording();
+    // An hour at 100 steps a second (20 MB): a recording longer than that stops growing.
+    static constexpr std::size_t kMaxRecordedPoses = 360'000;
+
 public slots:
     // In the worker thread: builds the model and starts stepping.
     void start();
@@ -73,6 +86,13 @@ private:
     QTimer* timer_ = nullptr;
     TripleBuffer<InteractiveFrame> frames_;
     std::atomic<bool> announced_{false};
+
+    void record(const ToolPose& pose);
+
+    std::mutex recordMutex_;
+    bool recording_ = false;
+    Recording recorded_;
+    std::size_t recordedInUse_ = 0; // recorded poses up to the last step with the tool in use
 
     std::mutex targetMutex_;
     Eigen::Vector3d target_ = Eigen::Vector3d::Zero();

@@ -29,6 +29,7 @@ void ProjectDocument::reset(Project project, const QString& path) {
     neverSaved_ = path.isEmpty();
     gridsStale_ = false;
     undoStack_.clear();
+    ++projectSerial_;
     emit projectReplaced();
     emit stateChanged();
     bumpGeneration();
@@ -41,6 +42,7 @@ void ProjectDocument::close() {
     gridsStale_ = false;
     filePath_.clear();
     undoStack_.clear();
+    ++projectSerial_;
     emit projectReplaced();
     emit stateChanged();
     bumpGeneration();

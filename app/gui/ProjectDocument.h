@@ -29,6 +29,9 @@ public:
     // replacement): a job records the generation it started from, and its
     // result applies only while the project is still in it.
     std::uint64_t generation() const { return generation_; }
+    // Which project this is: it moves on when one is opened, created or closed (before
+    // projectReplaced is sent), not when the project is edited.
+    std::uint64_t projectSerial() const { return projectSerial_; }
 
     // Replaces the document. `path` empty means "never saved" (modified).
     void reset(Project project, const QString& path);
@@ -82,6 +85,7 @@ private:
     QString filePath_;
     QUndoStack undoStack_;
     std::uint64_t generation_ = 0;
+    std::uint64_t projectSerial_ = 0;
     void bumpGeneration();
 };
 

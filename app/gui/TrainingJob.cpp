@@ -32,6 +32,7 @@ bool TrainingJob::start(const Project& project, const TrainingOptions& options, 
     done_ = std::make_unique<std::atomic<int>[]>(n);
     shown_.assign(n, 0);
     frames_.assign(n, 0);
+    trajectories_ = project.trajectories;
     // What this run will train: with resume, not the trajectories whose results are current.
     const std::uint64_t setup = io::trainingSetupDigest(project, options);
     const std::vector<std::uint64_t> digests = io::trajectoryDigests(project);

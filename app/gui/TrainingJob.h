@@ -46,6 +46,8 @@ public:
     // Per project trajectory: frames trained so far in this run, and its frames.
     const std::vector<int>& framesDone() const { return shown_; }
     const std::vector<int>& frames() const { return frames_; }
+    // The project's trajectories when the run started (the project may change meanwhile).
+    const std::vector<Trajectory>& trajectories() const { return trajectories_; }
     // The estimated seconds left (negative until there is a rate to go by).
     double secondsLeft() const;
 
@@ -60,6 +62,7 @@ private:
     std::atomic<bool> cancel_{false};
     std::unique_ptr<std::atomic<int>[]> done_; // written by the workers
     std::vector<int> shown_, frames_;
+    std::vector<Trajectory> trajectories_;
     QTimer poll_;
     QElapsedTimer clock_;
 };

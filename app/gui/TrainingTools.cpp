@@ -11,6 +11,7 @@
 #include "panels/WorkflowPanel.h"
 #include "train/ExampleSelection.h"
 #include "train/PressPoint.h"
+#include "train/Stamp.h"
 #include "viewport/Viewport.h"
 
 #include <QLocale>
@@ -31,26 +32,9 @@ QString megabytes(qint64 bytes) {
 } // namespace
 
 TrainingTools::TrainingTools(ProjectDocument* document, widgets::Viewport* viewport, widgets::WorkflowPanel* workflow,
-                             widgets::TrajectoryPanel* trajectories, widgets::TrainingPanel* training,
-                             widgets::StampBrowser* stamps, QObject* parent)
-    : QObject(parent), document_(document), viewport_(viewport), workflow_(workflow), trajectories_(trajectories),
-      training_(training), stamps_(stamps), job_(new TrainingJob(this)) {
-    connect(trajectories_, &widgets::TrajectoryPanel::generateRequested, this, &TrainingTools::generate);
-    connect(trajectories_, &widgets::TrajectoryPanel::removeRequested, this, [this](int index) {
-        std::vector<Trajectory> list = document_->project().trajectories;
-        const QString name = QString::fromStdString(list[std::size_t(index)].name);
-        list.erase(list.begin() + index);
-        document_->undoStack()->push(new SetTrajectoriesCommand(document_, list, tr("Remove trajectory %1").arg(name)));
-    });
-    connect(trajectories_, &widgets::TrajectoryPanel::roleToggled, this, [this](int index) {
-        std::vector<Trajectory> list = document_->project().trajectories;
-        Trajectory& t = list[std::size_t(index)];
-        t.role = t.role == TrajectoryRole::Test ? TrajectoryRole::Training : TrajectoryRole::Test;
-        const QString text = t.role == TrajectoryRole::Test ? tr("Hold out %1 for testing")
-                                                            : tr("Train on %1");
-        document_->undoStack()->push(
-            new SetTrajectoriesCommand(document_, list, text.arg(QString::fromStdString(t.name))));
-    });
+                             widgets::TrainingPanel* training, widgets::StampBrowser* stamps, QObject* parent)
+    : QObject(parent), document_(document), viewport_(viewport), workflow_(workflow), training_(training),
+      stamps_(stamps), job_(new TrainingJob(this)) {
     connect(training_, &widgets::TrainingPanel::startRequested, this, &TrainingTools::startTraining);
     connect(training_, &widgets::TrainingPanel::cancelRequested, this, &TrainingTools::cancelTraining);
     connect(training_, &widgets::TrainingPanel::discardRequested, this, [this] {
@@ -63,11 +47,11 @@ TrainingTools::TrainingTools(ProjectDocument* document, widgets::Viewport* viewp
                 for (int t : rowTrajectory_)
                     done.push_back(job_->framesDone()[std::size_t(t)]);
                 training_->showProgress(done, job_->secondsLeft());
+                followTraining();
             });
     connect(job_, &TrainingJob::finished, this, &TrainingTools::apply);
     connect(stamps_, &widgets::StampBrowser::stampSelected, this, &TrainingTools::showStamp);
     connect(stamps_, &widgets::StampBrowser::coverageToggled, this, &TrainingTools::showCoverage);
-    connect(trajectories_, &widgets::TrajectoryPanel::frameShown, this, &TrainingTools::showTrajectoryFrame);
     connect(stamps_, &widgets::StampBrowser::editRequested, this,
             [this](const widgets::StampRef& s, const StampEdit& edit, const QString& what) {
                 document_->undoStack()->push(new EditStampCommand(document_, s.trajectory, s.example, edit,
@@ -101,8 +85,6 @@ void TrainingTools::shutDown() {
 void TrainingTools::refresh() {
     const bool has = document_->hasProject();
     const Project& p = document_->project();
-    trajectories_->showTrajectories(has ? p.trajectories : std::vector<Trajectory>{});
-    trajectories_->setEnabled(has);
     stamps_->showStamps(has && p.training ? &*p.training : nullptr, p.up);
     if (!job_->running())
         showTrainingRows();
@@ -130,12 +112,6 @@ void TrainingTools::refresh() {
 void TrainingTools::refreshWorkflow() {
     const bool has = document_->hasProject();
     const Project& p = document_->project();
-    int training = 0;
-    for (const Trajectory& t : p.trajectories)
-        training += t.role == TrajectoryRole::Training;
-    workflow_->setState(Stage::Paths, has && !p.trajectories.empty() ? State::Done : State::NotStarted,
-                        has ? tr("%1 trajectories, %2 for training").arg(p.trajectories.size()).arg(training)
-                            : QString());
     const bool trained = has && p.training && !p.training->trajectories.empty();
     const bool stale = trained && io::trainingIsStale(p);
     workflow_->setState(Stage::Train, !trained ? State::NotStarted : stale ? State::Stale : State::Done,
@@ -163,49 +139,6 @@ void TrainingTools::showTrainingRows() {
     training_->showTrajectories(names, frames);
 }
 
-void TrainingTools::generate(const widgets::GenerateRequest& request) {
-    if (!document_->hasProject())
-        return;
-    const Project& p = document_->project();
-    try {
-        GeneratorSettings s;
-        s.frameSeconds = p.coarse ? p.coarse->settings.timeStep : kTimeStep.defaultValue;
-        s.toolRadius = p.probe.radiusFor(p.skin);
-        s.depthFraction = request.depthFraction;
-        s.frames = request.frames;
-        s.seed = request.seed;
-        s.role = request.test ? TrajectoryRole::Test : TrajectoryRole::Training;
-        std::vector<Trajectory> added;
-        if (request.kind == "grid") {
-            std::string why;
-            const std::optional<SurfaceRegion> region = parseSurfaceRegion(request.region.toStdString(), why);
-            if (!region)
-                throw InvalidParameter("region", "'" + request.region.toStdString() + "': " + why);
-            s.move = request.gridMove;
-            added = gridTrajectories(p.skin, p.up, *region, request.count, s);
-        } else {
-            validateGeneratorSettings(s);
-            Trajectory t = generatedTrajectory(p.skin, p.up,
-                                               request.kind == "slide" ? GeneratedMove::Slide : GeneratedMove::Press,
-                                               s.depthFraction, s.toolRadius, s.frames);
-            t.frameSeconds = s.frameSeconds;
-            t.role = s.role;
-            t.name = "top-" + t.name;
-            added.push_back(std::move(t));
-        }
-        std::vector<Trajectory> list = p.trajectories;
-        for (Trajectory& t : added) {
-            t.name = uniqueTrajectoryName(list, t.name);
-            list.push_back(std::move(t));
-        }
-        document_->undoStack()->push(new SetTrajectoriesCommand(
-            document_, list, tr("Generate %n trajectories", "", int(added.size()))));
-        emit logged(tr("Generated %n trajectories", "", int(added.size())));
-    } catch (const Error& e) {
-        emit failed(tr("Cannot generate trajectories"), QString::fromStdString(e.what()));
-    }
-}
-
 void TrainingTools::startTraining() {
     if (!document_->hasProject() || job_->running())
         return;
@@ -228,6 +161,7 @@ void TrainingTools::startTraining() {
         return;
     }
     showTrainingRows();
+    followed_ = -1;
     training_->setRunning(true);
     emit logged(tr("Training started on %n trajectories", "", int(rowTrajectory_.size())));
 }
@@ -241,6 +175,12 @@ void TrainingTools::cancelTraining() {
 
 void TrainingTools::apply(const TrainingJobResult& result) {
     training_->setRunning(false);
+    if (followed_ >= 0) {
+        followed_ = -1;
+        viewport_->setTrajectoryPath({});
+        viewport_->setToolSphere(Eigen::Vector3d::Zero(), 0.0, false);
+    }
+    training_->showFollowed({}, 0, 0);
     if (shuttingDown_)
         return;
     if (dropResult_) {
@@ -293,17 +233,50 @@ void TrainingTools::apply(const TrainingJobResult& result) {
 }
 
 // The coverage map: each skin vertex's distance to the nearest contact point
-// of a kept example, in mm (lighter: farther, where the set is thin).
+// of a kept example, in mm (lighter: farther, where the set is thin); and a
+// glyph per kept example at its contact point: its chart's frame (tangent,
+// bitangent, normal), two tool radii long for the largest detail and in
+// proportion for the others (a tenth at least, so that none vanishes).
 void TrainingTools::showCoverage(bool shown) {
     const Project& p = document_->project();
     if (!shown || !p.training) {
         if (!stamps_->selected().valid())
             viewport_->clearDetail();
+        viewport_->setFrameGlyphs({});
         return;
     }
     const std::vector<ExampleRef> kept = selectExamples(*p.training, similarityRuleFor(p, TrainingOptions{}));
-    if (kept.empty())
+    if (kept.empty()) {
+        viewport_->setFrameGlyphs({});
         return;
+    }
+    std::vector<double> sizes;
+    sizes.reserve(kept.size());
+    for (const ExampleRef& r : kept) {
+        const SparseDetail& detail =
+            p.training->trajectories[std::size_t(r.trajectory)].examples[std::size_t(r.example)].detail;
+        double m = 0.0;
+        for (std::size_t k = 0; k < detail.values.size(); ++k)
+            m = std::max(m, double(detail.values[k].norm()));
+        sizes.push_back(m);
+    }
+    const double largestSize = *std::max_element(sizes.begin(), sizes.end());
+    const double length = 2.0 * p.probe.radiusFor(p.skin);
+    std::vector<widgets::FrameGlyph> glyphs;
+    glyphs.reserve(kept.size());
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+        const TrainingExample& e =
+            p.training->trajectories[std::size_t(kept[k].trajectory)].examples[std::size_t(kept[k].example)];
+        const ChartFrame f = chartFrame(e.contactPoint, e.contactNormal);
+        const double l = length * std::max(0.1, largestSize > 0.0 ? sizes[k] / largestSize : 1.0);
+        widgets::FrameGlyph g;
+        g.origin = e.contactPoint;
+        g.axes.col(0) = l * f.tangent;
+        g.axes.col(1) = l * f.bitangent;
+        g.axes.col(2) = l * f.normal;
+        glyphs.push_back(g);
+    }
+    viewport_->setFrameGlyphs(glyphs);
     std::vector<double> distance(p.skin.positions.size(), 0.0);
     double largest = 0.0;
     for (std::size_t j = 0; j < distance.size(); ++j) {
@@ -318,16 +291,31 @@ void TrainingTools::showCoverage(bool shown) {
     viewport_->setSkinHeatMap(distance, largest > 0.0 ? largest : 1.0, tr("Distance to a trained contact (mm)"));
 }
 
-// Playback: the tool where the trajectory has it in that frame.
-void TrainingTools::showTrajectoryFrame(int trajectory, int frame) {
+void TrainingTools::followTraining() {
+    if (!training_->followShown())
+        return;
     const Project& p = document_->project();
-    if (trajectory < 0 || std::size_t(trajectory) >= p.trajectories.size())
+    const std::vector<int>& done = job_->framesDone();
+    const std::vector<int>& frames = job_->frames();
+    const std::vector<Trajectory>& trajectories = job_->trajectories();
+    for (std::size_t t = 0; t < frames.size() && t < done.size() && t < trajectories.size(); ++t) {
+        if (frames[t] == 0 || done[t] >= frames[t] || done[t] == 0)
+            continue;
+        const Trajectory& tr = trajectories[t];
+        if (int(t) != followed_) {
+            followed_ = int(t);
+            std::vector<Eigen::Vector3d> path;
+            path.reserve(tr.poses.size());
+            for (const ToolPose& pose : tr.poses)
+                path.push_back(pose.position);
+            viewport_->setTrajectoryPath(path);
+        }
+        const int frame = std::min(done[t], tr.frameCount()) - 1;
+        const double radius = tr.toolRadius > 0.0 ? tr.toolRadius : p.probe.radiusFor(p.skin);
+        viewport_->setToolSphere(tr.poses[std::size_t(frame)].position, radius, true);
+        training_->showFollowed(QString::fromStdString(tr.name), frame + 1, frames[t]);
         return;
-    const Trajectory& t = p.trajectories[std::size_t(trajectory)];
-    if (frame < 0 || frame >= t.frameCount())
-        return;
-    const double radius = t.toolRadius > 0.0 ? t.toolRadius : p.probe.radiusFor(p.skin);
-    viewport_->setToolSphere(t.poses[std::size_t(frame)].position, radius, true);
+    }
 }
 
 void TrainingTools::showStamp(const widgets::StampRef& stamp) {

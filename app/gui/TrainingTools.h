@@ -1,15 +1,15 @@
 #pragma once
-// The training stages in the window (gui.md stages 4-6): the trajectory
-// list and its generators (Paths), tandem training on worker threads with
-// progress, cancel and resume (Train), and the stamp browser and editor
-// (Stamps). Every change goes through the undo stack; a training result that
-// arrives after the project changed keeps only what is still current
-// (stillCurrent); the workflow shows each stage done, stale or not started.
+// The training stages in the window (gui.md stages 5 and 6): tandem training
+// on worker threads with progress, cancel and resume, the trajectory being
+// trained followed in the viewport (Train), and the stamp browser, its editor
+// and the coverage map and glyphs (Stamps). Every change goes through the undo
+// stack; a training result that arrives after the project changed keeps only
+// what is still current (stillCurrent); the workflow shows each stage done,
+// stale or not started. Stage 4 (Paths) is PathTools.
 
 #include "TrainingJob.h"
 
 #include "panels/StampBrowser.h"
-#include "panels/TrajectoryPanel.h"
 
 #include <QObject>
 
@@ -30,15 +30,13 @@ class TrainingTools : public QObject {
     Q_OBJECT
 public:
     TrainingTools(ProjectDocument* document, widgets::Viewport* viewport, widgets::WorkflowPanel* workflow,
-                  widgets::TrajectoryPanel* trajectories, widgets::TrainingPanel* training,
-                  widgets::StampBrowser* stamps, QObject* parent);
+                  widgets::TrainingPanel* training, widgets::StampBrowser* stamps, QObject* parent);
     ~TrainingTools() override;
 
     TrainingJob* job() const { return job_; }
 
     // The project or one of its stages changed: the panels and the workflow follow.
     void refresh();
-    void generate(const widgets::GenerateRequest& request);
     void startTraining();
     void cancelTraining();
     // Before the window closes: a running training stops, its result is dropped.
@@ -55,13 +53,13 @@ private:
     void showTrainingRows();
     void showStamp(const widgets::StampRef& stamp);
     void showCoverage(bool shown);
-    void showTrajectoryFrame(int trajectory, int frame);
+    // While training: the tool and the path of the first trajectory still being trained.
+    void followTraining();
     void refreshWorkflow();
 
     ProjectDocument* document_;
     widgets::Viewport* viewport_;
     widgets::WorkflowPanel* workflow_;
-    widgets::TrajectoryPanel* trajectories_;
     widgets::TrainingPanel* training_;
     widgets::StampBrowser* stamps_;
     TrainingJob* job_;
@@ -69,6 +67,7 @@ private:
     std::uint64_t trainGeneration_ = 0;
     bool shuttingDown_ = false;
     bool dropResult_ = false; // the project the running job trains was replaced
+    int followed_ = -1;       // the trajectory whose path the viewport shows while training
 };
 
 } // namespace sf::gui

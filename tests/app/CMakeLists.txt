@@ -55,6 +55,12 @@ stampforge_add_test(tst_trainingtools
   LABEL app
   TIMEOUT 900)
 
+stampforge_add_test(tst_pathtools
+  SOURCES tst_pathtools.cpp ../core/ShapeFixtures.cpp ../core/TrainingFixtures.cpp
+  LIBS stampforge_gui
+  LABEL app
+  TIMEOUT 300)
+
 # Sharded training on a one-node Slurm cluster (skipped, and saying so, where
 # Slurm is not installed).
 add_test(NAME tst_slurm_training

@@ -10,6 +10,7 @@
 
 #include "MainWindow.h"
 #include "ProjectDocument.h"
+#include "TrainingJob.h"
 #include "TrainingTools.h"
 
 #include "io/ProjectFile.h"
@@ -101,9 +102,21 @@ private slots:
         QCOMPARE(project().trajectories.size(), std::size_t(2));
 
         QSignalSpy trained(window_->trainingTools(), &gui::TrainingTools::trained);
+        // While it trains, the viewport follows the trajectory being trained: its path and
+        // the tool at the frame reached.
+        bool followed = false;
+        const QMetaObject::Connection follow =
+            connect(window_->trainingTools()->job(), &gui::TrainingJob::progressed, this, [&] {
+                followed = followed || (window_->viewport()->trajectoryPathShown() &&
+                                        panel()->followedText().startsWith("Training "));
+            });
         QTest::mouseClick(panel()->findChild<QPushButton*>("startTraining"), Qt::LeftButton);
         QVERIFY(panel()->running());
         QVERIFY(trained.wait(240000));
+        disconnect(follow);
+        QVERIFY(followed);
+        QVERIFY(!window_->viewport()->trajectoryPathShown()); // and lets go when it is done
+        QVERIFY(panel()->followedText().isEmpty());
         QVERIFY(trained.first().first().toBool());
         QVERIFY(!panel()->running());
         QCOMPARE(panel()->overallPercent(), 100);
@@ -164,8 +177,30 @@ private slots:
         QVERIFY(!view->heatMapShown());
         stamps()->setCoverageShown(true);
         QVERIFY(view->heatMapShown());
+        // A glyph per kept example (its tangent frame) at its contact point: the image
+        // with the glyphs differs from the one without them next to every contact point.
+        QCOMPARE(view->frameGlyphCount(), stamped);
+        const QImage covered = view->grabFramebuffer();
+        saveShot("coverage");
+        view->setFrameGlyphs({});
+        const QImage bare = view->grabFramebuffer();
+        for (const TrajectoryTraining& t : project().training->trajectories)
+            for (const TrainingExample& ex : t.examples) {
+                const std::optional<QPointF> c = view->projectToWidget(ex.contactPoint);
+                QVERIFY(c);
+                int drawn = 0;
+                for (int dy = -4; dy <= 4; ++dy)
+                    for (int dx = -4; dx <= 4; ++dx) {
+                        const QPoint p(int(c->x() * ratio) + dx, int(c->y() * ratio) + dy);
+                        drawn += covered.rect().contains(p) && covered.pixel(p) != bare.pixel(p);
+                    }
+                QVERIFY2(drawn > 0, qPrintable(QString("no glyph at %1 #%2")
+                                                   .arg(QString::fromStdString(t.trajectory))
+                                                   .arg(ex.frame)));
+            }
         stamps()->setCoverageShown(false);
         QVERIFY(!view->heatMapShown());
+        QCOMPARE(view->frameGlyphCount(), 0);
 
         // Playback: the tool where the trajectory has it.
         auto* paths_list = paths()->findChild<QTreeWidget*>("trajectoryList");

@@ -53,6 +53,11 @@ TrainingPanel::TrainingPanel(QWidget* parent) : QWidget(parent) {
     resume_->setToolTip(tr("Train only the trajectories without a current result (new, changed or "
                            "unfinished); off: train them all again"));
     form->addRow(resume_);
+    follow_ = new QCheckBox(tr("Follow in the viewport"), this);
+    follow_->setObjectName("trainFollow");
+    follow_->setChecked(true);
+    follow_->setToolTip(tr("While training, show the path and the tool of the trajectory being trained"));
+    form->addRow(follow_);
     auto* buttons = new QHBoxLayout;
     start_ = new QPushButton(tr("Train"), this);
     start_->setObjectName("startTraining");
@@ -69,6 +74,9 @@ TrainingPanel::TrainingPanel(QWidget* parent) : QWidget(parent) {
     overall_->setRange(0, 100);
     overall_->setValue(0);
     column->addWidget(overall_);
+    followed_ = new QLabel(this);
+    followed_->setObjectName("trainingFollowed");
+    column->addWidget(followed_);
     rows_ = new QTreeWidget(this);
     rows_->setObjectName("trainingRows");
     rows_->setHeaderLabels({tr("Trajectory"), tr("Progress")});
@@ -163,5 +171,13 @@ std::vector<int> TrainingPanel::trajectoryPercents() const {
         out.push_back(bar->maximum() > 0 ? int(100 * qint64(bar->value()) / bar->maximum()) : 0);
     return out;
 }
+
+bool TrainingPanel::followShown() const { return follow_->isChecked(); }
+
+void TrainingPanel::showFollowed(const QString& name, int frame, int frames) {
+    followed_->setText(name.isEmpty() ? QString() : tr("Training %1: frame %2 of %3").arg(name).arg(frame).arg(frames));
+}
+
+QString TrainingPanel::followedText() const { return followed_->text(); }
 
 } // namespace sf::widgets

@@ -1,7 +1,8 @@
 #pragma once
 // Stage 5, Train: the tandem trainer's settings (threads, solve every k-th
-// frame, resume), start and cancel, one progress bar per training trajectory
-// and an overall one with the time left, and what the last run kept.
+// frame, resume, follow in the viewport), start and cancel, one progress bar
+// per training trajectory and an overall one with the time left, and what the
+// last run kept.
 
 #include "train/TandemTrainer.h"
 
@@ -35,6 +36,11 @@ public:
     void setDiscardable(bool discardable);
     QString summary() const;
 
+    // Whether the viewport follows the trajectory being trained, and which one it is.
+    bool followShown() const;
+    void showFollowed(const QString& name, int frame, int frames);
+    QString followedText() const;
+
     TrainingOptions options() const;
     bool resume() const;
     int overallPercent() const;
@@ -50,6 +56,8 @@ private:
     QSpinBox* threads_;
     QSpinBox* every_;
     QCheckBox* resume_;
+    QCheckBox* follow_;
+    QLabel* followed_;
     QPushButton* start_;
     QPushButton* cancel_;
     QPushButton* discard_;

@@ -52,9 +52,14 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
     toggleRole_ = new QPushButton(tr("Training ↔ Test"), this);
     toggleRole_->setObjectName("toggleTrajectoryRole");
     toggleRole_->setToolTip(tr("Hold the selected trajectory out of training, or train on it again"));
+    editKeyframes_ = new QPushButton(tr("Edit Keyframes…"), this);
+    editKeyframes_->setObjectName("editKeyframes");
+    editKeyframes_->setToolTip(tr("Edit the keyframe table of the selected (keyframed) trajectory"));
     rowButtons->addWidget(remove_);
     rowButtons->addWidget(toggleRole_);
+    rowButtons->addWidget(editKeyframes_);
     column->addLayout(rowButtons);
+    column->addWidget(makeSourceButtons());
     // Playback: the tool along the selected trajectory, at its own pace.
     auto* playback = new QHBoxLayout;
     play_ = new QToolButton(this);
@@ -122,11 +127,35 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
     test_ = new QCheckBox(tr("Held out for testing"), this);
     test_->setObjectName("generateTest");
     form->addRow(test_);
+    preview_ = new QCheckBox(tr("Preview in the viewport"), this);
+    preview_->setObjectName("previewPaths");
+    preview_->setChecked(true);
+    preview_->setToolTip(tr("Draw the paths Generate would add, in pink, as the fields change"));
+    form->addRow(preview_);
+    previewNote_ = new QLabel(this);
+    previewNote_->setObjectName("previewNote");
+    previewNote_->setWordWrap(true);
+    form->addRow(previewNote_);
     generate_ = new QPushButton(tr("Generate"), this);
     generate_->setObjectName("generateTrajectories");
     generate_->setToolTip(tr("Add the generated trajectories to the project (undoable)"));
     column->addWidget(generate_);
     column->addStretch();
+    // The preview follows the fields a moment after the last change, not every keystroke.
+    previewDelay_ = new QTimer(this);
+    previewDelay_->setSingleShot(true);
+    previewDelay_->setInterval(250);
+    connect(previewDelay_, &QTimer::timeout, this,
+            [this] { emit previewRequested(request(), preview_->isChecked() && isEnabled()); });
+    auto later = [this] { previewDelay_->start(); };
+    connect(kind_, &QComboBox::currentIndexChanged, this, later);
+    connect(move_, &QComboBox::currentIndexChanged, this, later);
+    connect(count_, &QSpinBox::valueChanged, this, later);
+    connect(depth_, &ParameterSpinBox::valueChanged, this, later);
+    connect(seed_, &QSpinBox::valueChanged, this, later);
+    connect(region_, &QLineEdit::textChanged, this, later);
+    connect(frames_, &QSpinBox::valueChanged, this, later);
+    connect(preview_, &QCheckBox::toggled, this, [this] { emit previewRequested(request(), preview_->isChecked()); });
 
     connect(kind_, &QComboBox::currentIndexChanged, this, [this] {
         const bool grid = kind_->currentData().toString() == "grid";
@@ -139,6 +168,10 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
     connect(remove_, &QPushButton::clicked, this, [this] {
         if (currentTrajectory() >= 0)
             emit removeRequested(currentTrajectory());
+    });
+    connect(editKeyframes_, &QPushButton::clicked, this, [this] {
+        if (currentTrajectory() >= 0)
+            emit keyframesRequested(currentTrajectory());
     });
     connect(toggleRole_, &QPushButton::clicked, this, [this] {
         if (currentTrajectory() >= 0)
@@ -171,6 +204,47 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
     updateButtons();
     updateTimeline();
 }
+
+// Keyframes, a script, a tool track or a recording: the other ways to add a trajectory.
+QWidget* TrajectoryPanel::makeSourceButtons() {
+    auto* box = new QWidget(this);
+    auto* row = new QHBoxLayout(box);
+    row->setContentsMargins(0, 0, 0, 0);
+    auto* keyframes = new QPushButton(tr("Keyframes…"), box);
+    keyframes->setObjectName("newKeyframes");
+    keyframes->setToolTip(tr("A new trajectory from a table of timed tool positions"));
+    auto* script = new QPushButton(tr("Script…"), box);
+    script->setObjectName("openScriptEditor");
+    script->setToolTip(tr("Write trajectories in JavaScript (docs/scripting.md)"));
+    auto* import = new QPushButton(tr("Import Track…"), box);
+    import->setObjectName("importTrack");
+    import->setToolTip(tr("A recorded tool track from CSV (t,x,y,z[,qx,qy,qz,qw]), resampled to the "
+                          "frame time"));
+    record_ = new QPushButton(tr("Record Probe"), box);
+    record_->setObjectName("recordProbe");
+    record_->setCheckable(true);
+    record_->setToolTip(tr("Record the interactive probe (it turns on): press on the skin and drag; "
+                           "click again to keep what was recorded as a trajectory"));
+    for (QPushButton* b : {keyframes, script, import, record_})
+        row->addWidget(b);
+    connect(keyframes, &QPushButton::clicked, this, [this] { emit keyframesRequested(-1); });
+    connect(script, &QPushButton::clicked, this, &TrajectoryPanel::scriptRequested);
+    connect(import, &QPushButton::clicked, this, &TrajectoryPanel::importRequested);
+    connect(record_, &QPushButton::toggled, this, &TrajectoryPanel::recordToggled);
+    return box;
+}
+
+void TrajectoryPanel::setRecording(bool recording) {
+    const QSignalBlocker block(record_);
+    record_->setChecked(recording);
+    record_->setText(recording ? tr("Stop Recording") : tr("Record Probe"));
+}
+
+bool TrajectoryPanel::previewWanted() const { return preview_->isChecked(); }
+
+void TrajectoryPanel::showPreviewNote(const QString& text) { previewNote_->setText(text); }
+
+QString TrajectoryPanel::previewNote() const { return previewNote_->text(); }
 
 int TrajectoryPanel::playbackFrame() const { return timeline_->value(); }
 
@@ -206,7 +280,9 @@ void TrajectoryPanel::showTrajectories(const std::vector<Trajectory>& trajectori
     setPlaying(false);
     trajectoryFrames_.clear();
     trajectoryFrameSeconds_.clear();
+    trajectorySources_.clear();
     for (const Trajectory& t : trajectories) {
+        trajectorySources_.push_back(t.source);
         trajectoryFrames_.push_back(t.frameCount());
         trajectoryFrameSeconds_.push_back(t.frameSeconds);
         auto* item = new QTreeWidgetItem(list_);
@@ -243,6 +319,8 @@ void TrajectoryPanel::updateButtons() {
     const bool selected = currentTrajectory() >= 0;
     remove_->setEnabled(selected);
     toggleRole_->setEnabled(selected);
+    editKeyframes_->setEnabled(selected &&
+                               trajectorySources_[std::size_t(currentTrajectory())] == TrajectorySource::Keyframes);
 }
 
 } // namespace sf::widgets

@@ -1,8 +1,11 @@
 #pragma once
 // Stage 4, Paths: the project's probe trajectories (name, training or test,
-// frames, source) and the generators that add them: a press or a slide at the
-// top, or a grid of them spread over a region of the skin, reproducible from
-// the seed. The panel only asks; the window generates and applies the edit.
+// frames, source), playback along the selected one, and every way to add one:
+// keyframes, a script, an imported tool track, a recording of the interactive
+// probe, and the generators (a press or a slide at the top, or a grid of them
+// spread over a region of the skin, reproducible from the seed, previewed in
+// the viewport as the fields change). The panel only asks; the window makes
+// the trajectories and applies the edit.
 
 #include "train/Trajectory.h"
 #include "train/TrajectoryGenerator.h"
@@ -51,6 +54,12 @@ public:
     int playbackFrame() const;
     bool playing() const;
     void setPlaying(bool playing);
+    // The record button follows the probe's recording (it may end without the button).
+    void setRecording(bool recording);
+    bool previewWanted() const;
+    // Under the generator: what the preview shows, or why it shows nothing.
+    void showPreviewNote(const QString& text);
+    QString previewNote() const;
 
 signals:
     void generateRequested(const sf::widgets::GenerateRequest& request);
@@ -60,14 +69,28 @@ signals:
     void trajectorySelected(int index);
     // The timeline moved (scrubbed, stepped or played) to `frame` of trajectory `index`.
     void frameShown(int index, int frame);
+    // A keyframe table for trajectory `index` (keyframed), or for a new one (-1).
+    void keyframesRequested(int index);
+    void scriptRequested();
+    void importRequested();
+    void recordToggled(bool on);
+    // The generator's fields changed (a moment after the last change) or the preview was
+    // switched: draw what Generate would add, or nothing (`shown` false).
+    void previewRequested(const sf::widgets::GenerateRequest& request, bool shown);
 
 private:
     void updateButtons();
     void updateTimeline();
+    QWidget* makeSourceButtons();
 
     QTreeWidget* list_;
     QPushButton* remove_;
     QPushButton* toggleRole_;
+    QPushButton* editKeyframes_;
+    QPushButton* record_;
+    QCheckBox* preview_;
+    QLabel* previewNote_;
+    QTimer* previewDelay_;
     QComboBox* kind_;
     QComboBox* move_;
     QSpinBox* count_;
@@ -84,6 +107,7 @@ private:
     QTimer* player_;
     std::vector<int> trajectoryFrames_;          // per trajectory
     std::vector<double> trajectoryFrameSeconds_; // per trajectory
+    std::vector<TrajectorySource> trajectorySources_; // per trajectory
 };
 
 } // namespace sf::widgets
