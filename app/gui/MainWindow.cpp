@@ -288,6 +288,15 @@ void MainWindow::createMenus() {
                            Named{tr("&Isometric"), SV::Isometric, "Ctrl+0"}})
         views->addAction(v.name, viewport_, [this, view = v.view] { viewport_->setStandardView(view); })
             ->setShortcut(QKeySequence(v.keys));
+    // Playback of the trajectory selected in the Paths dock (gui.md: Space, arrows).
+    QMenu* playback = viewMenu_->addMenu(tr("&Playback"));
+    QAction* play = playback->addAction(tr("&Play / Pause"), trajectoryPanel_, &widgets::TrajectoryPanel::togglePlaying);
+    play->setShortcut(Qt::Key_Space);
+    play->setObjectName("playPauseAction");
+    QAction* forward = playback->addAction(tr("Step &Forward"), trajectoryPanel_, [this] { trajectoryPanel_->stepBy(1); });
+    forward->setShortcut(Qt::Key_Right);
+    QAction* back = playback->addAction(tr("Step &Back"), trajectoryPanel_, [this] { trajectoryPanel_->stepBy(-1); });
+    back->setShortcut(Qt::Key_Left);
     viewMenu_->addSeparator();
     auto toggle = [this](const QString& name, bool on, auto slot) {
         QAction* a = viewMenu_->addAction(name);

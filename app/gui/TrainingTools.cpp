@@ -12,8 +12,10 @@
 #include "train/ExampleSelection.h"
 #include "train/PressPoint.h"
 #include "train/Stamp.h"
+#include "train/StampBaker.h"
 #include "viewport/Viewport.h"
 
+#include <QElapsedTimer>
 #include <QLocale>
 
 #include <algorithm>
@@ -57,6 +59,7 @@ TrainingTools::TrainingTools(ProjectDocument* document, widgets::Viewport* viewp
                 document_->undoStack()->push(new EditStampCommand(document_, s.trajectory, s.example, edit,
                                                                   tr("Change %1").arg(what)));
             });
+    connect(stamps_, &widgets::StampBrowser::rebakeRequested, this, &TrainingTools::rebake);
     connect(stamps_, &widgets::StampBrowser::deleteRequested, this, [this](const widgets::StampRef& s) {
         document_->undoStack()->push(new DeleteExampleCommand(document_, s.trajectory, s.example));
     });
@@ -155,7 +158,7 @@ void TrainingTools::startTraining() {
     }
     trainGeneration_ = document_->generation();
     try {
-        job_->start(p, training_->options(), training_->resume());
+        job_->start(p, options(), training_->resume());
     } catch (const Error& e) {
         emit failed(tr("Cannot train"), QString::fromStdString(e.what()));
         return;
@@ -164,6 +167,42 @@ void TrainingTools::startTraining() {
     followed_ = -1;
     training_->setRunning(true);
     emit logged(tr("Training started on %n trajectories", "", int(rowTrajectory_.size())));
+}
+
+// The panel's settings, and the stamps baked as the project's are (the Stamps
+// dock re-bakes them), so that a resumed run does not bake them anew.
+TrainingOptions TrainingTools::options() const {
+    TrainingOptions o = training_->options();
+    const Project& p = document_->project();
+    if (p.training)
+        o.stamps = p.training->stampSettings;
+    return o;
+}
+
+void TrainingTools::rebake(const StampSettings& settings) {
+    const Project& p = document_->project();
+    if (!p.training || job_->running())
+        return;
+    if (settings == p.training->stampSettings) {
+        emit logged(tr("The stamps are already baked with these settings"));
+        return;
+    }
+    QElapsedTimer clock;
+    clock.start();
+    try {
+        checkStampSettings(settings);
+        TrainingSet set = *p.training;
+        set.stampSettings = settings;
+        for (TrajectoryTraining& t : set.trajectories)
+            rebakeStamps(p, settings, t);
+        int stamps = 0;
+        for (const TrajectoryTraining& t : set.trajectories)
+            stamps += int(t.stamps.size());
+        document_->undoStack()->push(new SetTrainingCommand(document_, std::move(set), tr("Re-bake stamps")));
+        emit logged(tr("Re-baked %n stamps in %1 s", "", stamps).arg(double(clock.nsecsElapsed()) * 1e-9, 0, 'f', 2));
+    } catch (const Error& e) {
+        emit failed(tr("Cannot re-bake the stamps"), QString::fromStdString(e.what()));
+    }
 }
 
 void TrainingTools::cancelTraining() {
@@ -199,8 +238,7 @@ void TrainingTools::apply(const TrainingJobResult& result) {
     TrainingSet set = result.run.set;
     if (document_->generation() != trainGeneration_) {
         const Project& p = document_->project();
-        TrainingOptions options = training_->options();
-        set = stillCurrent(std::move(set), p, io::trainingSetupDigest(p, options), io::trajectoryDigests(p));
+        set = stillCurrent(std::move(set), p, io::trainingSetupDigest(p, options()), io::trajectoryDigests(p));
         emit logged(tr("The project changed during training: kept the %n trajectories still current", "",
                        int(set.trajectories.size())));
     }
@@ -326,6 +364,7 @@ void TrainingTools::showStamp(const widgets::StampRef& stamp) {
     }
     if (!stamp.valid() || !p.training || std::size_t(stamp.trajectory) >= p.training->trajectories.size()) {
         viewport_->clearDetail();
+        viewport_->setFrameGlyphs({});
         viewport_->setToolSphere(Eigen::Vector3d::Zero(), 0.0, false);
         return;
     }
@@ -345,6 +384,17 @@ void TrainingTools::showStamp(const widgets::StampRef& stamp) {
                                  [&](const Trajectory& tr) { return tr.name == t.trajectory; });
     const double radius = it != p.trajectories.end() && it->toolRadius > 0.0 ? it->toolRadius : p.probe.radiusFor(p.skin);
     viewport_->setToolSphere(e.contactPoint + radius * e.contactNormal.normalized(), radius, true);
+    // Its chart: the frame at the contact point and the square the stamp covers.
+    const ChartFrame f = chartFrame(e.contactPoint, e.contactNormal);
+    const double half = t.stamps.size() > std::size_t(stamp.example) ? t.stamps[std::size_t(stamp.example)].radius
+                                                                     : 2.0 * radius;
+    widgets::FrameGlyph g;
+    g.origin = e.contactPoint;
+    g.axes.col(0) = half * f.tangent;
+    g.axes.col(1) = half * f.bitangent;
+    g.axes.col(2) = half * f.normal;
+    g.chartHalfSide = half;
+    viewport_->setFrameGlyphs({g});
 }
 
 } // namespace sf::gui

@@ -38,6 +38,8 @@ public:
     // The project or one of its stages changed: the panels and the workflow follow.
     void refresh();
     void startTraining();
+    // Every stamp baked again with `settings`, edits kept: one undoable edit.
+    void rebake(const StampSettings& settings);
     void cancelTraining();
     // Before the window closes: a running training stops, its result is dropped.
     void shutDown();
@@ -49,6 +51,7 @@ signals:
     void trained(bool ok);
 
 private:
+    TrainingOptions options() const;
     void apply(const TrainingJobResult& result);
     void showTrainingRows();
     void showStamp(const widgets::StampRef& stamp);

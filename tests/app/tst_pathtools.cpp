@@ -116,6 +116,7 @@ private slots:
     void highlighterColoursTheScript();
     void toolTrackImportNamesTheBadLine();
     void recordingKeepsTheProbeTrack();
+    void playbackKeys();
 };
 
 void TestPathTools::previewFollowsTheGenerator() {
@@ -394,6 +395,31 @@ void TestPathTools::recordingKeepsTheProbeTrack() {
     QVERIFY(!probe->recording());
     QVERIFY(!window_->findChild<QPushButton*>("recordProbe")->isChecked());
     QVERIFY(projectBytes() == bytes);
+}
+
+// gui.md's keys: Space plays and pauses, the arrows step, wherever the focus is
+// but in a field that takes them.
+void TestPathTools::playbackKeys() {
+    click("generateTrajectories");
+    auto* list = paths()->findChild<QTreeWidget*>("trajectoryList");
+    list->setCurrentItem(list->topLevelItem(0));
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    view()->setFocus();
+    QCOMPARE(paths()->playbackFrame(), 0);
+    QTest::keyClick(view(), Qt::Key_Right);
+    QTest::keyClick(view(), Qt::Key_Right);
+    QCOMPARE(paths()->playbackFrame(), 2);
+    QTest::keyClick(view(), Qt::Key_Left);
+    QCOMPARE(paths()->playbackFrame(), 1);
+    QTest::keyClick(view(), Qt::Key_Space);
+    QVERIFY(paths()->playing());
+    QTest::keyClick(view(), Qt::Key_Space);
+    QVERIFY(!paths()->playing());
+    // The first frame is as far back as it goes.
+    for (int i = 0; i < 5; ++i)
+        QTest::keyClick(view(), Qt::Key_Left);
+    QCOMPARE(paths()->playbackFrame(), 0);
 }
 
 QTEST_MAIN(TestPathTools)

@@ -14,6 +14,7 @@
 #include "TrainingTools.h"
 
 #include "io/ProjectFile.h"
+#include "io/TrainingDigest.h"
 #include "panels/StampBrowser.h"
 #include "panels/TrainingPanel.h"
 #include "panels/TrajectoryPanel.h"
@@ -137,6 +138,7 @@ private slots:
         const widgets::StampRef chosen = stamps()->selected();
         QVERIFY(chosen.valid());
         QVERIFY(view->heatMapShown());
+        QCOMPARE(view->frameGlyphCount(), 1); // its chart's frame at its contact point
         const QImage after = view->grabFramebuffer();
         const TrainingExample& e =
             project().training->trajectories[std::size_t(chosen.trajectory)].examples[std::size_t(chosen.example)];
@@ -164,6 +166,26 @@ private slots:
         window_->document()->undoStack()->undo();
         QCOMPARE(stampOf().edit.gain, 1.0);
         QCOMPARE(stamps()->selected(), chosen); // the selection stays on its stamp
+        // Re-baked with a chart of 12 mm half side: every stamp, its edit kept; undone.
+        gain->setValue(2.5);
+        emit gain->editingFinished();
+        const StampSettings baked = project().training->stampSettings;
+        auto* bakeRadius = stamps()->findChild<QDoubleSpinBox*>("bakeRadius");
+        QCOMPARE(bakeRadius->value(), baked.radius * 1e3);
+        bakeRadius->setValue(12.0);
+        QTest::mouseClick(stamps()->findChild<QPushButton*>("rebakeStamps"), Qt::LeftButton);
+        QCOMPARE(project().training->stampSettings.radius, 0.012);
+        for (const TrajectoryTraining& t : project().training->trajectories)
+            for (const Stamp& st : t.stamps)
+                QCOMPARE(st.radius, 0.012);
+        QCOMPARE(stampOf().edit.gain, 2.5);
+        QVERIFY(!io::trainingIsStale(project())); // the same training, only baked anew
+        window_->document()->undoStack()->undo();
+        QVERIFY(project().training->stampSettings == baked);
+        QVERIFY(stampOf().radius != 0.012);
+        QCOMPARE(stampOf().edit.gain, 2.5);
+        window_->document()->undoStack()->undo();
+        QCOMPARE(stampOf().edit.gain, 1.0);
         // Deleting the example, undone.
         const std::size_t examples = project().training->trajectories[std::size_t(chosen.trajectory)].examples.size();
         QTest::mouseClick(stamps()->findChild<QPushButton*>("deleteStamp"), Qt::LeftButton);

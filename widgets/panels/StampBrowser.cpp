@@ -111,6 +111,35 @@ StampBrowser::StampBrowser(QWidget* parent) : QWidget(parent) {
     delete_->setToolTip(tr("Remove the example and its stamp from the trained data (undoable)"));
     column->addWidget(delete_);
 
+    // Baking, for all stamps: what a training run bakes with, and a re-bake now.
+    auto* baking = new QFormLayout;
+    column->addLayout(baking);
+    bakeRadius_ = new QDoubleSpinBox(this);
+    bakeRadius_->setObjectName("bakeRadius");
+    bakeRadius_->setRange(0.0, 1e4);
+    bakeRadius_->setDecimals(2);
+    bakeRadius_->setSuffix(tr(" mm"));
+    bakeRadius_->setSpecialValueText(tr("two tool radii"));
+    bakeRadius_->setToolTip(tr(kStampRadius.tooltip));
+    baking->addRow(tr(kStampRadius.label), bakeRadius_);
+    bakeSamples_ = new QSpinBox(this);
+    bakeSamples_->setObjectName("bakeSamples");
+    bakeSamples_->setRange(int(kStampSamples.minimum), int(kStampSamples.maximum));
+    bakeSamples_->setSpecialValueText(tr("from the skin"));
+    bakeSamples_->setToolTip(tr(kStampSamples.tooltip));
+    baking->addRow(tr(kStampSamples.label), bakeSamples_);
+    rebake_ = new QPushButton(tr("Re-bake All Stamps"), this);
+    rebake_->setObjectName("rebakeStamps");
+    rebake_->setToolTip(tr("Bake every stamp again from its example with these settings; their gain, "
+                           "smoothing, crop and enabled flag stay (undoable)"));
+    column->addWidget(rebake_);
+    connect(rebake_, &QPushButton::clicked, this, [this] {
+        StampSettings s;
+        s.radius = bakeRadius_->value() * 1e-3;
+        s.samples = bakeSamples_->value();
+        emit rebakeRequested(s);
+    });
+
     connect(coverage_, &QCheckBox::toggled, this, &StampBrowser::coverageToggled);
     connect(sort_, &QComboBox::currentIndexChanged, this, &StampBrowser::rebuild);
     connect(trajectory_, &QComboBox::currentIndexChanged, this, &StampBrowser::rebuild);
@@ -149,6 +178,11 @@ void StampBrowser::showStamps(const TrainingSet* set, UpAxis up) {
         for (const TrajectoryTraining& t : set->trajectories)
             trajectory_->addItem(QString::fromStdString(t.trajectory), QString::fromStdString(t.trajectory));
     trajectory_->setCurrentIndex(std::max(0, trajectory_->findData(chosen)));
+    // The settings the stamps were baked with.
+    const StampSettings baked = set ? set->stampSettings : StampSettings{};
+    bakeRadius_->setValue(baked.radius * 1e3);
+    bakeSamples_->setValue(baked.samples);
+    rebake_->setEnabled(set && !set->trajectories.empty());
     rebuild();
 }
 

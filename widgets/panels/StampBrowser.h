@@ -2,7 +2,8 @@
 // Stage 6, Stamps: every stamp as a thumbnail of its normal displacement on
 // one shared diverging scale (with its legend), sorted by size or by
 // trajectory and filtered by trajectory, size or surface region; and the
-// selected stamp's editor: gain, smoothing, crop radius, enabled, delete.
+// selected stamp's editor: gain, smoothing, crop radius, enabled, delete;
+// and the baking of all stamps (chart radius and samples), re-baked on request.
 // The browser only asks; the window applies each edit through the undo stack.
 
 #include "mesh/UpAxis.h"
@@ -53,6 +54,8 @@ signals:
     void deleteRequested(const sf::widgets::StampRef& stamp);
     // The coverage map asked for (or no longer).
     void coverageToggled(bool shown);
+    // Every stamp baked again from its example with `settings` (the edits kept).
+    void rebakeRequested(const sf::StampSettings& settings);
 
 private:
     void rebuild();
@@ -75,6 +78,9 @@ private:
     QCheckBox* enabled_;
     QPushButton* delete_;
     QCheckBox* coverage_;
+    QDoubleSpinBox* bakeRadius_;
+    QSpinBox* bakeSamples_;
+    QPushButton* rebake_;
 };
 
 } // namespace sf::widgets

@@ -191,10 +191,7 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
         emit frameShown(t, frame);
     });
     connect(play_, &QToolButton::clicked, this, [this] { setPlaying(!playing()); });
-    connect(step_, &QToolButton::clicked, this, [this] {
-        setPlaying(false);
-        timeline_->setValue(std::min(timeline_->maximum(), timeline_->value() + 1));
-    });
+    connect(step_, &QToolButton::clicked, this, [this] { stepBy(1); });
     connect(player_, &QTimer::timeout, this, [this] {
         if (timeline_->value() >= timeline_->maximum())
             setPlaying(false);
@@ -245,6 +242,12 @@ bool TrajectoryPanel::previewWanted() const { return preview_->isChecked(); }
 void TrajectoryPanel::showPreviewNote(const QString& text) { previewNote_->setText(text); }
 
 QString TrajectoryPanel::previewNote() const { return previewNote_->text(); }
+
+void TrajectoryPanel::stepBy(int frames) {
+    setPlaying(false);
+    if (timeline_->isEnabled())
+        timeline_->setValue(std::clamp(timeline_->value() + frames, 0, timeline_->maximum()));
+}
 
 int TrajectoryPanel::playbackFrame() const { return timeline_->value(); }
 

@@ -54,6 +54,9 @@ public:
     int playbackFrame() const;
     bool playing() const;
     void setPlaying(bool playing);
+    void togglePlaying() { setPlaying(!playing()); }
+    // The timeline `frames` on (back when negative), stopping playback.
+    void stepBy(int frames);
     // The record button follows the probe's recording (it may end without the button).
     void setRecording(bool recording);
     bool previewWanted() const;

@@ -357,6 +357,7 @@ void Viewport::clearSkin() {
     d->detail.clear();
     for (LineOverlay* overlay : {&d->trajectoryPath, &d->pathPreview, &d->glyphs})
         overlay->clear();
+    d->glyphCount = 0;
     d->legend->hide();
     d->renderer->RemoveActor(d->skinActor);
     d->skin->Initialize();
@@ -471,6 +472,7 @@ namespace {
 // would add: apart from the cyan grid, the orange supports, the blue tool and the clay.
 constexpr std::array<unsigned char, 3> kPathColour{255, 214, 64};
 constexpr std::array<unsigned char, 3> kPreviewColour{255, 90, 170};
+constexpr std::array<unsigned char, 3> kChartColour{235, 235, 235};
 constexpr std::array<std::array<unsigned char, 3>, 3> kAxisColours{{{235, 70, 60}, {80, 200, 90}, {70, 130, 255}}};
 
 } // namespace
@@ -496,14 +498,22 @@ int Viewport::pathPreviewCount() const { return d->pathPreview.stripCount(); }
 void Viewport::setFrameGlyphs(const std::vector<FrameGlyph>& glyphs) {
     std::vector<LineStrip> strips;
     strips.reserve(3 * glyphs.size());
-    for (const FrameGlyph& g : glyphs)
+    for (const FrameGlyph& g : glyphs) {
         for (int axis = 0; axis < 3; ++axis)
             strips.push_back({{g.origin, g.origin + g.axes.col(axis)}, kAxisColours[std::size_t(axis)]});
+        if (g.chartHalfSide > 0.0) {
+            const Eigen::Vector3d u = g.chartHalfSide * g.axes.col(0).normalized();
+            const Eigen::Vector3d v = g.chartHalfSide * g.axes.col(1).normalized();
+            strips.push_back({{g.origin - u - v, g.origin + u - v, g.origin + u + v, g.origin - u + v, g.origin - u - v},
+                              kChartColour});
+        }
+    }
     d->glyphs.set(strips);
+    d->glyphCount = int(glyphs.size());
     update();
 }
 
-int Viewport::frameGlyphCount() const { return d->glyphs.stripCount() / 3; }
+int Viewport::frameGlyphCount() const { return d->glyphCount; }
 
 void Viewport::setToolSphere(const Eigen::Vector3d& centre, double radius, bool visible) {
     d->tool.set(centre, radius, visible);

@@ -38,10 +38,13 @@ struct ViewRay {
 };
 
 // A tangent frame drawn at a point: the columns of `axes` (tangent, bitangent,
-// normal) are the three lines as drawn, lengths included.
+// normal) are the three lines as drawn, lengths included. With `chartHalfSide`
+// above 0, a stamp's chart too: the square of that half side in the plane of
+// the first two axes.
 struct FrameGlyph {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+    double chartHalfSide = 0.0;
 };
 
 class Viewport : public QOpenGLWidget {

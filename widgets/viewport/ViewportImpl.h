@@ -78,6 +78,7 @@ struct Viewport::Impl {
     LineOverlay trajectoryPath{renderer, xrayRenderer, 2.5, 0.45};
     LineOverlay pathPreview{renderer, xrayRenderer, 2.0, 0.4};
     LineOverlay glyphs{renderer, xrayRenderer, 2.0, 0.3};
+    int glyphCount = 0;
     DetailOverlay detail{renderer, skin, mapper};
     ColourLegend* legend; // the heat map's, a child widget over the scene
     vtkNew<vtkRenderer> axesRenderer;
