@@ -111,6 +111,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(skinTools_, &SkinTools::logged, this, &MainWindow::log);
     connect(trainingTools_, &TrainingTools::logged, this, &MainWindow::log);
     connect(pathTools_, &PathTools::logged, this, &MainWindow::log);
+    connect(trainingTools_, &TrainingTools::trained, pathTools_, &PathTools::redrawSelectedPath);
     connect(pathTools_, &PathTools::failed, this, [this](const QString& t, const QString& m) {
         showError(t, m, tr("The project is unchanged. Do what the message says and try again."));
     });
@@ -288,7 +289,9 @@ void MainWindow::createMenus() {
                            Named{tr("&Isometric"), SV::Isometric, "Ctrl+0"}})
         views->addAction(v.name, viewport_, [this, view = v.view] { viewport_->setStandardView(view); })
             ->setShortcut(QKeySequence(v.keys));
-    // Playback of the trajectory selected in the Paths dock (gui.md: Space, arrows).
+    // Playback of the trajectory selected in the Paths dock (gui.md: Space, arrows), while
+    // the viewport or the Paths dock has the focus: elsewhere Space presses the focused
+    // button and the arrows move in the focused field.
     QMenu* playback = viewMenu_->addMenu(tr("&Playback"));
     QAction* play = playback->addAction(tr("&Play / Pause"), trajectoryPanel_, &widgets::TrajectoryPanel::togglePlaying);
     play->setShortcut(Qt::Key_Space);
@@ -297,6 +300,11 @@ void MainWindow::createMenus() {
     forward->setShortcut(Qt::Key_Right);
     QAction* back = playback->addAction(tr("Step &Back"), trajectoryPanel_, [this] { trajectoryPanel_->stepBy(-1); });
     back->setShortcut(Qt::Key_Left);
+    for (QAction* a : {play, forward, back}) {
+        a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+        viewport_->addAction(a);
+        trajectoryPanel_->addAction(a);
+    }
     viewMenu_->addSeparator();
     auto toggle = [this](const QString& name, bool on, auto slot) {
         QAction* a = viewMenu_->addAction(name);

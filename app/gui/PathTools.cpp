@@ -16,6 +16,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QSettings>
+#include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
@@ -43,6 +44,9 @@ std::vector<Eigen::Vector3d> pathPoints(const Trajectory& t) {
 }
 
 constexpr const char* kTrackFolderKey = "paths/trackFolder";
+
+// What a preview may build as the fields change (about 60 MB of poses).
+constexpr double kMaxPreviewPoses = 1e6;
 
 } // namespace
 
@@ -82,7 +86,7 @@ PathTools::PathTools(ProjectDocument* document, widgets::Viewport* viewport, wid
         importTrack(path);
     });
     connect(panel_, &widgets::TrajectoryPanel::recordToggled, this, &PathTools::setRecording);
-    connect(probe_, &InteractiveProbe::recordingEnded, this, &PathTools::finishRecording);
+    connect(probe_, &InteractiveProbe::recordingEnded, this, [this] { finishRecording(true); });
     connect(&scriptWatcher_, &QFutureWatcher<ScriptOutcome>::finished, this, &PathTools::scriptDone);
     for (auto signal : {&ProjectDocument::projectReplaced, &ProjectDocument::trajectoriesChanged,
                         &ProjectDocument::coarseChanged, &ProjectDocument::skinChanged})
@@ -90,19 +94,29 @@ PathTools::PathTools(ProjectDocument* document, widgets::Viewport* viewport, wid
     refresh();
 }
 
-PathTools::~PathTools() { shutDown(); }
+// Only the script is ours to stop here: the probe and the panel may be gone already.
+PathTools::~PathTools() {
+    scriptCancel_->store(true);
+    scriptWatcher_.disconnect(this);
+    scriptWatcher_.waitForFinished();
+}
 
 widgets::KeyframeDialog* PathTools::keyframeDialog() const { return keyframes_; }
 
 widgets::ScriptEditor* PathTools::scriptEditor() const { return script_; }
 
 void PathTools::shutDown() {
-    if (probe_->recording()) {
+    if (probe_ && probe_->recording()) {
         probe_->setRecording(false);
         panel_->setRecording(false);
     }
+    // A result arriving after the save question must not change the project.
+    scriptCancel_->store(true);
+    scriptWatcher_.disconnect(this);
     scriptWatcher_.waitForFinished();
 }
+
+void PathTools::redrawSelectedPath() { showSelectedPath(panel_->currentTrajectory()); }
 
 void PathTools::refresh() {
     const bool has = document_->hasProject();
@@ -194,6 +208,15 @@ void PathTools::preview(const widgets::GenerateRequest& request, bool shown) {
         panel_->showPreviewNote({});
         return;
     }
+    // The preview builds the trajectories on the GUI thread: a request for millions of
+    // poses waits for Generate.
+    const double poses = double(request.kind == "grid" ? request.count : 1) * double(request.frames);
+    if (poses > kMaxPreviewPoses) {
+        viewport_->setPathPreview({});
+        panel_->showPreviewNote(tr("No preview: %1 poses are too many to preview; Generate still makes them.")
+                                    .arg(poses, 0, 'g', 3));
+        return;
+    }
     try {
         std::vector<std::vector<Eigen::Vector3d>> paths;
         for (const Trajectory& t : generated(request))
@@ -237,8 +260,9 @@ void PathTools::editKeyframes(int index) {
     }
     const bool existing = index >= 0 && std::size_t(index) < p.trajectories.size() &&
                           p.trajectories[std::size_t(index)].source == TrajectorySource::Keyframes;
-    keyframesIndex_ = existing ? index : -1;
+    keyframesName_.reset();
     if (existing) {
+        keyframesName_ = p.trajectories[std::size_t(index)].name;
         const Trajectory& t = p.trajectories[std::size_t(index)];
         keyframes_->setTrack(t.keyframes, QString::fromStdString(t.name), t.role == TrajectoryRole::Test,
                              t.frameSeconds);
@@ -264,14 +288,17 @@ void PathTools::editKeyframes(int index) {
 }
 
 void PathTools::applyKeyframes() {
-    const Project& p = document_->project();
-    std::vector<Trajectory> list = p.trajectories;
-    const bool edit = keyframesIndex_ >= 0 && std::size_t(keyframesIndex_) < list.size();
+    if (!document_->hasProject())
+        return;
+    std::vector<Trajectory> list = document_->project().trajectories;
+    const auto it = !keyframesName_ ? list.end() : std::find_if(list.begin(), list.end(), [&](const Trajectory& t) {
+        return t.name == *keyframesName_ && t.source == TrajectorySource::Keyframes;
+    });
+    const bool edit = it != list.end();
     if (edit && !keyframes_->edited())
         return;
     try {
-        Trajectory t = trajectoryFromTrack(keyframes_->track(), edit ? list[std::size_t(keyframesIndex_)].frameSeconds
-                                                                      : frameSeconds(),
+        Trajectory t = trajectoryFromTrack(keyframes_->track(), edit ? it->frameSeconds : frameSeconds(),
                                            TrajectorySource::Keyframes);
         t.role = keyframes_->test() ? TrajectoryRole::Test : TrajectoryRole::Training;
         if (!edit) {
@@ -279,16 +306,15 @@ void PathTools::applyKeyframes() {
             add({std::move(t)}, tr("Add keyframed trajectory %1").arg(keyframes_->name()));
             return;
         }
-        Trajectory& old = list[std::size_t(keyframesIndex_)];
-        t.toolRadius = old.toolRadius;
+        t.toolRadius = it->toolRadius;
         std::vector<Trajectory> others = list;
-        others.erase(others.begin() + keyframesIndex_);
+        others.erase(others.begin() + (it - list.begin()));
         t.name = uniqueTrajectoryName(others, keyframes_->name().toStdString());
-        if (t == old)
+        if (t == *it)
             return;
-        old = std::move(t);
+        *it = std::move(t);
         document_->undoStack()->push(new SetTrajectoriesCommand(
-            document_, list, tr("Edit keyframes of %1").arg(QString::fromStdString(old.name))));
+            document_, list, tr("Edit keyframes of %1").arg(QString::fromStdString(it->name))));
     } catch (const Error& e) {
         emit failed(tr("Cannot use the keyframes"), QString::fromStdString(e.what()));
     }
@@ -307,42 +333,58 @@ void PathTools::openScriptEditor() {
 // On a worker thread: the script may run up to its time limit, and the window
 // must not freeze meanwhile. The engine is made and used there only.
 void PathTools::runScript(const QString& source, const QString& fileName, double timeLimitSeconds) {
-    if (!document_->hasProject() || scriptWatcher_.isRunning())
+    if (scriptWatcher_.isRunning())
         return;
+    if (!document_->hasProject()) {
+        script_->showError(0, 0, tr("There is no project to add trajectories to: open or create one first."));
+        return;
+    }
     const Project& p = document_->project();
-    auto skin = std::make_shared<const IndexedMesh>(p.skin);
+    scriptInputs_ = {document_->projectSerial(), p.up, p.probe.radiusFor(p.skin), frameSeconds(),
+                     std::make_shared<const IndexedMesh>(p.skin)};
     ScriptSetting setting;
-    setting.up = p.up;
-    setting.toolRadius = p.probe.radiusFor(p.skin);
-    setting.frameSeconds = frameSeconds();
+    setting.up = scriptInputs_.up;
+    setting.toolRadius = scriptInputs_.toolRadius;
+    setting.frameSeconds = scriptInputs_.frameSeconds;
     setting.timeLimitSeconds = timeLimitSeconds;
+    scriptCancel_->store(false);
     const std::string name = QFileInfo(fileName).fileName().toStdString();
-    scriptGeneration_ = document_->generation();
     script_->setRunning(true);
-    scriptWatcher_.setFuture(QtConcurrent::run([skin, setting, text = source.toStdString(), name]() mutable {
-        ScriptOutcome outcome;
-        setting.skin = skin.get();
-        try {
-            outcome.run = runTrajectoryScript(text, name, setting);
-            for (Trajectory& t : outcome.run.trajectories)
-                t.sourceDetail = name;
-        } catch (const ScriptError& e) {
-            outcome.error = e.what();
-            outcome.line = e.line();
-            outcome.column = e.column();
-        } catch (const Error& e) {
-            outcome.error = e.what();
-        }
-        return outcome;
-    }));
+    scriptWatcher_.setFuture(QtConcurrent::run(
+        [skin = scriptInputs_.skin, cancel = scriptCancel_, setting, text = source.toStdString(), name]() mutable {
+            ScriptOutcome outcome;
+            setting.skin = skin.get();
+            setting.cancel = cancel.get();
+            try {
+                outcome.run = runTrajectoryScript(text, name, setting);
+                for (Trajectory& t : outcome.run.trajectories)
+                    t.sourceDetail = name;
+            } catch (const ScriptError& e) {
+                outcome.error = e.what();
+                outcome.line = e.line();
+                outcome.column = e.column();
+            } catch (const Error& e) {
+                outcome.error = e.what();
+            }
+            return outcome;
+        }));
 }
 
 void PathTools::scriptDone() {
     ScriptOutcome outcome = scriptWatcher_.result();
     if (script_)
         script_->setRunning(false);
-    if (!outcome.error && document_->generation() != scriptGeneration_)
-        outcome.error = tr("The project changed while the script ran; nothing was added. Run it again.").toStdString();
+    // The trajectories depend on the skin, the up axis, the tool and the frame time:
+    // other edits meanwhile do not matter, a change of those (or another project) does.
+    const Project& p = document_->project();
+    const ScriptInputs& in = scriptInputs_;
+    const bool current = document_->hasProject() && document_->projectSerial() == in.project && p.up == in.up &&
+                         p.probe.radiusFor(p.skin) == in.toolRadius && frameSeconds() == in.frameSeconds &&
+                         p.skin == *in.skin;
+    if (!outcome.error && !current)
+        outcome.error = tr("The skin, the up axis, the tool or the time step changed while the script ran; "
+                           "nothing was added. Run it again.")
+                            .toStdString();
     if (outcome.error) {
         if (script_)
             script_->showError(outcome.line, outcome.column, QString::fromStdString(*outcome.error));
@@ -354,12 +396,10 @@ void PathTools::scriptDone() {
     for (const std::string& line : outcome.run.log)
         log << QString::fromStdString(line);
     const int n = int(outcome.run.trajectories.size());
-    if (n > 0)
-        add(std::move(outcome.run.trajectories), tr("Add %n scripted trajectories", "", n));
+    add(std::move(outcome.run.trajectories), tr("Add %n scripted trajectories", "", n));
     if (script_)
-        script_->showResult(log, n > 0 ? tr("Added %n trajectories (Edit > Undo takes them out).", "", n)
-                                       : tr("The script emitted no trajectory: call emit(name) after its moves."));
-    emit scriptFinished(n > 0);
+        script_->showResult(log, tr("Added %n trajectories (Edit > Undo takes them out).", "", n));
+    emit scriptFinished(true);
 }
 
 bool PathTools::importTrack(const QString& path) {
@@ -380,9 +420,11 @@ bool PathTools::importTrack(const QString& path) {
 
 void PathTools::setRecording(bool on) {
     if (!on) {
-        finishRecording();
+        finishRecording(false);
         return;
     }
+    if (!probe_)
+        return;
     if (!probe_->running() && startProbe_)
         startProbe_();
     if (!probe_->running()) {
@@ -397,30 +439,52 @@ void PathTools::setRecording(bool on) {
     emit logged(tr("Recording the probe: press on the skin and drag; Stop Recording keeps it as a trajectory"));
 }
 
-void PathTools::finishRecording() {
-    if (!probe_->recording())
+// The recording is taken at once (the probe may be stopping). The user's Stop
+// adds it at once too; when the probe stops by itself it is added a moment
+// later, since that can happen inside an undo (of a grid edit), and an edit
+// pushed from within an undo would corrupt the stack.
+void PathTools::finishRecording(bool deferred) {
+    if (!probe_ || !probe_->recording())
         return;
-    const ProbeWorker::Recording recording = probe_->takeRecording();
     probe_->setRecording(false);
+    ProbeWorker::Recording recording = probe_->takeRecording();
     panel_->setRecording(false);
-    if (recordingProject_ != document_->projectSerial()) {
-        emit logged(tr("The recording was dropped: its project was closed"));
-        return;
-    }
-    if (recording.poses.size() < 2) {
-        emit logged(tr("Nothing was recorded: press on the skin while recording"));
-        return;
-    }
-    Trajectory t;
-    t.name = "recorded";
-    t.frameSeconds = probe_->stepSeconds();
-    t.toolRadius = probe_->toolRadius();
-    t.poses = recording.poses;
-    t.source = TrajectorySource::Recorded;
-    t.sourceDetail = tr("%1 s of the interactive probe").arg(t.seconds(), 0, 'f', 1).toStdString();
-    if (recording.truncated)
-        emit logged(tr("The recording stopped growing at %1 steps").arg(ProbeWorker::kMaxRecordedPoses));
-    add({std::move(t)}, tr("Record a trajectory of %1 frames").arg(recording.poses.size()));
+    const double step = probe_->stepSeconds();
+    const double radius = probe_->toolRadius();
+    auto keep = [this, recording = std::move(recording), step, radius] {
+        if (recordingProject_ != document_->projectSerial() || !document_->hasProject()) {
+            emit logged(tr("The recording was dropped: its project was closed"));
+            return;
+        }
+        std::vector<Trajectory> added;
+        int frames = 0;
+        for (const std::vector<ToolPose>& stroke : recording.strokes) {
+            if (stroke.size() < 2)
+                continue;
+            Trajectory t;
+            t.name = "recorded";
+            t.frameSeconds = step;
+            t.toolRadius = radius;
+            t.poses = stroke;
+            t.source = TrajectorySource::Recorded;
+            t.sourceDetail = tr("%1 s of the interactive probe").arg(t.seconds(), 0, 'f', 1).toStdString();
+            frames += t.frameCount();
+            added.push_back(std::move(t));
+        }
+        if (recording.truncated)
+            emit logged(tr("The recording stopped growing at %1 steps").arg(ProbeWorker::kMaxRecordedPoses));
+        if (added.empty()) {
+            emit logged(tr("Nothing was recorded: press on the skin while recording"));
+            return;
+        }
+        const int n = int(added.size());
+        add(std::move(added), tr("Record %n trajectories (%1 frames)", "", n).arg(frames));
+        emit recorded(n);
+    };
+    if (deferred)
+        QTimer::singleShot(0, this, std::move(keep));
+    else
+        keep();
 }
 
 } // namespace sf::gui

@@ -14,6 +14,9 @@
 #include "panels/TrajectoryPanel.h"
 #include "script/TrajectoryScript.h"
 
+#include <atomic>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -51,8 +54,9 @@ public:
     // The trajectories `request` would add (names made unique); throws Error.
     std::vector<Trajectory> generated(const widgets::GenerateRequest& request) const;
     void preview(const widgets::GenerateRequest& request, bool shown);
-    // The keyframe table for trajectory `index`, or a new keyframed trajectory (-1).
-    // Not modal: the window stays usable; OK applies it.
+    // The keyframe table for trajectory `index`, or a new keyframed trajectory (-1),
+    // window-modal; OK applies it to the trajectory of that name (or adds it when the
+    // trajectory is no longer there).
     void editKeyframes(int index);
     widgets::KeyframeDialog* keyframeDialog() const;
     void openScriptEditor();
@@ -60,23 +64,27 @@ public:
     bool scriptRunning() const { return scriptWatcher_.isRunning(); }
     // A tool track CSV as a new trajectory; an error names the file and the line.
     bool importTrack(const QString& path);
-    // On: the interactive probe starts (if it is off) and records. Off: what it recorded
-    // becomes a trajectory of the project (an undoable edit).
+    // On: the interactive probe starts (if it is off) and records. Off: each press it
+    // recorded becomes a trajectory of the project (one undoable edit).
     void setRecording(bool on);
-    // Before the window closes: a running script ends, a recording is dropped.
+    // Before the window closes: a running script is cancelled, a recording dropped.
     void shutDown();
+    // The selected trajectory's path in the viewport again (after training drew its own).
+    void redrawSelectedPath();
 
 signals:
     void logged(const QString& line);
     void failed(const QString& title, const QString& message);
     void scriptFinished(bool ok);
+    // A recording was added to the project: `trajectories` of them, one per press.
+    void recorded(int trajectories);
 
 private:
     void add(std::vector<Trajectory> added, const QString& text);
     void applyKeyframes();
     void runScript(const QString& source, const QString& fileName, double timeLimitSeconds);
     void scriptDone();
-    void finishRecording();
+    void finishRecording(bool deferred);
     void showSelectedPath(int index);
     void showFrame(int trajectory, int frame);
     void refreshWorkflow();
@@ -86,13 +94,21 @@ private:
     widgets::Viewport* viewport_;
     widgets::WorkflowPanel* workflow_;
     widgets::TrajectoryPanel* panel_;
-    InteractiveProbe* probe_;
+    QPointer<InteractiveProbe> probe_; // the coarse stage's: it may go first when the window does
     std::function<void()> startProbe_;
     QPointer<widgets::KeyframeDialog> keyframes_;
-    int keyframesIndex_ = -1; // the trajectory the table edits; -1: a new one
+    std::optional<std::string> keyframesName_; // the trajectory the table edits; none: a new one
     QPointer<widgets::ScriptEditor> script_;
     QFutureWatcher<ScriptOutcome> scriptWatcher_;
-    std::uint64_t scriptGeneration_ = 0;
+    // What a script ran on: its result is added only if the project still has it.
+    struct ScriptInputs {
+        std::uint64_t project = 0; // projectSerial
+        UpAxis up = kDefaultUpAxis;
+        double toolRadius = 0.0, frameSeconds = 0.0;
+        std::shared_ptr<const IndexedMesh> skin;
+    };
+    ScriptInputs scriptInputs_;
+    std::shared_ptr<std::atomic<bool>> scriptCancel_ = std::make_shared<std::atomic<bool>>(false);
     std::uint64_t recordingProject_ = 0; // the projectSerial a recording belongs to
 };
 

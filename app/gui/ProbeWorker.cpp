@@ -65,10 +65,8 @@ void ProbeWorker::setRecording(bool on) {
     std::lock_guard lock(recordMutex_);
     if (on && !recording_) {
         recorded_ = {};
-        recordedInUse_ = 0;
-        // A minute at 100 steps a second before the first reallocation: the step
-        // rarely grows the buffer.
-        recorded_.poses.reserve(6000);
+        recordedPoses_ = 0;
+        strokeOpen_ = false;
     }
     recording_ = on;
 }
@@ -76,23 +74,31 @@ void ProbeWorker::setRecording(bool on) {
 ProbeWorker::Recording ProbeWorker::takeRecording() {
     std::lock_guard lock(recordMutex_);
     Recording out = std::move(recorded_);
-    out.poses.resize(recordedInUse_);
     recorded_ = {};
-    recordedInUse_ = 0;
+    recordedPoses_ = 0;
+    strokeOpen_ = false;
     return out;
 }
 
 void ProbeWorker::record(const ToolPose& pose) {
     std::lock_guard lock(recordMutex_);
-    if (!recording_ || (recorded_.poses.empty() && !toolActive_))
+    if (!recording_ || !toolActive_) {
+        strokeOpen_ = false; // parked: the next press starts a stroke of its own
         return;
-    if (recorded_.poses.size() >= kMaxRecordedPoses) {
+    }
+    if (recordedPoses_ >= kMaxRecordedPoses) {
         recorded_.truncated = true;
         return;
     }
-    recorded_.poses.push_back(pose);
-    if (toolActive_)
-        recordedInUse_ = recorded_.poses.size();
+    if (!strokeOpen_) {
+        recorded_.strokes.emplace_back();
+        // A minute at 100 steps a second before the first reallocation: the step
+        // rarely grows the buffer.
+        recorded_.strokes.back().reserve(6000);
+        strokeOpen_ = true;
+    }
+    recorded_.strokes.back().push_back(pose);
+    ++recordedPoses_;
 }
 
 ToolPose ProbeWorker::nextPose() {

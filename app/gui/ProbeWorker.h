@@ -52,14 +52,15 @@ public:
     // The GUI took the frame announced by the last frameReady.
     void frameConsumed() { announced_ = false; }
 
-    // Any thread. While recording, every step keeps its tool pose: a recording runs at
-    // the simulation's rate, whatever the GUI shows. takeRecording hands over what was
-    // kept from the first step the tool was in use to the last (the steps before and
-    // after, with the tool parked, are dropped) and starts afresh.
+    // Any thread. While recording, every step with the tool in use keeps its pose: a
+    // recording runs at the simulation's rate, whatever the GUI shows. Each press, from
+    // the step the tool appears to the last before it is released, is one stroke; the
+    // steps between strokes (the tool parked far away) are not kept. takeRecording hands
+    // the strokes over and starts afresh.
     void setRecording(bool on);
     struct Recording {
-        std::vector<ToolPose> poses;
-        bool truncated = false; // stopped at kMaxRecordedPoses
+        std::vector<std::vector<ToolPose>> strokes;
+        bool truncated = false; // stopped at kMaxRecordedPoses in all
     };
     Recording takeRecording();
     // An hour at 100 steps a second (20 MB): a recording longer than that stops growing.
@@ -91,8 +92,9 @@ private:
 
     std::mutex recordMutex_;
     bool recording_ = false;
+    bool strokeOpen_ = false; // the last step recorded had the tool in use
     Recording recorded_;
-    std::size_t recordedInUse_ = 0; // recorded poses up to the last step with the tool in use
+    std::size_t recordedPoses_ = 0;
 
     std::mutex targetMutex_;
     Eigen::Vector3d target_ = Eigen::Vector3d::Zero();

@@ -166,6 +166,7 @@ void TrainingTools::startTraining() {
     showTrainingRows();
     followed_ = -1;
     training_->setRunning(true);
+    stamps_->setBakingEnabled(false);
     emit logged(tr("Training started on %n trajectories", "", int(rowTrajectory_.size())));
 }
 
@@ -214,6 +215,7 @@ void TrainingTools::cancelTraining() {
 
 void TrainingTools::apply(const TrainingJobResult& result) {
     training_->setRunning(false);
+    stamps_->setBakingEnabled(true);
     if (followed_ >= 0) {
         followed_ = -1;
         viewport_->setTrajectoryPath({});

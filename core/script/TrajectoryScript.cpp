@@ -10,6 +10,7 @@
 #include <QObject>
 #include <QStringList>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -243,15 +244,30 @@ private:
     std::vector<ToolPose> path_;
 };
 
-// Interrupts the engine unless stopped within the limit.
+// Interrupts the engine unless stopped within the limit, or as soon as
+// `cancel` is set (looked at every 50 ms).
 class Watchdog {
 public:
-    Watchdog(QJSEngine& engine, double seconds)
-        : thread_([this, &engine, seconds] {
+    Watchdog(QJSEngine& engine, double seconds, const std::atomic<bool>* cancel)
+        : thread_([this, &engine, seconds, cancel] {
+              const auto deadline =
+                  std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
               std::unique_lock<std::mutex> lock(mutex_);
-              if (!stop_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return done_; })) {
-                  fired_ = true;
-                  engine.setInterrupted(true);
+              while (!done_) {
+                  const auto now = std::chrono::steady_clock::now();
+                  if (cancel && cancel->load()) {
+                      cancelled_ = true;
+                      engine.setInterrupted(true);
+                      return;
+                  }
+                  if (now >= deadline) {
+                      fired_ = true;
+                      engine.setInterrupted(true);
+                      return;
+                  }
+                  stop_.wait_for(lock, std::min<std::chrono::steady_clock::duration>(
+                                           deadline - now, std::chrono::milliseconds(50)));
               }
           }) {}
     ~Watchdog() {
@@ -266,11 +282,15 @@ public:
         std::lock_guard<std::mutex> lock(mutex_);
         return fired_;
     }
+    bool cancelled() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return cancelled_;
+    }
 
 private:
     std::mutex mutex_;
     std::condition_variable stop_;
-    bool done_ = false, fired_ = false;
+    bool done_ = false, fired_ = false, cancelled_ = false;
     std::thread thread_;
 };
 
@@ -317,12 +337,15 @@ ScriptRun runTrajectoryScript(const std::string& source, const std::string& file
     const QString file = QString::fromStdString(fileName);
     QStringList trace;
     QJSValue result;
-    bool timedOut = false;
+    bool timedOut = false, cancelled = false;
     {
-        Watchdog watchdog(engine, setting.timeLimitSeconds);
+        Watchdog watchdog(engine, setting.timeLimitSeconds, setting.cancel);
         result = engine.evaluate(QString::fromStdString(source), file, 1, &trace);
         timedOut = watchdog.fired();
+        cancelled = watchdog.cancelled();
     }
+    if (cancelled)
+        throw ScriptError(fileName, 0, 0, "cancelled");
     if (timedOut || engine.isInterrupted()) {
         // The engine does not say where it was stopped.
         char limit[32];
@@ -345,7 +368,7 @@ ScriptRun runTrajectoryScript(const std::string& source, const std::string& file
         throw ScriptError(fileName, std::max(line, 1), column, result.toString().toStdString());
     }
     if (api.run.trajectories.empty())
-        throw ScriptError(fileName, 1, 1, "it emitted no trajectory (call emit(name) after the moves)");
+        throw ScriptError(fileName, 0, 0, "it emitted no trajectory (call emit(name) after the moves)");
     return std::move(api.run);
 }
 

@@ -12,13 +12,14 @@
 //   log(text)
 // A script error or a bad argument is reported with the script's name, line
 // and column, and no trajectory of that run is kept; a script that runs
-// longer than the time limit is interrupted from a watchdog thread.
+// longer than the time limit, or is cancelled, is interrupted from a watchdog thread.
 
 #include "common/Error.h"
 #include "mesh/IndexedMesh.h"
 #include "mesh/UpAxis.h"
 #include "train/Trajectory.h"
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,8 @@ struct ScriptSetting {
     double toolRadius = 0.0; // m, > 0
     double frameSeconds = 0.01;
     double timeLimitSeconds = 10.0;
+    // Set from another thread to stop the script early ("FILE: cancelled").
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 struct ScriptRun {

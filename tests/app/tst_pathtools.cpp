@@ -244,11 +244,28 @@ void TestPathTools::scriptErrorsMarkTheirLine() {
         QCOMPARE(done.takeFirst().first().toBool(), false);
         QCOMPARE(editor->markedLine(), c.line);
         QCOMPARE(editor->editor()->textCursor().blockNumber() + 1, c.line);
+        // The cursor at the column the message gives ("FILE:LINE:COLUMN: ...").
+        const QStringList parts = editor->message().split(':');
+        QVERIFY(parts.size() > 3);
+        QCOMPARE(editor->editor()->textCursor().positionInBlock() + 1, parts[2].toInt());
         QVERIFY2(editor->message().contains("broken.js:" + QString::number(c.line)), qPrintable(editor->message()));
         QVERIFY2(editor->message().contains(c.says), qPrintable(editor->message()));
         QVERIFY(projectBytes() == bytes); // nothing of a failed run is kept
     }
     saveShot("script-error", editor);
+    // A syntax error's column is the engine's: after "var b = " on line 2.
+    editor->setSource("var a = 1;\nvar b = ;\n", dir_.filePath("broken.js"));
+    QTest::mouseClick(editor->findChild<QPushButton*>("runScript"), Qt::LeftButton);
+    QVERIFY(done.wait(20000));
+    done.clear();
+    QCOMPARE(editor->editor()->textCursor().positionInBlock() + 1, 9);
+    // A script that emits nothing: no line is at fault, none is marked.
+    editor->setSource("var nothing = top();\n", dir_.filePath("empty.js"));
+    QTest::mouseClick(editor->findChild<QPushButton*>("runScript"), Qt::LeftButton);
+    QVERIFY(done.wait(20000));
+    QCOMPARE(done.takeFirst().first().toBool(), false);
+    QCOMPARE(editor->markedLine(), 0);
+    QVERIFY2(editor->message().contains("emitted no trajectory"), qPrintable(editor->message()));
     // An edit takes the mark away.
     editor->editor()->appendPlainText("// fixed");
     QCOMPARE(editor->markedLine(), 0);
@@ -266,6 +283,17 @@ void TestPathTools::scriptErrorsMarkTheirLine() {
     QVERIFY2(editor->message().contains("interrupted"), qPrintable(editor->message()));
     QVERIFY(clock.elapsed() < 15000);
     QVERIFY(projectBytes() == bytes);
+
+    // Closing the window while a script runs cancels it: the window goes at once,
+    // not when the time limit ends.
+    editor->setSource("while (true) {}\n", dir_.filePath("runaway.js"));
+    editor->findChild<QDoubleSpinBox*>("scriptTimeLimit")->setValue(120.0);
+    QTest::mouseClick(editor->findChild<QPushButton*>("runScript"), Qt::LeftButton);
+    QVERIFY(tools()->scriptRunning());
+    QTest::qWait(100);
+    clock.restart();
+    window_.reset();
+    QVERIFY2(clock.elapsed() < 5000, qPrintable(QString::number(clock.elapsed())));
 }
 
 void TestPathTools::scriptAddsTrajectories() {
@@ -319,6 +347,18 @@ void TestPathTools::highlighterColoursTheScript() {
     QCOMPARE(H::kindAt(&document, 2, 5), QString("comment"));
     QCOMPARE(H::kindAt(&document, 3, 5), QString("comment"));   // var inside the block comment
     QCOMPARE(H::kindAt(&document, 3, 18), QString("api"));      // wait, after it ends
+    // Each hides what the other would start: a comment mark in a string, a quote or a
+    // block comment's start in a line comment.
+    editor->setSource("log(\"http://x /* not\");\n"
+                      "wait(1); // it's /* still\n"
+                      "wait(2);\n",
+                      {});
+    QCoreApplication::processEvents();
+    QCOMPARE(H::kindAt(&document, 0, 10), QString("string"));  // the // inside the string
+    QCOMPARE(H::kindAt(&document, 0, 21), QString());          // ) after the string
+    QCOMPARE(H::kindAt(&document, 1, 12), QString("comment"));
+    QCOMPARE(H::kindAt(&document, 2, 0), QString("api"));      // no block comment runs on
+    QCOMPARE(H::kindAt(&document, 2, 5), QString("number"));
 }
 
 void TestPathTools::toolTrackImportNamesTheBadLine() {
@@ -348,53 +388,80 @@ void TestPathTools::recordingKeepsTheProbeTrack() {
     const Project bytes = projectBytes();
     gui::InteractiveProbe* probe = window_->coarseTools()->probe();
     QVERIFY(!probe->running());
+    QSignalSpy recorded(tools(), &gui::PathTools::recorded);
     click("recordProbe"); // turns the probe on
     QVERIFY(probe->running());
     QVERIFY(probe->recording());
     QCOMPARE(window_->findChild<QPushButton*>("recordProbe")->text(), QString("Stop Recording"));
-    // Before the tool is used nothing is kept; then a press and a drag.
+    // Before the tool is used nothing is kept; then two presses, the second dragged,
+    // with the tool parked between them.
     QTest::qWait(200);
     const QPoint centre(view()->width() / 2, view()->height() / 2);
     QVERIFY(view()->pickSkin(centre));
     QTest::mousePress(view(), Qt::LeftButton, {}, centre);
     QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolActive, 3000);
-    QTest::qWait(300);
+    QTest::qWait(200);
+    QTest::mouseRelease(view(), Qt::LeftButton, {}, centre);
+    QTRY_VERIFY_WITH_TIMEOUT(!probe->shownFrame().toolActive, 3000);
+    QTest::qWait(150);
+    QTest::mousePress(view(), Qt::LeftButton, {}, centre);
+    QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolActive, 3000);
+    QTest::qWait(200);
     for (int i = 1; i <= 10; ++i) {
         QTest::mouseMove(view(), centre + QPoint(4 * i, 0));
         QTest::qWait(20);
     }
     QTest::mouseRelease(view(), Qt::LeftButton, {}, centre + QPoint(40, 0));
-    QTest::qWait(200); // parked: dropped from the end
+    QTest::qWait(200); // parked: not kept
     click("recordProbe");
     QVERIFY(!probe->recording());
-    QCOMPARE(project().trajectories.size(), std::size_t(1));
-    const Trajectory& t = project().trajectories[0];
-    QCOMPARE(t.source, TrajectorySource::Recorded);
-    QCOMPARE(t.frameSeconds, project().coarse->settings.timeStep);
-    QCOMPARE(t.toolRadius, probe->toolRadius());
-    QVERIFY2(t.frameCount() > 10, qPrintable(QString::number(t.frameCount())));
-    // Every step of the simulation, none skipped: the tool never moves faster than its
-    // top speed (2 object diagonals a second) between two poses.
+    QCOMPARE(recorded.count(), 1); // Stop adds it at once
+    QCOMPARE(recorded.first().first().toInt(), 2);
+    QCOMPARE(project().trajectories.size(), std::size_t(2)); // one per press
     const double diagonal = project().skin.bounds().diagonal();
-    const double maxStep = 2.0 * diagonal * t.frameSeconds;
-    for (std::size_t i = 1; i < t.poses.size(); ++i)
-        QVERIFY2((t.poses[i].position - t.poses[i - 1].position).norm() <= maxStep * (1 + 1e-9),
-                 qPrintable(QString("step %1").arg(i)));
-    // It starts where the tool first touched, one radius out, and ends in use, not parked.
-    const double fromSkin = (t.poses.front().position - project().skin.bounds().min).norm();
-    QVERIFY(fromSkin < diagonal);
-    QVERIFY((t.poses.back().position - t.poses.front().position).norm() < diagonal);
-    window_->coarseTools()->probeAction()->trigger(); // off
-    window_->document()->undoStack()->undo();
+    for (const Trajectory& t : project().trajectories) {
+        QCOMPARE(t.source, TrajectorySource::Recorded);
+        QCOMPARE(t.frameSeconds, project().coarse->settings.timeStep);
+        QCOMPARE(t.toolRadius, probe->toolRadius());
+        QVERIFY2(t.frameCount() > 10, qPrintable(QString::number(t.frameCount())));
+        // Every step of the simulation, none skipped and none parked: the tool never moves
+        // faster than its top speed (2 object diagonals a second) between two poses.
+        const double maxStep = 2.0 * diagonal * t.frameSeconds;
+        for (std::size_t i = 1; i < t.poses.size(); ++i)
+            QVERIFY2((t.poses[i].position - t.poses[i - 1].position).norm() <= maxStep * (1 + 1e-9),
+                     qPrintable(QString("%1 step %2").arg(QString::fromStdString(t.name)).arg(i)));
+        // It starts where the tool first touched, one radius out from the skin.
+        const Eigen::Vector3d centreOfBall = 0.5 * (project().skin.bounds().min + project().skin.bounds().max);
+        QVERIFY(std::abs((t.poses.front().position - centreOfBall).norm() - (0.05 + t.toolRadius)) < 0.01);
+    }
+    window_->document()->undoStack()->undo(); // both, in one step
     QVERIFY(projectBytes() == bytes);
 
-    // Stopping the probe while recording keeps the recording too; nothing used: nothing kept.
+    // Stopping the probe while recording keeps what was recorded.
     click("recordProbe");
-    QVERIFY(probe->recording());
-    window_->coarseTools()->probeAction()->trigger(); // the probe off
+    QTest::mousePress(view(), Qt::LeftButton, {}, centre);
+    QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolActive, 3000);
+    QTest::qWait(200);
+    window_->coarseTools()->probeAction()->trigger(); // the probe off, the button pressed
+    QTest::mouseRelease(view(), Qt::LeftButton, {}, centre);
     QVERIFY(!probe->recording());
     QVERIFY(!window_->findChild<QPushButton*>("recordProbe")->isChecked());
-    QVERIFY(projectBytes() == bytes);
+    QTRY_COMPARE_WITH_TIMEOUT(recorded.count(), 2, 2000); // a moment later
+    QCOMPARE(project().trajectories.size(), std::size_t(1));
+    window_->document()->undoStack()->undo();
+
+    // A recording whose project is closed is dropped, not added to the next one.
+    click("recordProbe");
+    QTest::mousePress(view(), Qt::LeftButton, {}, centre);
+    QTRY_VERIFY_WITH_TIMEOUT(probe->shownFrame().toolActive, 3000);
+    QTest::qWait(200);
+    QTest::mouseRelease(view(), Qt::LeftButton, {}, centre);
+    const QString other = dir_.filePath("other.sfproj");
+    saveProject(ballProject(), other.toStdString());
+    QVERIFY(window_->openProject(other)); // asks nothing: setInteractive(false)
+    QTest::qWait(100);
+    QVERIFY(project().trajectories.empty());
+    QVERIFY(!probe->recording());
 }
 
 // gui.md's keys: Space plays and pauses, the arrows step, wherever the focus is

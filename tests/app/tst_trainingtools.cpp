@@ -116,7 +116,7 @@ private slots:
         QVERIFY(trained.wait(240000));
         disconnect(follow);
         QVERIFY(followed);
-        QVERIFY(!window_->viewport()->trajectoryPathShown()); // and lets go when it is done
+        QVERIFY(!window_->viewport()->trajectoryPathShown()); // and lets go when done (none selected)
         QVERIFY(panel()->followedText().isEmpty());
         QVERIFY(trained.first().first().toBool());
         QVERIFY(!panel()->running());
@@ -175,6 +175,7 @@ private slots:
         bakeRadius->setValue(12.0);
         QTest::mouseClick(stamps()->findChild<QPushButton*>("rebakeStamps"), Qt::LeftButton);
         QCOMPARE(project().training->stampSettings.radius, 0.012);
+        QCOMPARE(bakeRadius->value(), 12.0); // the field shows what the stamps are baked with
         for (const TrajectoryTraining& t : project().training->trajectories)
             for (const Stamp& st : t.stamps)
                 QCOMPARE(st.radius, 0.012);

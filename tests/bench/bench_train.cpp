@@ -50,8 +50,9 @@ IndexedMesh wedge(int rings, int segments) {
     return m;
 }
 
-Project sceneProject(IndexedMesh skin, int coarseCells, GeneratedMove move, int trajectories, int frames) {
-    Project p = test::heldProject(std::move(skin), coarseCells);
+Project sceneProject(IndexedMesh skin, int coarseCells, int nesting, GeneratedMove move, int trajectories,
+                     int frames) {
+    Project p = test::heldProject(std::move(skin), coarseCells, nesting);
     GeneratorSettings g;
     g.move = move;
     g.toolRadius = p.probe.radiusFor(p.skin) * 0.5;
@@ -105,13 +106,14 @@ void run(const Scene& scene) {
 int main(int argc, char** argv) {
     const std::string which = argc > 1 ? argv[1] : "all";
     const int count = argc > 2 ? std::atoi(argv[2]) : 40;
+    const int nesting = argc > 3 ? std::atoi(argv[3]) : 2;
     if (which != "all" && which != "meniscus" && which != "wedge") {
         std::fprintf(stderr, "usage: bench_train [meniscus|wedge|all] [trajectories]\n");
         return 2;
     }
     if (which != "wedge")
-        run({"meniscus", sceneProject(ellipsoid(40, 80, {0.02, 0.015, 0.008}), 6, GeneratedMove::Press, count, 150)});
+        run({"meniscus", sceneProject(ellipsoid(40, 80, {0.02, 0.015, 0.008}), 6, nesting, GeneratedMove::Press, count, 150)});
     if (which != "meniscus")
-        run({"wedge", sceneProject(wedge(60, 120), 8, GeneratedMove::Slide, count, 150)});
+        run({"wedge", sceneProject(wedge(60, 120), 8, nesting, GeneratedMove::Slide, count, 150)});
     return 0;
 }

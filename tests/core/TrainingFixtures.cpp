@@ -5,7 +5,7 @@
 
 namespace sf::test {
 
-Project heldProject(IndexedMesh skin, int coarseCells) {
+Project heldProject(IndexedMesh skin, int coarseCells, int nesting) {
     Project p;
     p.name = "held";
     p.skin = std::move(skin);
@@ -19,8 +19,8 @@ Project heldProject(IndexedMesh skin, int coarseCells) {
     coarse.settings.fixedNodes = heldNodes(coarse.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
     AccurateSetup accurate;
     accurate.gridOptions = options;
-    accurate.gridOptions.cellsAlongLongestAxis = 2 * coarseCells;
-    accurate.grid = buildNestedHexGrid(p.skin, coarse.grid, 2, options).grid;
+    accurate.gridOptions.cellsAlongLongestAxis = nesting * coarseCells;
+    accurate.grid = buildNestedHexGrid(p.skin, coarse.grid, nesting, options).grid;
     accurate.settings.fixedNodes = heldNodes(accurate.grid, coarse.supports, coarse.grid, UpAxis::PlusZ);
     accurate.settings.material = coarse.settings.material;
     p.coarse = coarse;

@@ -13,6 +13,10 @@
 #include <QElapsedTimer>
 #include <QtTest>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 using namespace sf;
 
 namespace {
@@ -121,6 +125,7 @@ private slots:
         QVERIFY2(QString(e.what()).contains("cannot name"), e.what());
         e = errorOf("var nothing = 1;");
         QVERIFY2(QString(e.what()).contains("emitted no trajectory"), e.what());
+        QCOMPARE(e.line(), 0); // no line is at fault
         e = errorOf("moveTo([0, 0, 1], 1e9);");
         QVERIFY2(QString(e.what()).contains("frames"), e.what());
     }
@@ -137,6 +142,32 @@ private slots:
             s.timeLimitSeconds = 0.2;
             runTrajectoryScript("moveTo([0,0,1],0); moveTo([0,0,2],1); emit('kept?');\nfor (;;) {}", "test.js", s);
         }());
+    }
+
+    // Cancelled from another thread (the window closing), long before its time limit.
+    void runningScriptIsCancelled() {
+        std::atomic<bool> cancel{false};
+        ScriptSetting s = setting();
+        s.timeLimitSeconds = 60.0;
+        s.cancel = &cancel;
+        QElapsedTimer clock;
+        clock.start();
+        std::thread stopper([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            cancel = true;
+        });
+        std::string what;
+        try {
+            runTrajectoryScript("for (;;) {}", "test.js", s);
+        } catch (const ScriptError& e) {
+            what = e.what();
+        }
+        stopper.join();
+        QCOMPARE(QString::fromStdString(what), QString("test.js: cancelled"));
+        QVERIFY(clock.elapsed() < 5000);
+        // Not set: the script runs to its end.
+        cancel = false;
+        QCOMPARE(runTrajectoryScript("press(top(), 0.1, 1); emit('a');", "test.js", s).trajectories.size(), std::size_t(1));
     }
 };
 

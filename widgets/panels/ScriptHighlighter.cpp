@@ -4,6 +4,8 @@
 #include <QTextDocument>
 #include <QTextLayout>
 
+#include <algorithm>
+
 namespace sf::widgets {
 namespace {
 
@@ -28,14 +30,11 @@ ScriptHighlighter::ScriptHighlighter(QTextDocument* document) : QSyntaxHighlight
                              "instanceof|let|new|null|of|return|switch|this|throw|true|try|typeof|undefined|var|"
                              "while";
     const QString api = "top|sample|press|slide|moveTo|wait|emit|log|radius|frameTime|up|Math";
-    // Later rules win where they overlap: a keyword inside a string is a string.
     rules_.push_back({QRegularExpression("\\b(" + keywords + ")\\b"), charFormat("#c678dd", "keyword", true)});
     rules_.push_back({QRegularExpression("\\b(" + api + ")\\b"), charFormat("#2f8fd8", "api", true)});
     rules_.push_back({QRegularExpression("\\b(\\d+\\.?\\d*([eE][-+]?\\d+)?|\\.\\d+([eE][-+]?\\d+)?)\\b"),
                       charFormat("#d19a66", "number")});
-    rules_.push_back({QRegularExpression(R"("(\\.|[^"\\])*"|'(\\.|[^'\\])*'|`(\\.|[^`\\])*`)"),
-                      charFormat("#50a14f", "string")});
-    rules_.push_back({QRegularExpression("//[^\n]*"), charFormat("#8a8f98", "comment", false, true)});
+    string_ = charFormat("#50a14f", "string");
     comment_ = charFormat("#8a8f98", "comment", false, true);
 }
 
@@ -45,20 +44,48 @@ void ScriptHighlighter::highlightBlock(const QString& text) {
             const QRegularExpressionMatch m = it.next();
             setFormat(int(m.capturedStart()), int(m.capturedLength()), rule.format);
         }
-    // Block comments last: they hide everything inside them, across lines.
-    setCurrentBlockState(Plain);
-    bool continued = previousBlockState() == InBlockComment; // this line starts inside one
-    int start = continued ? 0 : int(text.indexOf("/*"));
-    while (start >= 0) {
-        const int end = int(text.indexOf("*/", continued ? 0 : start + 2));
-        continued = false;
+    // Strings and comments in one pass from the left, over the words above: a quote
+    // inside a comment, or a comment mark inside a string, is only text.
+    const int n = int(text.length());
+    int i = 0;
+    if (previousBlockState() == InBlockComment) {
+        const int end = int(text.indexOf("*/"));
         if (end < 0) {
+            setFormat(0, n, comment_);
             setCurrentBlockState(InBlockComment);
-            setFormat(start, int(text.length()) - start, comment_);
-            break;
+            return;
         }
-        setFormat(start, end + 2 - start, comment_);
-        start = int(text.indexOf("/*", end + 2));
+        setFormat(0, end + 2, comment_);
+        i = end + 2;
+    }
+    setCurrentBlockState(Plain);
+    while (i < n) {
+        const QChar c = text[i];
+        if (c == '/' && i + 1 < n && text[i + 1] == '/') {
+            setFormat(i, n - i, comment_);
+            return;
+        }
+        if (c == '/' && i + 1 < n && text[i + 1] == '*') {
+            const int end = int(text.indexOf("*/", i + 2));
+            if (end < 0) {
+                setFormat(i, n - i, comment_);
+                setCurrentBlockState(InBlockComment);
+                return;
+            }
+            setFormat(i, end + 2 - i, comment_);
+            i = end + 2;
+            continue;
+        }
+        if (c == '"' || c == '\'' || c == '`') {
+            int j = i + 1;
+            while (j < n && text[j] != c)
+                j += text[j] == '\\' ? 2 : 1;
+            const int end = std::min(j + 1, n); // an unclosed string ends with the line
+            setFormat(i, end - i, string_);
+            i = end;
+            continue;
+        }
+        ++i;
     }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // JavaScript colouring for the trajectory script editor: keywords, the
 // trajectory API (docs/scripting.md), numbers, strings and comments (block
-// comments may span lines).
+// comments may span lines). Strings and comments are found in one scan from
+// the left, so that each hides what the other would start.
 
 #include <QRegularExpression>
 #include <QSyntaxHighlighter>
@@ -28,8 +29,8 @@ private:
         QRegularExpression pattern;
         QTextCharFormat format;
     };
-    std::vector<Rule> rules_;
-    QTextCharFormat comment_;
+    std::vector<Rule> rules_; // words and numbers
+    QTextCharFormat string_, comment_;
 };
 
 } // namespace sf::widgets

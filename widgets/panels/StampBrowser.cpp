@@ -17,6 +17,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace sf::widgets {
@@ -116,7 +117,7 @@ StampBrowser::StampBrowser(QWidget* parent) : QWidget(parent) {
     column->addLayout(baking);
     bakeRadius_ = new QDoubleSpinBox(this);
     bakeRadius_->setObjectName("bakeRadius");
-    bakeRadius_->setRange(0.0, 1e4);
+    bakeRadius_->setRange(0.0, kStampRadius.maximum * 1e3);
     bakeRadius_->setDecimals(2);
     bakeRadius_->setSuffix(tr(" mm"));
     bakeRadius_->setSpecialValueText(tr("two tool radii"));
@@ -135,7 +136,9 @@ StampBrowser::StampBrowser(QWidget* parent) : QWidget(parent) {
     column->addWidget(rebake_);
     connect(rebake_, &QPushButton::clicked, this, [this] {
         StampSettings s;
-        s.radius = bakeRadius_->value() * 1e-3;
+        // The field shows the radius to 0.01 mm: untouched, it stands for the exact one.
+        const bool untouched = std::abs(bakeRadius_->value() - bakedRadius_ * 1e3) < 0.5e-2;
+        s.radius = untouched ? bakedRadius_ : bakeRadius_->value() * 1e-3;
         s.samples = bakeSamples_->value();
         emit rebakeRequested(s);
     });
@@ -180,9 +183,10 @@ void StampBrowser::showStamps(const TrainingSet* set, UpAxis up) {
     trajectory_->setCurrentIndex(std::max(0, trajectory_->findData(chosen)));
     // The settings the stamps were baked with.
     const StampSettings baked = set ? set->stampSettings : StampSettings{};
+    bakedRadius_ = baked.radius;
     bakeRadius_->setValue(baked.radius * 1e3);
     bakeSamples_->setValue(baked.samples);
-    rebake_->setEnabled(set && !set->trajectories.empty());
+    rebake_->setEnabled(bakingEnabled_ && set && !set->trajectories.empty());
     rebuild();
 }
 
@@ -305,6 +309,14 @@ void StampBrowser::requestEdit(const QString& what, const std::function<void(Sta
     if (edit == now)
         return;
     emit editRequested(ref, edit, what);
+}
+
+void StampBrowser::setBakingEnabled(bool enabled) {
+    bakingEnabled_ = enabled;
+    rebake_->setEnabled(enabled && set_ && !set_->trajectories.empty());
+    rebake_->setToolTip(enabled ? tr("Bake every stamp again from its example with these settings; their gain, "
+                                     "smoothing, crop and enabled flag stay (undoable)")
+                                : tr("Not while training runs"));
 }
 
 } // namespace sf::widgets

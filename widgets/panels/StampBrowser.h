@@ -47,6 +47,8 @@ public:
     double sharedScale() const { return scale_; }
     bool coverageShown() const;
     void setCoverageShown(bool shown);
+    // Off while training runs: a re-bake then would be lost to the run's result.
+    void setBakingEnabled(bool enabled);
 
 signals:
     void stampSelected(const sf::widgets::StampRef& stamp);
@@ -81,6 +83,8 @@ private:
     QDoubleSpinBox* bakeRadius_;
     QSpinBox* bakeSamples_;
     QPushButton* rebake_;
+    double bakedRadius_ = 0.0; // exact, m: what the field shows rounded
+    bool bakingEnabled_ = true;
 };
 
 } // namespace sf::widgets
