@@ -132,10 +132,12 @@ TrajectoryTraining readTrajectoryTraining(const FieldReader& s, int skinVertices
     t.frames = int(s.count("frames", INT_MAX));
     t.contactFrames = int(s.count("contact_frames", std::uint64_t(t.frames)));
     t.solvedFrames = int(s.count("solved_frames", std::uint64_t(t.contactFrames)));
-    t.skippedSimilar = int(s.count("skipped_similar", std::uint64_t(t.solvedFrames)));
-    t.skippedMoving = int(s.count("skipped_moving", std::uint64_t(t.solvedFrames)));
+    // Skipped frames were solved first in files of before the coarse pass; now they
+    // are not: each count is bounded by the contact frames.
+    t.skippedSimilar = int(s.count("skipped_similar", std::uint64_t(t.contactFrames)));
+    t.skippedMoving = int(s.count("skipped_moving", std::uint64_t(t.contactFrames)));
     if (s.has("skipped_small"))
-        t.skippedSmall = int(s.count("skipped_small", std::uint64_t(t.solvedFrames)));
+        t.skippedSmall = int(s.count("skipped_small", std::uint64_t(t.contactFrames)));
     const std::uint64_t failed = s.count("failed_count", std::uint64_t(t.contactFrames - t.solvedFrames));
     const std::vector<int> failedFrames = readInts(s, "failed_frames", failed, 0, t.frames - 1);
     const std::vector<double> residuals = readDoubles(s, "failed_residuals", failed);

@@ -90,66 +90,105 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     SolveControl control;
     control.cancel = cancel;
     control.iterationBudget = options_.frameIterations;
-    int failedInRow = 0;
-    std::vector<TrainingExample> candidates; // the solved frames near rest, in frame order
-    double largest = 0.0;                    // their largest |u|
 
     TrajectoryTraining out;
     out.trajectory = trajectory.name;
     out.digest = job.digest;
     out.frames = trajectory.frameCount();
+    const int frames = trajectory.frameCount();
+    // The bar: the coarse pass is the first tenth of a trajectory's work, the solves the rest.
+    const auto report = [&](double share) {
+        if (progress)
+            progress({index, job.trajectoryIndex, std::min(frames, int(share * frames)), frames, false});
+    };
+
+    // Pass 1, the coarse model along the whole trajectory: every contact frame on
+    // the `every` schedule and near rest is a candidate, kept with what its accurate
+    // solve needs (the coarse nodes and the held vertices). What decides whether a
+    // state becomes an example (its size, its likeness to one kept before) is in
+    // the coarse state alone, and the accurate model is quasi-static (its
+    // equilibrium depends on the held skin only): so pass 2 solves only the
+    // candidates that will be kept, not every frame in contact.
+    struct Candidate {
+        int frame = 0;
+        Eigen::VectorXd nodes;
+        std::vector<int> held;
+        Eigen::Vector3d contactPoint, contactNormal;
+        double kineticEnergy = 0.0, elasticEnergy = 0.0;
+    };
+    std::vector<Candidate> candidates;
+    double largest = 0.0; // the candidates' largest |u|
     int inContact = 0;
-    for (int f = 0; f < trajectory.frameCount(); ++f) {
+    for (int f = 0; f < frames; ++f) {
         if (cancelled(cancel, abort))
             return std::nullopt;
-        auto tick = std::chrono::steady_clock::now();
-        const auto lap = [&tick](double& stage) {
-            const auto now = std::chrono::steady_clock::now();
-            stage += std::chrono::duration<double>(now - tick).count();
-            tick = now;
-        };
+        const auto tick = std::chrono::steady_clock::now();
         const TandemFrame& frame = tandem.advanceCoarse(trajectory.poses[std::size_t(f)]);
-        lap(out.coarseSeconds);
-        if (progress)
-            progress({index, job.trajectoryIndex, f + 1, trajectory.frameCount(), false});
+        out.coarseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();
+        report(0.1 * (f + 1) / frames);
         if (frame.contactVertices.empty())
             continue;
         ++out.contactFrames;
         if (inContact++ % options_.every != 0)
             continue;
-        tandem.solveAccurate(control);
-        lap(out.accurateSeconds);
+        const CoarseModel& model = tandem.coarse().model();
+        const double kinetic = model.kineticEnergy(), elastic = model.elasticEnergy();
+        if (options_.kineticRatio > 0.0 && kinetic > options_.kineticRatio * elastic) {
+            ++out.skippedMoving;
+            continue;
+        }
+        largest = std::max(largest, (model.positions() - x0).norm());
+        candidates.push_back({f, model.positions(), frame.constraintVertices, frame.coarse.contactPoint,
+                              frame.coarse.contactNormal, kinetic, elastic});
+    }
+
+    // Pass 2, in frame order: the states well below the trajectory's largest are
+    // left out (the run time scales larger ones down), and of the rest each one
+    // like a state kept before it; the others are solved and kept.
+    int failedInRow = 0;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+        if (cancelled(cancel, abort))
+            return std::nullopt;
+        report(0.1 + 0.9 * double(k) / double(candidates.size()));
+        const Candidate& candidate = candidates[k];
+        TrainingExample example;
+        example.frame = candidate.frame;
+        example.kineticEnergy = candidate.kineticEnergy;
+        example.elasticEnergy = candidate.elasticEnergy;
+        example.u = candidate.nodes - x0;
+        example.contactPoint = candidate.contactPoint;
+        example.contactNormal = candidate.contactNormal;
+        if (example.u.norm() < similarity.smallestShare * largest) {
+            ++out.skippedSmall;
+            continue;
+        }
+        if (std::any_of(out.examples.begin(), out.examples.end(),
+                        [&](const TrainingExample& kept) { return similarStates(kept, example, similarity); })) {
+            ++out.skippedSimilar;
+            continue;
+        }
+        auto tick = std::chrono::steady_clock::now();
+        const TandemFrame& frame = tandem.solveAccurateAt(candidate.nodes, candidate.held, control);
+        out.accurateSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();
         if (frame.accurate.cancelled)
             return std::nullopt;
         if (!frame.accurate.converged) {
-            out.failed.push_back({f, frame.accurate.relativeResidual});
+            out.failed.push_back({candidate.frame, frame.accurate.relativeResidual});
             if (++failedInRow == kAbandonAfterFailures) {
-                out.abandonedAt = f;
+                out.abandonedAt = candidate.frame;
                 break;
             }
             continue;
         }
         failedInRow = 0;
         ++out.solvedFrames;
-        const Eigen::Vector3d c = frame.coarse.contactPoint;
+        const Eigen::Vector3d& c = candidate.contactPoint;
         for (std::size_t j = 0; j < rest.size(); ++j) {
             const double d2 = frame.detail[j].squaredNorm();
             ((rest[j] - c).norm() <= kNearRadii * radius ? out.split.nearEnergy : out.split.farEnergy) += d2;
             out.split.detailSquares += d2;
             out.split.motionSquares += (frame.sa[j] - rest[j]).squaredNorm();
         }
-        const CoarseModel& model = tandem.coarse().model();
-        TrainingExample example;
-        example.frame = f;
-        example.kineticEnergy = model.kineticEnergy();
-        example.elasticEnergy = model.elasticEnergy();
-        if (options_.kineticRatio > 0.0 && example.kineticEnergy > options_.kineticRatio * example.elasticEnergy) {
-            ++out.skippedMoving;
-            continue;
-        }
-        example.u = model.positions() - x0;
-        example.contactPoint = c;
-        example.contactNormal = frame.coarse.contactNormal;
         std::vector<Eigen::Vector3d> kept;
         for (std::size_t j = 0; j < rest.size(); ++j)
             if (frame.detail[j].norm() > tolerance) {
@@ -157,23 +196,7 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
                 kept.push_back(frame.detail[j]);
             }
         example.detail.values = quantise(kept);
-        largest = std::max(largest, example.u.norm());
-        candidates.push_back(std::move(example));
-    }
-    // Once the trajectory is through, its largest state is known: the states
-    // well below it are left out (the run time scales larger ones down), and
-    // of the rest each one like a state kept before it.
-    for (TrainingExample& example : candidates) {
-        if (example.u.norm() < similarity.smallestShare * largest) {
-            ++out.skippedSmall;
-            continue;
-        }
-        if (std::any_of(out.examples.begin(), out.examples.end(),
-                        [&](const TrainingExample& k) { return similarStates(k, example, similarity); })) {
-            ++out.skippedSimilar;
-            continue;
-        }
-        auto tick = std::chrono::steady_clock::now();
+        tick = std::chrono::steady_clock::now();
         // Baked from the stored (quantised) detail, so that a re-bake gives the same stamp.
         out.stamps.push_back(baker.bake(example));
         out.stampSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();

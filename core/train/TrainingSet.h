@@ -72,6 +72,10 @@ struct TrajectoryTraining {
     std::uint64_t digest = 0;  // of the trajectory and the set-up it was trained with
     std::vector<TrainingExample> examples; // kept frames, in frame order
     std::vector<Stamp> stamps;             // one per example, once baked
+    // Each contact frame on the `every` schedule is one of: skipped (moving, small or
+    // similar, all judged on the coarse state before any accurate solve), solved (and
+    // kept as an example), or failed (its solve did not converge); training stops at
+    // abandonedAt.
     int frames = 0, contactFrames = 0, solvedFrames = 0;
     int skippedSimilar = 0; // frames like an example kept before them
     int skippedMoving = 0;  // frames whose coarse model was far from rest

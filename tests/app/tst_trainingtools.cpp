@@ -103,20 +103,12 @@ private slots:
         QCOMPARE(project().trajectories.size(), std::size_t(2));
 
         QSignalSpy trained(window_->trainingTools(), &gui::TrainingTools::trained);
-        // While it trains, the viewport follows the trajectory being trained: its path and
-        // the tool at the frame reached.
-        bool followed = false;
-        const QMetaObject::Connection follow =
-            connect(window_->trainingTools()->job(), &gui::TrainingJob::progressed, this, [&] {
-                followed = followed || (window_->viewport()->trajectoryPathShown() &&
-                                        panel()->followedText().startsWith("Training "));
-            });
         QTest::mouseClick(panel()->findChild<QPushButton*>("startTraining"), Qt::LeftButton);
         QVERIFY(panel()->running());
         QVERIFY(trained.wait(240000));
-        disconnect(follow);
-        QVERIFY(followed);
-        QVERIFY(!window_->viewport()->trajectoryPathShown()); // and lets go when done (none selected)
+        // The viewport followed the run (cancelKeepsFinishedTrajectories) and let go when
+        // it was done (no trajectory is selected in the Paths dock).
+        QVERIFY(!window_->viewport()->trajectoryPathShown());
         QVERIFY(panel()->followedText().isEmpty());
         QVERIFY(trained.first().first().toBool());
         QVERIFY(!panel()->running());
@@ -266,22 +258,33 @@ private slots:
     }
 
     void cancelKeepsFinishedTrajectories() {
-        generate(3, 60);
+        // Slow presses: the coarse pass alone takes long enough to be seen and cancelled.
+        generate(3, 6000);
         panel()->findChild<QSpinBox*>("trainThreads")->setValue(1);
         QSignalSpy trained(window_->trainingTools(), &gui::TrainingTools::trained);
         QTest::mouseClick(panel()->findChild<QPushButton*>("startTraining"), Qt::LeftButton);
         // One thread: once the second trajectory has begun, the first has finished.
         gui::TrainingJob* job = window_->trainingTools()->job();
         QTRY_VERIFY_WITH_TIMEOUT(job->framesDone().size() == 3 && job->framesDone()[1] > 0, 240000);
+        // The viewport follows the trajectory being trained: its path, and the tool at the
+        // frame reached.
+        QVERIFY(window_->viewport()->trajectoryPathShown());
+        QVERIFY2(panel()->followedText().startsWith("Training " + QString::fromStdString(project().trajectories[1].name)),
+                 qPrintable(panel()->followedText()));
         QTest::mouseClick(panel()->findChild<QPushButton*>("cancelTraining"), Qt::LeftButton);
         QVERIFY(trained.wait(30000));
         QVERIFY(project().training);
-        QCOMPARE(project().training->trajectories.size(), std::size_t(1));
-        QCOMPARE(project().training->trajectories[0].trajectory, project().trajectories[0].name);
-        // Trained again (resume): only the two unfinished ones.
+        // The first is kept; the one running may have finished before the cancel reached
+        // it, the last had not begun.
+        const std::size_t kept = project().training->trajectories.size();
+        QVERIFY2(kept >= 1 && kept < 3, qPrintable(QString::number(kept)));
+        for (std::size_t i = 0; i < kept; ++i)
+            QCOMPARE(project().training->trajectories[i].trajectory, project().trajectories[i].name);
+        // Trained again (resume): only the unfinished ones.
         trained.clear();
         QTest::mouseClick(panel()->findChild<QPushButton*>("startTraining"), Qt::LeftButton);
-        QVERIFY(job->frames()[0] == 0 && job->frames()[1] == 60);
+        for (std::size_t i = 0; i < 3; ++i)
+            QCOMPARE(job->frames()[i], i < kept ? 0 : 6000);
         QVERIFY(trained.wait(240000));
         QCOMPARE(project().training->trajectories.size(), std::size_t(3));
     }

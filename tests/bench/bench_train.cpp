@@ -1,10 +1,13 @@
 // Tandem training's throughput (not a test; run by hand):
-//   bench_train [meniscus|wedge|all] [trajectories]
+//   bench_train [meniscus|wedge|all] [trajectories [nesting [coarse cells]]]
 // Two scenes at the paper's scales, built in code: "meniscus" (a flattened
-// ellipsoid held at its bottom: about 80 coarse and 600 accurate elements,
-// 3.1K skin vertices, 40 grid presses) and "wedge" (a wedge-shaped block
-// held at its base: about 130 coarse elements, 7K skin vertices, 40 presses
-// and slides). Each is trained with 1 and 2 threads (the results must be the
+// ellipsoid held at its bottom, 6 coarse cells along its length: 82 coarse
+// elements and, with the accurate grid nested 2 or 3 times as fine, 472 or
+// 1326 accurate ones, 3.1K skin vertices, 40 grid presses) and "wedge" (a
+// wedge-shaped block held at its base, 8 coarse cells: 84 coarse and 554
+// accurate elements, 9 cells: 153 and 786; 7K skin vertices, 40 slides).
+// Nested grids come in whole subdivisions, so the paper's 80 coarse and 900
+// accurate elements lie between two of them. Each is trained with 1 and 2 threads (the results must be the
 // same bits); the table gives the wall time, accurate frames and kept
 // examples per second, the time per stage summed over the trajectories
 // (coarse steps, accurate solves, stamp baking), and what the examples and
@@ -107,13 +110,14 @@ int main(int argc, char** argv) {
     const std::string which = argc > 1 ? argv[1] : "all";
     const int count = argc > 2 ? std::atoi(argv[2]) : 40;
     const int nesting = argc > 3 ? std::atoi(argv[3]) : 2;
-    if (which != "all" && which != "meniscus" && which != "wedge") {
-        std::fprintf(stderr, "usage: bench_train [meniscus|wedge|all] [trajectories]\n");
+    const int cells = argc > 4 ? std::atoi(argv[4]) : 0; // 0: the scene's own
+    if ((which != "all" && which != "meniscus" && which != "wedge") || count < 1 || nesting < 1 || cells < 0) {
+        std::fprintf(stderr, "usage: bench_train [meniscus|wedge|all] [trajectories [nesting [coarse cells]]]\n");
         return 2;
     }
     if (which != "wedge")
-        run({"meniscus", sceneProject(ellipsoid(40, 80, {0.02, 0.015, 0.008}), 6, nesting, GeneratedMove::Press, count, 150)});
+        run({"meniscus", sceneProject(ellipsoid(40, 80, {0.02, 0.015, 0.008}), cells > 0 ? cells : 6, nesting, GeneratedMove::Press, count, 150)});
     if (which != "meniscus")
-        run({"wedge", sceneProject(wedge(60, 120), 8, nesting, GeneratedMove::Slide, count, 150)});
+        run({"wedge", sceneProject(wedge(60, 120), cells > 0 ? cells : 8, nesting, GeneratedMove::Slide, count, 150)});
     return 0;
 }

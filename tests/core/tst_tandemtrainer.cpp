@@ -12,6 +12,7 @@
 #include "mesh/SurfaceRegion.h"
 #include "train/ShardMerge.h"
 #include "train/StampBaker.h"
+#include "train/TandemSimulation.h"
 #include "train/TandemTrainer.h"
 #include "train/TrajectoryGenerator.h"
 
@@ -73,6 +74,7 @@ private slots:
         project_ = ballProject();
         whole_ = trained(project_, 1);
     }
+    void examplesAreTheFrameByFrameSolves();
     void oneAndTwoThreadsGiveTheSameBits();
     void cancelledRunResumesToTheSameResult();
     void trajectoryTrainedTwiceAddsNothing();
@@ -96,7 +98,11 @@ void TestTandemTrainer::oneAndTwoThreadsGiveTheSameBits() {
     int examples = 0, small = 0;
     for (const TrajectoryTraining& t : one.trajectories) {
         QVERIFY(t.contactFrames > 0);
-        QCOMPARE(t.solvedFrames + int(t.failed.size()), t.contactFrames);
+        // Every contact frame (solved every frame here) is skipped, solved or failed; only
+        // the kept ones are solved.
+        QCOMPARE(t.skippedMoving + t.skippedSmall + t.skippedSimilar + t.solvedFrames + int(t.failed.size()),
+                 t.contactFrames);
+        QCOMPARE(t.solvedFrames, int(t.examples.size()));
         QVERIFY(t.contactFrames < t.frames); // the approach is stepped coarsely only
         examples += int(t.examples.size());
         double largest = 0.0;
@@ -376,6 +382,70 @@ void TestTandemTrainer::similarityRule() {
     QVERIFY(!similarStates(a, state(0 * u, c), rule));
 }
 
+// The trainer solves only the frames it keeps, each from the last one solved,
+// not frame by frame. The accurate model is quasi-static, so the result must
+// be the equilibrium that solving every frame in turn reaches (the independent
+// reference: TandemSimulation::advance along the whole trajectory), within the
+// stored precision: half a quantisation step per component, the detail
+// tolerance below which vertices are not stored, and the solver's own error
+// (its tolerance is 1e-6 of the residual; 1e-3 of the largest detail allowed).
+void TestTandemTrainer::examplesAreTheFrameByFrameSolves() {
+    const TrainingOptions options;
+    const double dropped = options.detailTolerance * project_.skin.bounds().diagonal();
+    int compared = 0;
+    for (const TrajectoryTraining& t : whole_.trajectories) {
+        const auto it = std::find_if(project_.trajectories.begin(), project_.trajectories.end(),
+                                     [&](const Trajectory& tr) { return tr.name == t.trajectory; });
+        QVERIFY(it != project_.trajectories.end());
+        AccurateSettings accurate = project_.accurate->settings;
+        accurate.threads = 1;
+        TandemSimulation reference(project_.coarse->grid, project_.coarse->settings, project_.accurate->grid, accurate,
+                                   project_.skin, project_.probe.radius, project_.probe.contact,
+                                   project_.accurate->constraint);
+        std::size_t next = 0;
+        for (int f = 0; f < it->frameCount() && next < t.examples.size(); ++f) {
+            const TandemFrame& frame = reference.advance(it->poses[std::size_t(f)]);
+            const TrainingExample& e = t.examples[next];
+            if (e.frame != f)
+                continue;
+            ++next;
+            QVERIFY(frame.accurate.converged);
+            std::vector<Eigen::Vector3d> stored(project_.skin.positions.size(), Eigen::Vector3d::Zero());
+            std::vector<bool> kept(stored.size(), false);
+            for (std::size_t k = 0; k < e.detail.vertices.size(); ++k) {
+                stored[std::size_t(e.detail.vertices[k])] = e.detail.values[k].cast<double>();
+                kept[std::size_t(e.detail.vertices[k])] = true;
+            }
+            double largest = 0.0;
+            for (const Eigen::Vector3d& d : frame.detail)
+                largest = std::max(largest, d.norm());
+            // Where it was stored, the same detail; where not, the reference's is below the tolerance.
+            double storedError = 0.0, droppedLargest = 0.0;
+            for (std::size_t j = 0; j < stored.size(); ++j) {
+                if (kept[j])
+                    storedError = std::max(storedError, (stored[j] - frame.detail[j]).norm());
+                else
+                    droppedLargest = std::max(droppedLargest, frame.detail[j].norm());
+            }
+            const double solver = 1e-3 * largest;
+            const double bound = 0.5 * std::sqrt(3.0) * e.detail.values.step + solver;
+            QVERIFY2(storedError <= bound, qPrintable(QString("%1 frame %2: %3 > %4 (largest %5)")
+                                                          .arg(QString::fromStdString(t.trajectory))
+                                                          .arg(f)
+                                                          .arg(storedError)
+                                                          .arg(bound)
+                                                          .arg(largest)));
+            QVERIFY2(droppedLargest <= dropped + solver, qPrintable(QString::number(droppedLargest)));
+            // The coarse state stored is the frame's too.
+            QVERIFY((e.u - (reference.coarse().model().positions() - reference.coarse().model().restPositions()))
+                        .norm() <= 1e-12 * (1.0 + e.u.norm()));
+            ++compared;
+        }
+        QCOMPARE(next, t.examples.size());
+    }
+    QVERIFY(compared >= 3);
+}
+
 void TestTandemTrainer::failedFramesAreReportedAndKeptOut() {
     Project hard = project_;
     hard.trajectories.resize(1);
@@ -384,7 +454,16 @@ void TestTandemTrainer::failedFramesAreReportedAndKeptOut() {
     const TrainingSet set = trained(hard, 1);
     const TrajectoryTraining& t = set.trajectories.at(0);
     QVERIFY(!t.failed.empty());
-    QCOMPARE(t.solvedFrames + int(t.failed.size()), t.contactFrames);
+    // Each contact frame accounted for, up to where the trajectory was given up:
+    // after kAbandonAfterFailures failed solves in a row.
+    const int accounted = t.skippedMoving + t.skippedSmall + t.skippedSimilar + t.solvedFrames + int(t.failed.size());
+    if (t.abandonedAt < 0) {
+        QCOMPARE(accounted, t.contactFrames);
+    } else {
+        QVERIFY(accounted < t.contactFrames);
+        QCOMPARE(t.failed.back().frame, t.abandonedAt);
+        QVERIFY(int(t.failed.size()) >= kAbandonAfterFailures);
+    }
     for (const FailedFrame& f : t.failed) {
         QVERIFY(f.relativeResidual > 0.0);
         for (const TrainingExample& e : t.examples)
