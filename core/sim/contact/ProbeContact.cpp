@@ -327,12 +327,13 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
         touches_.push_back({t, p.closest.barycentric, barycentricOf(cut.centroid, a, b, c),
                             p.depth, cut.area, 0.5 * p.twiceArea});
     }
-    std::sort(byDepth_.begin(), byDepth_.end());
+    // Only the reachable ones are ordered: most candidates are beyond reach.
     const double reach = kContactMargin * radius + 4.0 * deepest;
+    const auto end = std::partition(byDepth_.begin(), byDepth_.end(), [reach](const Ordered& o) { return o.key <= reach; });
+    std::sort(byDepth_.begin(), end);
     nearby_.clear();
-    for (const Ordered& o : byDepth_)
-        if (o.key <= reach)
-            nearby_.push_back(o.slot);
+    for (auto it = byDepth_.begin(); it != end; ++it)
+        nearby_.push_back(it->slot);
 }
 
 // Pushes candidate `slot` out of the sphere. `frameMotion` is given on the
