@@ -60,14 +60,15 @@ const std::vector<Command>& commands() {
          "                   [--detail-tolerance F] [--kinetic-ratio R] [--frame-iterations N]\n"
          "                   [--stamp-radius R] [--stamp-samples N]\n"
          "                   [--shard K/N --out PART] [--out PROJECT] [--json] [--quiet]\n"
-         "  The accurate model solves on every K-th frame in contact; a frame becomes an example\n"
-         "  unless it is like one kept before or the coarse body moves (kinetic energy above R\n"
-         "  times its elastic energy), and each example's stamp is baked (radius 0: two tool\n"
-         "  radii; samples 0: from the skin's edge length). Ctrl-C keeps the finished\n"
-         "  trajectories; --resume trains only those missing or made with another set-up, and\n"
-         "  bakes the stamps again if the stamp settings changed. A frame whose solve takes more\n"
-         "  than N Newton iterations (200) fails; 5 failed frames in a row end the trajectory,\n"
-         "  keeping its examples. --shard K/N trains only the\n"
+         "  Every K-th frame in contact is a candidate; it becomes an example unless its u is\n"
+         "  below a fifth of the trajectory's largest, it is like one kept before, or the coarse\n"
+         "  body moves (kinetic energy above R times its elastic energy). All of that is judged\n"
+         "  on the coarse model, so the accurate model solves the examples only, and each\n"
+         "  example's stamp is baked (radius 0: two tool radii; samples 0: from the skin's edge\n"
+         "  length). Ctrl-C keeps the finished trajectories; --resume trains only those missing\n"
+         "  or made with another set-up, and bakes the stamps again if the stamp settings\n"
+         "  changed. A solve that takes more than N Newton iterations (200) fails; 5 failed\n"
+         "  solves in a row end the trajectory, keeping its examples. --shard K/N trains only the\n"
          "  training trajectories whose ordinal is K modulo N, into PART (merge folds them in).",
          runTrain},
         {"merge", "fold the parts of a sharded training run into the project",

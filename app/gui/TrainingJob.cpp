@@ -30,7 +30,9 @@ bool TrainingJob::start(const Project& project, const TrainingOptions& options, 
     cancel_ = false;
     const std::size_t n = project.trajectories.size();
     done_ = std::make_unique<std::atomic<int>[]>(n);
+    at_ = std::make_unique<std::atomic<int>[]>(n);
     shown_.assign(n, 0);
+    shownAt_.assign(n, 0);
     frames_.assign(n, 0);
     trajectories_ = project.trajectories;
     // What this run will train: with resume, not the trajectories whose results are current.
@@ -59,8 +61,10 @@ bool TrainingJob::start(const Project& project, const TrainingOptions& options, 
             result.run = trainProject(
                 project, options, result.setupDigest, result.trajectoryDigests, previous, resume,
                 [this](const TrainingProgress& p) {
-                    if (p.trajectory >= 0)
+                    if (p.trajectory >= 0) {
+                        at_[std::size_t(p.trajectory)].store(p.poseFrame, std::memory_order_relaxed);
                         done_[std::size_t(p.trajectory)].store(p.frame, std::memory_order_relaxed);
+                    }
                 },
                 &cancel_);
         } catch (const Error& e) {
@@ -83,6 +87,7 @@ void TrainingJob::poll() {
         const int d = done_[i].load(std::memory_order_relaxed);
         moved |= d != shown_[i];
         shown_[i] = d;
+        shownAt_[i] = at_[i].load(std::memory_order_relaxed);
     }
     if (moved)
         emit progressed();

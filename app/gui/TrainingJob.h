@@ -43,9 +43,12 @@ public:
     bool running() const { return watcher_.isRunning(); }
     void wait();
 
-    // Per project trajectory: frames trained so far in this run, and its frames.
+    // Per project trajectory: its work done so far in this run, in frames (the coarse
+    // pass is the first tenth: TrainingProgress), and its frames.
     const std::vector<int>& framesDone() const { return shown_; }
     const std::vector<int>& frames() const { return frames_; }
+    // Per project trajectory: the frame being worked on (stepped, then solved).
+    const std::vector<int>& framesAt() const { return shownAt_; }
     // The project's trajectories when the run started (the project may change meanwhile).
     const std::vector<Trajectory>& trajectories() const { return trajectories_; }
     // The estimated seconds left (negative until there is a rate to go by).
@@ -60,8 +63,8 @@ private:
 
     QFutureWatcher<TrainingJobResult> watcher_;
     std::atomic<bool> cancel_{false};
-    std::unique_ptr<std::atomic<int>[]> done_; // written by the workers
-    std::vector<int> shown_, frames_;
+    std::unique_ptr<std::atomic<int>[]> done_, at_; // written by the workers
+    std::vector<int> shown_, shownAt_, frames_;
     std::vector<Trajectory> trajectories_;
     QTimer poll_;
     QElapsedTimer clock_;

@@ -350,10 +350,10 @@ void TrainingTools::followTraining() {
                 path.push_back(pose.position);
             viewport_->setTrajectoryPath(path);
         }
-        const int frame = std::min(done[t], tr.frameCount()) - 1;
+        const int frame = std::clamp(job_->framesAt()[t], 0, tr.frameCount() - 1);
         const double radius = tr.toolRadius > 0.0 ? tr.toolRadius : p.probe.radiusFor(p.skin);
         viewport_->setToolSphere(tr.poses[std::size_t(frame)].position, radius, true);
-        training_->showFollowed(QString::fromStdString(tr.name), frame + 1, frames[t]);
+        training_->showFollowed(QString::fromStdString(tr.name), frame + 1, tr.frameCount());
         return;
     }
 }

@@ -97,9 +97,9 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     out.frames = trajectory.frameCount();
     const int frames = trajectory.frameCount();
     // The bar: the coarse pass is the first tenth of a trajectory's work, the solves the rest.
-    const auto report = [&](double share) {
+    const auto report = [&](double share, int poseFrame) {
         if (progress)
-            progress({index, job.trajectoryIndex, std::min(frames, int(share * frames)), frames, false});
+            progress({index, job.trajectoryIndex, std::min(frames, int(share * frames)), frames, poseFrame, false});
     };
 
     // Pass 1, the coarse model along the whole trajectory: every contact frame on
@@ -125,7 +125,7 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
         const auto tick = std::chrono::steady_clock::now();
         const TandemFrame& frame = tandem.advanceCoarse(trajectory.poses[std::size_t(f)]);
         out.coarseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();
-        report(0.1 * (f + 1) / frames);
+        report(0.1 * (f + 1) / frames, f);
         if (frame.contactVertices.empty())
             continue;
         ++out.contactFrames;
@@ -149,8 +149,8 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     for (std::size_t k = 0; k < candidates.size(); ++k) {
         if (cancelled(cancel, abort))
             return std::nullopt;
-        report(0.1 + 0.9 * double(k) / double(candidates.size()));
         const Candidate& candidate = candidates[k];
+        report(0.1 + 0.9 * double(k) / double(candidates.size()), candidate.frame);
         TrainingExample example;
         example.frame = candidate.frame;
         example.kineticEnergy = candidate.kineticEnergy;
@@ -204,7 +204,7 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (progress)
-        progress({index, job.trajectoryIndex, trajectory.frameCount(), trajectory.frameCount(), true});
+        progress({index, job.trajectoryIndex, frames, frames, std::max(0, frames - 1), true});
     return out;
 }
 

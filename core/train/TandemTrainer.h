@@ -31,8 +31,8 @@ inline constexpr ParameterInfo kTrainEvery{
     .minimumIncluded = true,
     .maximumIncluded = true,
     .defaultValue = 1,
-    .tooltip = "The accurate model solves on every k-th frame in contact; the frames between "
-               "are stepped coarsely only."};
+    .tooltip = "Every k-th frame in contact is a candidate example; the frames between are "
+               "stepped coarsely only. The accurate model solves only the candidates kept."};
 inline constexpr ParameterInfo kTrainThreads{
     .key = "threads",
     .label = "Threads",
@@ -114,7 +114,11 @@ SimilarityRule similarityRuleFor(const Project& project, const TrainingOptions& 
 struct TrainingProgress {
     int job = 0;
     int trajectory = -1;
+    // The work done of the trajectory's, in frames: the coarse pass is its first tenth,
+    // the accurate solves the rest.
     int frame = 0, frames = 0;
+    // The trajectory's frame being worked on: the coarse pass's, then each solve's.
+    int poseFrame = 0;
     bool finished = false;
 };
 using TrainingProgressFn = std::function<void(const TrainingProgress&)>;

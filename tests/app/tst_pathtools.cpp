@@ -5,8 +5,7 @@
 // (the project unchanged both times), a tool track CSV's bad row is named by
 // its line, and a recording of the interactive probe becomes a trajectory
 // at the simulation's rate. Each addition is undone.
-#include "../core/ShapeFixtures.h"
-#include "../core/TrainingFixtures.h"
+#include "BallWindow.h"
 
 #include "InteractiveProbe.h"
 #include "CoarseTools.h"
@@ -40,13 +39,6 @@
 using namespace sf;
 
 namespace {
-
-Project ballProject() {
-    Project p = test::heldProject(test::icosphere(2, 0.05), 4);
-    p.name = "ball";
-    p.probe.radius = 0.015;
-    return p;
-}
 
 int differingPixels(const QImage& a, const QImage& b) {
     int n = 0;
@@ -98,14 +90,8 @@ private:
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
     void init() {
-        window_ = std::make_unique<gui::MainWindow>();
-        window_->setInteractive(false);
-        window_->resize(1200, 800);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-        const QString path = dir_.filePath("ball.sfproj");
-        saveProject(ballProject(), path.toStdString());
-        QVERIFY(window_->openProject(path));
+        window_ = test::ballWindow(dir_.path());
+        QVERIFY(window_);
     }
     void cleanup() { window_.reset(); }
 
@@ -457,7 +443,7 @@ void TestPathTools::recordingKeepsTheProbeTrack() {
     QTest::qWait(200);
     QTest::mouseRelease(view(), Qt::LeftButton, {}, centre);
     const QString other = dir_.filePath("other.sfproj");
-    saveProject(ballProject(), other.toStdString());
+    saveProject(test::heldBall(), other.toStdString());
     QVERIFY(window_->openProject(other)); // asks nothing: setInteractive(false)
     QTest::qWait(100);
     QVERIFY(project().trajectories.empty());

@@ -5,8 +5,7 @@
 // contact point), a stamp edit undone, the coverage map, a trajectory played
 // back (the tool moves along it), and a cancelled run keeping the
 // trajectories it finished.
-#include "../core/ShapeFixtures.h"
-#include "../core/TrainingFixtures.h"
+#include "BallWindow.h"
 
 #include "MainWindow.h"
 #include "ProjectDocument.h"
@@ -36,15 +35,6 @@
 using namespace sf;
 
 namespace {
-
-// A 5 cm ball held at its bottom, 4 coarse cells across, the accurate grid
-// twice as fine (as the trainer's own test).
-Project ballProject() {
-    Project p = test::heldProject(test::icosphere(2, 0.05), 4);
-    p.name = "ball";
-    p.probe.radius = 0.015;
-    return p;
-}
 
 int stampCount(const Project& p) {
     int n = 0;
@@ -82,14 +72,8 @@ private:
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
     void init() {
-        window_ = std::make_unique<gui::MainWindow>();
-        window_->setInteractive(false);
-        window_->resize(1200, 800);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-        const QString path = dir_.filePath("ball.sfproj");
-        saveProject(ballProject(), path.toStdString());
-        QVERIFY(window_->openProject(path));
+        window_ = test::ballWindow(dir_.path());
+        QVERIFY(window_);
     }
     void cleanup() { window_.reset(); }
 
@@ -271,6 +255,12 @@ private slots:
         QVERIFY(window_->viewport()->trajectoryPathShown());
         QVERIFY2(panel()->followedText().startsWith("Training " + QString::fromStdString(project().trajectories[1].name)),
                  qPrintable(panel()->followedText()));
+        // "Training NAME: frame F of N": a frame of that trajectory, not a share of its work.
+        const QRegularExpression followed("^Training (\\S+): frame (\\d+) of (\\d+)$");
+        const QRegularExpressionMatch m = followed.match(panel()->followedText());
+        QVERIFY(m.hasMatch());
+        QCOMPARE(m.captured(3).toInt(), 6000);
+        QVERIFY(m.captured(2).toInt() >= 1 && m.captured(2).toInt() <= 6000);
         QTest::mouseClick(panel()->findChild<QPushButton*>("cancelTraining"), Qt::LeftButton);
         QVERIFY(trained.wait(30000));
         QVERIFY(project().training);
