@@ -85,14 +85,6 @@ const TandemFrame& TandemSimulation::solveAccurate(const SolveControl& control) 
     return frame_;
 }
 
-const TandemFrame& TandemSimulation::solveAccurateAt(const Eigen::VectorXd& coarseNodes,
-                                                     const std::vector<int>& constraintVertices,
-                                                     const SolveControl& control) {
-    embeddedPoints(coarse_.embedding().weights, coarseNodes, frame_.sc);
-    frame_.constraintVertices = constraintVertices;
-    return solveAccurate(control);
-}
-
 void TandemSimulation::run(const Trajectory& trajectory,
                            const std::function<void(int, const TandemFrame&)>& perFrame,
                            const SolveControl& control) {

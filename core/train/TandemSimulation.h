@@ -49,14 +49,6 @@ public:
     // The accurate solve for the coarse state of the last advanceCoarse: with
     // it, that frame is what advance would have made.
     const TandemFrame& solveAccurate(const SolveControl& control = {});
-    // The accurate solve for a coarse state kept from an earlier frame: the coarse
-    // nodes' positions `coarseNodes` (3 per node) and the skin vertices held there.
-    // The accurate model is quasi-static, so its equilibrium depends on these only,
-    // not on the frames in between (the solve starts from its last state). The
-    // frame's sc, sa and detail are this state's; its coarse part is the last
-    // advanceCoarse's.
-    const TandemFrame& solveAccurateAt(const Eigen::VectorXd& coarseNodes, const std::vector<int>& constraintVertices,
-                                       const SolveControl& control = {});
     // Every pose of the trajectory from the current state, `perFrame` after
     // each; stops early when the control's cancel flag is set.
     void run(const Trajectory& trajectory, const std::function<void(int, const TandemFrame&)>& perFrame,

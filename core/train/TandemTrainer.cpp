@@ -96,68 +96,70 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
     out.digest = job.digest;
     out.frames = trajectory.frameCount();
     const int frames = trajectory.frameCount();
-    // The bar: the coarse pass is the first tenth of a trajectory's work, the solves the rest.
+    // The bar: the first pass is the first tenth of a trajectory's work, the second the rest.
     const auto report = [&](double share, int poseFrame) {
         if (progress)
             progress({index, job.trajectoryIndex, std::min(frames, int(share * frames)), frames, poseFrame, false});
     };
-
-    // Pass 1, the coarse model along the whole trajectory: every contact frame on
-    // the `every` schedule and near rest is a candidate, kept with what its accurate
-    // solve needs (the coarse nodes and the held vertices). What decides whether a
-    // state becomes an example (its size, its likeness to one kept before) is in
-    // the coarse state alone, and the accurate model is quasi-static (its
-    // equilibrium depends on the held skin only): so pass 2 solves only the
-    // candidates that will be kept, not every frame in contact.
-    struct Candidate {
-        int frame = 0;
-        Eigen::VectorXd nodes;
-        std::vector<int> held;
-        Eigen::Vector3d contactPoint, contactNormal;
-        double kineticEnergy = 0.0, elasticEnergy = 0.0;
-    };
-    std::vector<Candidate> candidates;
-    double largest = 0.0; // the candidates' largest |u|
+    // What a frame is to training: a contact frame on the `every` schedule is a
+    // candidate, or left out when the coarse body is not near rest.
+    enum class Kind { Passed, Moving, Candidate };
     int inContact = 0;
+    const auto kindOf = [&](const ProbeSimulation& coarseNow) {
+        if (coarseNow.contact().vertices.empty() || inContact++ % options_.every != 0)
+            return Kind::Passed;
+        const CoarseModel& model = coarseNow.model();
+        return options_.kineticRatio > 0.0 && model.kineticEnergy() > options_.kineticRatio * model.elasticEnergy()
+                   ? Kind::Moving
+                   : Kind::Candidate;
+    };
+
+    // Whether a state becomes an example is decided on the coarse state alone (its
+    // size against the trajectory's largest, its likeness to one kept before), and
+    // the accurate model is quasi-static (its equilibrium depends on the held skin
+    // only, not on the frames before): so only the kept states are solved, each
+    // from the last one solved. Pass 1 steps a coarse model alone along the
+    // trajectory for the candidates' largest |u|; pass 2 steps the tandem the same
+    // way (the same states: the coarse model is deterministic) and solves the
+    // candidates it keeps. Stepping twice costs a coarse run and keeps nothing per
+    // frame, however long the trajectory.
+    double largest = 0.0;
+    {
+        ProbeSimulation scout(coarse.grid, coarse.settings, project_.skin, radius, project_.probe.contact);
+        for (int f = 0; f < frames; ++f) {
+            if (cancelled(cancel, abort))
+                return std::nullopt;
+            const auto tick = std::chrono::steady_clock::now();
+            scout.advance(trajectory.poses[std::size_t(f)]);
+            out.coarseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();
+            report(0.1 * (f + 1) / frames, f);
+            out.contactFrames += !scout.contact().vertices.empty();
+            if (kindOf(scout) == Kind::Candidate)
+                largest = std::max(largest, (scout.model().positions() - x0).norm());
+        }
+    }
+
+    inContact = 0;
+    int failedInRow = 0;
     for (int f = 0; f < frames; ++f) {
         if (cancelled(cancel, abort))
             return std::nullopt;
-        const auto tick = std::chrono::steady_clock::now();
+        auto tick = std::chrono::steady_clock::now();
         const TandemFrame& frame = tandem.advanceCoarse(trajectory.poses[std::size_t(f)]);
         out.coarseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();
-        report(0.1 * (f + 1) / frames, f);
-        if (frame.contactVertices.empty())
-            continue;
-        ++out.contactFrames;
-        if (inContact++ % options_.every != 0)
+        report(0.1 + 0.9 * (f + 1) / frames, f);
+        const Kind kind = kindOf(tandem.coarse());
+        out.skippedMoving += kind == Kind::Moving;
+        if (kind != Kind::Candidate)
             continue;
         const CoarseModel& model = tandem.coarse().model();
-        const double kinetic = model.kineticEnergy(), elastic = model.elasticEnergy();
-        if (options_.kineticRatio > 0.0 && kinetic > options_.kineticRatio * elastic) {
-            ++out.skippedMoving;
-            continue;
-        }
-        largest = std::max(largest, (model.positions() - x0).norm());
-        candidates.push_back({f, model.positions(), frame.constraintVertices, frame.coarse.contactPoint,
-                              frame.coarse.contactNormal, kinetic, elastic});
-    }
-
-    // Pass 2, in frame order: the states well below the trajectory's largest are
-    // left out (the run time scales larger ones down), and of the rest each one
-    // like a state kept before it; the others are solved and kept.
-    int failedInRow = 0;
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-        if (cancelled(cancel, abort))
-            return std::nullopt;
-        const Candidate& candidate = candidates[k];
-        report(0.1 + 0.9 * double(k) / double(candidates.size()), candidate.frame);
         TrainingExample example;
-        example.frame = candidate.frame;
-        example.kineticEnergy = candidate.kineticEnergy;
-        example.elasticEnergy = candidate.elasticEnergy;
-        example.u = candidate.nodes - x0;
-        example.contactPoint = candidate.contactPoint;
-        example.contactNormal = candidate.contactNormal;
+        example.frame = f;
+        example.kineticEnergy = model.kineticEnergy();
+        example.elasticEnergy = model.elasticEnergy();
+        example.u = model.positions() - x0;
+        example.contactPoint = frame.coarse.contactPoint;
+        example.contactNormal = frame.coarse.contactNormal;
         if (example.u.norm() < similarity.smallestShare * largest) {
             ++out.skippedSmall;
             continue;
@@ -167,22 +169,22 @@ std::optional<TrajectoryTraining> TandemTrainer::train(const TrainingJob& job, i
             ++out.skippedSimilar;
             continue;
         }
-        auto tick = std::chrono::steady_clock::now();
-        const TandemFrame& frame = tandem.solveAccurateAt(candidate.nodes, candidate.held, control);
+        tick = std::chrono::steady_clock::now();
+        tandem.solveAccurate(control);
         out.accurateSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tick).count();
         if (frame.accurate.cancelled)
             return std::nullopt;
         if (!frame.accurate.converged) {
-            out.failed.push_back({candidate.frame, frame.accurate.relativeResidual});
+            out.failed.push_back({f, frame.accurate.relativeResidual});
             if (++failedInRow == kAbandonAfterFailures) {
-                out.abandonedAt = candidate.frame;
+                out.abandonedAt = f;
                 break;
             }
             continue;
         }
         failedInRow = 0;
         ++out.solvedFrames;
-        const Eigen::Vector3d& c = candidate.contactPoint;
+        const Eigen::Vector3d& c = example.contactPoint;
         for (std::size_t j = 0; j < rest.size(); ++j) {
             const double d2 = frame.detail[j].squaredNorm();
             ((rest[j] - c).norm() <= kNearRadii * radius ? out.split.nearEnergy : out.split.farEnergy) += d2;
