@@ -61,7 +61,7 @@ private:
     widgets::Viewport* view() { return window_->viewport(); }
     const Project& project() { return window_->document()->project(); }
     // The project as it is now, to compare with later (Project's == compares every field).
-    Project projectBytes() { return project(); }
+    Project snapshot() { return project(); }
     void click(const char* name) {
         auto* button = window_->findChild<QPushButton*>(name);
         QVERIFY2(button, name);
@@ -182,7 +182,7 @@ void TestPathTools::keyframesAddedEditedAndRefused() {
     QVERIFY(project().trajectories[0] == added);
 
     // Refused, with the row named; the dialog stays open and nothing changes.
-    const Project bytes = projectBytes();
+    const Project before = snapshot();
     click("editKeyframes");
     setCell(table, 2, 0, "soon");
     okKeyframes();
@@ -197,11 +197,11 @@ void TestPathTools::keyframesAddedEditedAndRefused() {
     okKeyframes();
     QVERIFY2(dialog->error().contains("row 3") && dialog->error().contains("four"), qPrintable(dialog->error()));
     dialog->reject();
-    QVERIFY(projectBytes() == bytes);
+    QVERIFY(snapshot() == before);
     // Cancelled, or OK without a change: no edit either.
     click("editKeyframes");
     okKeyframes();
-    QVERIFY(projectBytes() == bytes);
+    QVERIFY(snapshot() == before);
     window_->document()->undoStack()->undo();
     QVERIFY(project().trajectories.empty());
 }
@@ -210,7 +210,7 @@ void TestPathTools::scriptErrorsMarkTheirLine() {
     click("openScriptEditor");
     widgets::ScriptEditor* editor = tools()->scriptEditor();
     QVERIFY(editor && editor->isVisible());
-    const Project bytes = projectBytes();
+    const Project before = snapshot();
     QSignalSpy done(tools(), &gui::PathTools::scriptFinished);
 
     struct Case {
@@ -236,7 +236,7 @@ void TestPathTools::scriptErrorsMarkTheirLine() {
         QCOMPARE(editor->editor()->textCursor().positionInBlock() + 1, parts[2].toInt());
         QVERIFY2(editor->message().contains("broken.js:" + QString::number(c.line)), qPrintable(editor->message()));
         QVERIFY2(editor->message().contains(c.says), qPrintable(editor->message()));
-        QVERIFY(projectBytes() == bytes); // nothing of a failed run is kept
+        QVERIFY(snapshot() == before); // nothing of a failed run is kept
     }
     saveShot("script-error", editor);
     // A syntax error's column is the engine's: after "var b = " on line 2.
@@ -268,7 +268,7 @@ void TestPathTools::scriptErrorsMarkTheirLine() {
     QCOMPARE(done.takeFirst().first().toBool(), false);
     QVERIFY2(editor->message().contains("interrupted"), qPrintable(editor->message()));
     QVERIFY(clock.elapsed() < 15000);
-    QVERIFY(projectBytes() == bytes);
+    QVERIFY(snapshot() == before);
 
     // Closing the window while a script runs cancels it: the window goes at once,
     // not when the time limit ends.
@@ -348,14 +348,14 @@ void TestPathTools::highlighterColoursTheScript() {
 }
 
 void TestPathTools::toolTrackImportNamesTheBadLine() {
-    const Project bytes = projectBytes();
+    const Project before = snapshot();
     QSignalSpy failed(tools(), &gui::PathTools::failed);
     const QString bad = writeFile("bad.csv", "t,x,y,z\n0,0,0,0.1\n0.5,0,0,zero\n1,0,0,0\n");
     QVERIFY(!tools()->importTrack(bad));
     QCOMPARE(failed.count(), 1);
     const QString message = failed.first().at(1).toString();
     QVERIFY2(message.contains("bad.csv") && message.contains("line 3"), qPrintable(message));
-    QVERIFY(projectBytes() == bytes);
+    QVERIFY(snapshot() == before);
 
     const double h = project().coarse->settings.timeStep;
     const QString good = writeFile("track.csv", "0,0,0,0.1\n0.5,0,0,0.08\n1,0,0,0.1\n");
@@ -367,11 +367,11 @@ void TestPathTools::toolTrackImportNamesTheBadLine() {
     QCOMPARE(t.frameCount(), int(std::lround(1.0 / h)) + 1);
     QVERIFY((t.poses[std::size_t(std::lround(0.5 / h))].position - Eigen::Vector3d(0, 0, 0.08)).norm() < 1e-12);
     window_->document()->undoStack()->undo();
-    QVERIFY(projectBytes() == bytes);
+    QVERIFY(snapshot() == before);
 }
 
 void TestPathTools::recordingKeepsTheProbeTrack() {
-    const Project bytes = projectBytes();
+    const Project before = snapshot();
     gui::InteractiveProbe* probe = window_->coarseTools()->probe();
     QVERIFY(!probe->running());
     QSignalSpy recorded(tools(), &gui::PathTools::recorded);
@@ -421,7 +421,7 @@ void TestPathTools::recordingKeepsTheProbeTrack() {
         QVERIFY(std::abs((t.poses.front().position - centreOfBall).norm() - (0.05 + t.toolRadius)) < 0.01);
     }
     window_->document()->undoStack()->undo(); // both, in one step
-    QVERIFY(projectBytes() == bytes);
+    QVERIFY(snapshot() == before);
 
     // Stopping the probe while recording keeps what was recorded.
     click("recordProbe");
