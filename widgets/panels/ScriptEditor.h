@@ -30,7 +30,6 @@ public:
     QString fileName() const { return fileName_; }
     double timeLimitSeconds() const;
     void setRunning(bool running);
-    bool running() const { return running_; }
 
     // A script error: marks `line` (1-based; 0: the engine gave none) and puts the
     // cursor at `column` there.
