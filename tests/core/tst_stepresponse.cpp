@@ -112,9 +112,18 @@ void TestStepResponse::keptFactorAnswersAsAFreshOne() {
                 v.push_back(i);
         return v;
     };
+    // Each set against the factor kept from the ones before: a set within
+    // the factored one, another of the same span that is not (the span
+    // tested), one around it of the same rank, one around it of a higher rank
+    // and one within it of a lower rank (both factored again), then other
+    // spans.
     const std::vector<std::pair<const char*, std::vector<int>>> sets = {
         {"flat, mid-layer", range(0, 36)},
         {"flat, mid-layer, one vertex fewer", range(0, 36, 14)},
+        {"flat, mid-layer, another one fewer", range(0, 36, 20)},
+        {"flat, mid-layer, all again", range(0, 36)},
+        {"flat, mid-layer and one a quarter up", range(0, 37)},
+        {"flat, mid-layer, that one gone", range(0, 36)},
         {"flat, a quarter up", range(36, 72)},
         {"scattered", range(72, 112)},
         {"flat, mid-layer again", range(0, 36)},

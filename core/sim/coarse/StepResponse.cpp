@@ -1,6 +1,7 @@
 #include "sim/coarse/StepResponse.h"
 
 #include "sim/coarse/RestPreconditioner.h"
+#include "sim/solve/SimdKernels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,29 +24,45 @@ constexpr double kRankTolerance = 1e-10;
 // of one's basis outside the other is below a billionth of it (squared here).
 constexpr double kSpanTolerance = 1e-18;
 
-// G = P L L^T P^T for the symmetric positive semi-definite G (overwritten),
-// stopping at the first pivot below `tolerance` times the largest: writes the
-// k x r factor P L into `basis` and returns the rank r.
-Eigen::Index pivotedCholesky(Eigen::Ref<Eigen::MatrixXd> G, Eigen::Ref<Eigen::MatrixXd> basis,
+// G = P L L^T P^T for the symmetric positive semi-definite G, stopping at the
+// first pivot below `tolerance` times the largest: writes the k x r factor
+// P L into `basis` and returns the rank r. Left-looking: a step computes one
+// column of the factor from G's column and the columns before it (k r), and
+// updates the diagonal, so the whole costs k r^2 / 2 rather than the k^2 r of
+// updating all of G at every step. `diagonal`: scratch of size k.
+Eigen::Index pivotedCholesky(const Eigen::Ref<const Eigen::MatrixXd>& G,
+                             Eigen::Ref<Eigen::MatrixXd> basis, Eigen::Ref<Eigen::VectorXd> diagonal,
                              double tolerance) {
     const Eigen::Index k = G.rows();
-    basis.setZero();
-    const double largest = G.diagonal().maxCoeff();
+    diagonal = G.diagonal();
+    const double largest = diagonal.maxCoeff();
     Eigen::Index r = 0;
     for (; r < k; ++r) {
         Eigen::Index p = 0;
-        const double pivot = G.diagonal().maxCoeff(&p);
+        const double pivot = diagonal.maxCoeff(&p);
         if (!(pivot > tolerance * largest))
             break;
-        // Column r of L: G's column p over sqrt(pivot); then G -= l l^T.
-        const double s = std::sqrt(pivot);
+        // Column r of L: (G's column p less what the columns before took) over
+        // sqrt(pivot); zero at the pivots taken (round-off there, exactly).
+        auto l = basis.col(r);
+        l = G.col(p);
+        if (r > 0)
+            l.noalias() -= basis.leftCols(r) * basis.row(p).head(r).transpose();
+        l /= std::sqrt(pivot);
         for (Eigen::Index i = 0; i < k; ++i)
-            basis(i, r) = G(i, p) / s;
-        for (Eigen::Index j = 0; j < k; ++j)
-            for (Eigen::Index i = 0; i < k; ++i)
-                G(i, j) -= basis(i, r) * basis(j, r);
+            if (diagonal[i] == 0.0)
+                l[i] = 0.0;
+        l[p] = std::sqrt(pivot);
+        diagonal -= l.cwiseAbs2();
+        diagonal[p] = 0.0;
+        diagonal = diagonal.cwiseMax(0.0);
     }
     return r;
+}
+
+// Whether sorted `inner` is a subset of sorted `outer`.
+bool nested(const std::vector<int>& inner, const std::vector<int>& outer) {
+    return std::includes(outer.begin(), outer.end(), inner.begin(), inner.end());
 }
 
 // In-place Cholesky factor S = L L^T (lower triangle); false if S is not
@@ -103,6 +120,7 @@ void StepResponse::reset(const std::vector<bool>& fixed) {
     slots_ = 0;
     vertices_.clear();
     factoredNodes_.clear();
+    factoredVertices_.clear();
     factoredRank_ = 0;
     gatheredNodes_.clear();
     rank_ = 0;
@@ -209,27 +227,38 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
     auto G = gram_.topLeftCorner(k, k);
     G.setZero();
     for (int v : vertices_)
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator a(weights, v); a; ++a)
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator a(weights, v); a; ++a) {
+            const int i = nodeMark_[std::size_t(a.col())];
+            if (i < 0)
+                continue;
             for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator b(weights, v); b; ++b) {
-                const int i = nodeMark_[std::size_t(a.col())], j = nodeMark_[std::size_t(b.col())];
-                if (i >= 0 && j >= 0)
+                const int j = nodeMark_[std::size_t(b.col())];
+                if (j >= 0)
                     G(i, j) += a.value() * b.value();
             }
+        }
     reserve(local_, 3 * k);
     reserve(nu_, 3 * k);
     reserve(rhs_, 3 * k);
     reserve(candidate_, k, k);
-    const Eigen::Index rank = pivotedCholesky(G, candidate_.topLeftCorner(k, k), kRankTolerance);
+    reserve(pivots_, k);
+    const Eigen::Index rank =
+        pivotedCholesky(G, candidate_.topLeftCorner(k, k), pivots_.head(k), kRankTolerance);
     // Only Q's span matters: nu = Q (Q^T C_KK Q)^-1 Q^T dx_K for any basis Q
     // of it. So the factor serves every set of contact vertices over the same
     // nodes with the same row space: at full rank (Q = I, the usual case on a
     // curved skin once a contact has more vertices than nodes) any set, and on a
     // flat one (whose vertices weigh a cell's upper and lower corners in the
     // same ratio, rank k / 2) the sets that grow and shrink within its cells.
+    // A set within the factored one, or around it, spans a space within or
+    // around its span; of the same rank, it is the same span: a contact that
+    // grows or shrinks by a ring of vertices needs no test of its span.
     const bool full = rank == k;
     if (rank > 0 && rank == factoredRank_ && nodes_ == factoredNodes_ &&
-        (full || sameSpan(candidate_.topLeftCorner(k, rank)))) {
+        (full || nested(vertices_, factoredVertices_) || nested(factoredVertices_, vertices_) ||
+         sameSpan(candidate_.topLeftCorner(k, rank)))) {
         rank_ = rank;
+        factoredVertices_ = vertices_;
         return;
     }
     rank_ = rank;
@@ -240,6 +269,7 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
         basis_.topLeftCorner(k, rank) = candidate_.topLeftCorner(k, rank);
     factoredNodes_ = nodes_;
     factoredRank_ = rank;
+    factoredVertices_ = vertices_;
     if (!full)
         orthonormalise(basis_.topLeftCorner(k, rank));
     // C_:K in K's order, contiguous: the frame's move is then one product.
@@ -251,8 +281,6 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
             gathered_.middleCols(3 * j, 3) =
                 columns_.middleCols(3 * slot_[std::size_t(nodes_[std::size_t(j)])], 3).cast<float>();
     }
-    if (nuFloat_.size() < 3 * k)
-        nuFloat_.resize(3 * k);
     combinedFloat_.resize(3 * Eigen::Index(nodeCount_));
     reserve(system_, 3 * rank_, 3 * rank_);
     auto S = system_.topLeftCorner(3 * rank_, 3 * rank_);
@@ -266,7 +294,8 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
         // S = (Q x I3)^T C_KK (Q x I3) by its nine components: with C^ab the
         // k x k matrix of C_KK's (a, b) entries of the nodes' 3 x 3 blocks,
         // S's (a, b) entries of its blocks are Q^T C^ab Q. Two dense products
-        // each, instead of a loop over 3 x 3 blocks.
+        // each, instead of a loop over 3 x 3 blocks; and as C^ba = (C^ab)^T,
+        // only the six with a >= b.
         const auto Q = basis_.topLeftCorner(k, rank_);
         reserve(component_, k, k);
         reserve(product_, k, rank_);
@@ -275,7 +304,7 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
         auto T = product_.topLeftCorner(k, rank_);
         auto Sab = reduced_.topLeftCorner(rank_, rank_);
         for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b) {
+            for (int b = 0; b <= a; ++b) {
                 for (Eigen::Index m = 0; m < k; ++m) {
                     const auto column =
                         columns_.col(3 * slot_[std::size_t(nodes_[std::size_t(m)])] + b);
@@ -286,13 +315,14 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
                 Sab.noalias() = Q.transpose() * T;
                 for (Eigen::Index l = 0; l < rank_; ++l)
                     for (Eigen::Index j = 0; j < rank_; ++j)
-                        S(3 * j + a, 3 * l + b) = Sab(j, l);
+                        S(3 * j + a, 3 * l + b) = S(3 * l + b, 3 * j + a) = Sab(j, l);
             }
     }
     if (!cholesky(S)) {
         rank_ = 0;
         factoredRank_ = 0;
         factoredNodes_.clear();
+        factoredVertices_.clear();
     }
 }
 
@@ -339,8 +369,14 @@ std::optional<Eigen::Vector3d> StepResponse::spread(
             nu_.segment<3>(3 * i) = sum;
         }
     // move = R C_:K nu; the force on K, R nu / h^2.
-    nuFloat_.head(3 * k) = nu_.head(3 * k).cast<float>();
-    combinedFloat_.noalias() = gathered_.leftCols(3 * k) * nuFloat_.head(3 * k);
+    // C_:K nu as k updates of three columns each (simd: AVX2 where the CPU has it).
+    const int rows = 3 * nodeCount_;
+    combinedFloat_.setZero();
+    for (Eigen::Index j = 0; j < k; ++j) {
+        const float* column = gathered_.col(3 * j).data();
+        simd::subtractRows(combinedFloat_.data(), rows, column, -float(nu_[3 * j]), column + rows,
+                           -float(nu_[3 * j + 1]), column + 2 * rows, -float(nu_[3 * j + 2]));
+    }
     combined_ = combinedFloat_.cast<double>();
     Eigen::Vector3d force = Eigen::Vector3d::Zero();
     for (Eigen::Index i = 0; i < k; ++i)

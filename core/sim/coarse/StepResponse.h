@@ -80,8 +80,9 @@ private:
     std::vector<int> nodeMark_; // node -> position in nodes_, -1 if not in it
     std::vector<double> nodeWeight_; // node -> the sum of its squared weights over the vertices
     Eigen::Index rank_ = 0;     // 0: no response
-    std::vector<int> factoredNodes_; // the K and the rank of system_'s factor
-    Eigen::Index factoredRank_ = 0;
+    std::vector<int> factoredNodes_;    // the K, rank and a set of contact vertices
+    Eigen::Index factoredRank_ = 0;     // (sorted) whose span system_ factors
+    std::vector<int> factoredVertices_;
     Eigen::MatrixXd gram_, candidate_, basis_, system_; // G, its factor, the Q factored, S
     Eigen::MatrixXd orthonormal_, overlap_, outside_;   // Q's span orthonormal; sameSpan's parts
     Eigen::MatrixXd component_, product_, reduced_; // S's parts: C^ab, C^ab Q, Q^T C^ab Q
@@ -90,8 +91,8 @@ private:
     // columns come from a factor that is itself float where well conditioned.
     Eigen::MatrixXf gathered_;
     std::vector<int> gatheredNodes_; // the K of gathered_
-    Eigen::VectorXf nuFloat_, combinedFloat_;
-    Eigen::VectorXd local_, rhs_, nu_, combined_;
+    Eigen::VectorXf combinedFloat_;
+    Eigen::VectorXd local_, rhs_, nu_, combined_, pivots_; // pivots_: G's diagonal as it is factored
 };
 
 } // namespace sf
