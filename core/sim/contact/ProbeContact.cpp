@@ -23,6 +23,13 @@ constexpr double kSubstepFraction = 0.5;
 // index once in several frames.
 constexpr double kQuerySlack = 0.1;
 
+// Depths below this fraction of the tool's radius are left as they are (15 nm
+// for a 15 mm tool): the round-off of earlier pushes, and the echoes of a
+// push in its neighbours (shared nodes move them back in by 1e-9 to 1e-7 of
+// the radius), whose pushes would send the sweep over every triangle after
+// them once more for nothing any model resolves.
+constexpr double kPushTolerance = 1e-6;
+
 // Skin within this fraction of the tool's radius outside its surface is in
 // contact too, though not pushed (a contact offset): a soft skin that the tool
 // stops pushing runs ahead of it by a hair for a frame (0.17% of the radius on
@@ -347,13 +354,12 @@ bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vecto
     const Probe& p = probes_[std::size_t(slot)];
     const auto& tri = skin_.triangles[std::size_t(candidates_[std::size_t(slot)])];
     if (!unchanged(p)) {
-        // The 1e-9 covers the round-off of the bound.
-        if (p.distance - movedSince(p) > (1.0 + 1e-9) * radius)
+        // Too far out to reach a pushed depth; the 1e-9 covers the round-off of the bound.
+        if (p.distance - movedSince(p) > (1.0 - kPushTolerance + 1e-9) * radius)
             return false;
         probe(x, slot, centre, radius, stepMotion);
     }
-    // Depths below a billionth of the radius are round-off of an earlier push.
-    if (!p.touching || !(p.depth > 1e-9 * radius))
+    if (!p.touching || !(p.depth > kPushTolerance * radius))
         return false;
     const Eigen::Vector3d& b = p.closest.barycentric;
     Eigen::Vector3d delta = p.depth * p.direction;
