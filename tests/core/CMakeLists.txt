@@ -8,6 +8,7 @@ stampforge_add_test(tst_trajectorysources SOURCES tst_trajectorysources.cpp Shap
 stampforge_add_test(tst_probecontact SOURCES tst_probecontact.cpp ShapeFixtures.cpp AllocationCounter.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_coarsemodel SOURCES tst_coarsemodel.cpp AllocationCounter.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_stepresponse SOURCES tst_stepresponse.cpp LIBS stampforge_core LABEL core)
+stampforge_add_test(tst_simdkernels SOURCES tst_simdkernels.cpp LIBS stampforge_core LABEL core)
 stampforge_add_test(tst_coarselocking SOURCES tst_coarselocking.cpp LIBS stampforge_core LABEL core)
 # Runs over time steps, stiffnesses, Poisson ratios and sudden loads: minutes under
 # AddressSanitizer on a loaded machine.

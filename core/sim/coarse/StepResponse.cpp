@@ -294,8 +294,8 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
         // S = (Q x I3)^T C_KK (Q x I3) by its nine components: with C^ab the
         // k x k matrix of C_KK's (a, b) entries of the nodes' 3 x 3 blocks,
         // S's (a, b) entries of its blocks are Q^T C^ab Q. Two dense products
-        // each, instead of a loop over 3 x 3 blocks; and as C^ba = (C^ab)^T,
-        // only the six with a >= b.
+        // each (simd), instead of a loop over 3 x 3 blocks; and as C^ba =
+        // (C^ab)^T, only the six with a >= b.
         const auto Q = basis_.topLeftCorner(k, rank_);
         reserve(component_, k, k);
         reserve(product_, k, rank_);
@@ -311,8 +311,11 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
                     for (Eigen::Index i = 0; i < k; ++i)
                         Cab(i, m) = column[3 * nodes_[std::size_t(i)] + a];
                 }
-                T.noalias() = Cab * Q;
-                Sab.noalias() = Q.transpose() * T;
+                simd::multiply(int(k), int(rank_), int(k), Cab.data(), int(Cab.outerStride()),
+                               Q.data(), int(Q.outerStride()), T.data(), int(T.outerStride()));
+                simd::multiplyTransposed(int(rank_), int(rank_), int(k), Q.data(),
+                                         int(Q.outerStride()), T.data(), int(T.outerStride()),
+                                         Sab.data(), int(Sab.outerStride()));
                 for (Eigen::Index l = 0; l < rank_; ++l)
                     for (Eigen::Index j = 0; j < rank_; ++j)
                         S(3 * j + a, 3 * l + b) = S(3 * l + b, 3 * j + a) = Sab(j, l);

@@ -19,4 +19,13 @@ float dot(const float* a, const float* b, int n);
 void subtractRows(float* y, int n, const float* r0, float x0, const float* r1, float x1,
                   const float* r2, float x2);
 
+// C = A B for column-major A (m x k), B (k x n) and C (m x n), each with its
+// leading dimension: the contact's answer's small dense products.
+void multiply(int m, int n, int k, const double* A, int lda, const double* B, int ldb, double* C,
+              int ldc);
+
+// C = A^T B for column-major A (k x m), B (k x n) and C (m x n).
+void multiplyTransposed(int m, int n, int k, const double* A, int lda, const double* B, int ldb,
+                        double* C, int ldc);
+
 } // namespace sf::simd
