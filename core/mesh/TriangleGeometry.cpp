@@ -108,25 +108,41 @@ DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, cons
     DiscCut result;
     const Eigen::Vector3d n = (b - a).cross(c - a);
     const double twiceArea = n.norm();
-    const Eigen::Vector3d onPlane = centre - (centre - a).dot(n / twiceArea) * (n / twiceArea);
-    result.centroid = onPlane;
-    if (!(radius > 0.0) || !(twiceArea > 0.0))
+    if (!(twiceArea > 0.0)) { // no plane: nothing of it is inside
+        result.centroid = centre;
         return result;
+    }
+    const Eigen::Vector3d unit = n / twiceArea;
+    const Eigen::Vector3d onPlane = centre - (centre - a).dot(unit) * unit;
+    result.centroid = onPlane;
     // The triangle wholly inside the disc: all of it.
     const double r2 = radius * radius;
-    if ((a - onPlane).squaredNorm() <= r2 && (b - onPlane).squaredNorm() <= r2 &&
+    if (radius > 0.0 && (a - onPlane).squaredNorm() <= r2 && (b - onPlane).squaredNorm() <= r2 &&
         (c - onPlane).squaredNorm() <= r2) {
         result.area = 0.5 * twiceArea;
         result.centroid = (a + b + c) / 3.0;
         return result;
     }
     // An orthonormal frame of the plane, counter-clockwise for abc, the disc's centre at the origin.
-    const Eigen::Vector3d e1 = (b - a).normalized(), e2 = (n / twiceArea).cross(e1);
+    const Eigen::Vector3d e1 = (b - a).normalized(), e2 = unit.cross(e1);
     auto planar = [&](const Eigen::Vector3d& v) {
         const Eigen::Vector3d d = v - onPlane;
         return Eigen::Vector2d(d.dot(e1), d.dot(e2));
     };
     const Eigen::Vector2d pa = planar(a), pb = planar(b), pc = planar(c);
+    // Barycentric weights of a point of the plane from the planar corners
+    // (their signed areas are positive inside: the frame turns as abc does).
+    auto weightsOf = [&](const Eigen::Vector2d& q) {
+        auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+            return u.x() * v.y() - u.y() * v.x();
+        };
+        const double whole = cross(pb - pa, pc - pa);
+        const double u = cross(pb - q, pc - q) / whole, v = cross(pc - q, pa - q) / whole;
+        return Eigen::Vector3d(u, v, 1.0 - u - v);
+    };
+    result.weights = weightsOf(Eigen::Vector2d::Zero());
+    if (!(radius > 0.0))
+        return result;
     Cut cut = sectorOrTriangle(pa, pb, radius);
     for (const Cut& more : {sectorOrTriangle(pb, pc, radius), sectorOrTriangle(pc, pa, radius)}) {
         cut.area += more.area;
@@ -137,6 +153,7 @@ DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, cons
     result.area = std::min(cut.area, 0.5 * twiceArea);
     const Eigen::Vector2d c2 = cut.moment / cut.area;
     result.centroid = onPlane + c2.x() * e1 + c2.y() * e2;
+    result.weights = weightsOf(c2);
     return result;
 }
 

@@ -18,12 +18,14 @@ ClosestPoint closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vecto
                                     const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
 // The part of triangle abc inside the disc of `radius` about `centre`, all in
-// the triangle's plane (centre is projected onto it): its area and centroid.
-// Exact: the signed areas and first moments of the disc's intersections with
-// the triangles (centre, edge), summed.
+// the triangle's plane (centre is projected onto it): its area and centroid,
+// and the centroid's barycentric weights in abc. Exact: the signed areas and
+// first moments of the disc's intersections with the triangles (centre,
+// edge), summed.
 struct DiscCut {
     double area = 0.0;
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero(); // in the plane; the centre if area is 0
+    Eigen::Vector3d weights{1.0 / 3, 1.0 / 3, 1.0 / 3}; // of the centroid in a, b, c (a third each without a plane)
 };
 DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                         const Eigen::Vector3d& centre, double radius);

@@ -638,25 +638,45 @@ void TestProbeContact::discAreaByHand_data() {
     QTest::addColumn<Eigen::Vector3d>("centre");
     QTest::addColumn<double>("radius");
     QTest::addColumn<double>("area");
-    // The right triangle (0,0,0), (10,0,0), (0,10,0).
-    QTest::newRow("disc inside") << Eigen::Vector3d(2, 2, 0) << 1.0 << M_PI;
-    QTest::newRow("centre on an edge") << Eigen::Vector3d(5, 0, 0) << 1.0 << M_PI / 2;
-    QTest::newRow("centre on the right angle") << Eigen::Vector3d(0, 0, 0) << 1.0 << M_PI / 4;
-    QTest::newRow("triangle inside the disc") << Eigen::Vector3d(3, 3, 0) << 20.0 << 50.0;
-    QTest::newRow("disc outside") << Eigen::Vector3d(-3, -3, 0) << 1.0 << 0.0;
+    QTest::addColumn<Eigen::Vector3d>("centroid");
+    // The right triangle (0,0,0), (10,0,0), (0,10,0). A half disc's centroid is
+    // 4 r / (3 pi) from its diameter.
+    const double half = 4.0 / (3.0 * M_PI);
+    QTest::newRow("disc inside") << Eigen::Vector3d(2, 2, 0) << 1.0 << M_PI << Eigen::Vector3d(2, 2, 0);
+    QTest::newRow("centre on an edge") << Eigen::Vector3d(5, 0, 0) << 1.0 << M_PI / 2
+                                       << Eigen::Vector3d(5, half, 0);
+    QTest::newRow("centre on the right angle") << Eigen::Vector3d(0, 0, 0) << 1.0 << M_PI / 4
+                                               << Eigen::Vector3d(half, half, 0);
+    QTest::newRow("triangle inside the disc") << Eigen::Vector3d(3, 3, 0) << 20.0 << 50.0
+                                              << Eigen::Vector3d(10.0 / 3, 10.0 / 3, 0);
+    QTest::newRow("disc outside") << Eigen::Vector3d(-3, -3, 0) << 1.0 << 0.0 << Eigen::Vector3d(-3, -3, 0);
     // Centre 0.5 inside the edge y = 0: the circular segment cut off by y = 0,
-    // r^2 acos(d/r) - d sqrt(r^2 - d^2) removed from pi r^2.
-    QTest::newRow("segment cut off") << Eigen::Vector3d(5, 0.5, 0) << 1.0
-                                     << M_PI - (std::acos(0.5) - 0.5 * std::sqrt(0.75));
-    QTest::newRow("centre above the plane") << Eigen::Vector3d(2, 2, 7) << 1.0 << M_PI;
+    // r^2 acos(d/r) - d sqrt(r^2 - d^2), removed from pi r^2; the segment's
+    // centroid is 2/3 (r^2 - d^2)^(3/2) / its area below the centre.
+    const double segment = std::acos(0.5) - 0.5 * std::sqrt(0.75);
+    const double below = 2.0 / 3.0 * std::pow(0.75, 1.5) / segment;
+    QTest::newRow("segment cut off") << Eigen::Vector3d(5, 0.5, 0) << 1.0 << M_PI - segment
+                                     << Eigen::Vector3d(5, 0.5 + segment * below / (M_PI - segment), 0);
+    QTest::newRow("centre above the plane") << Eigen::Vector3d(2, 2, 7) << 1.0 << M_PI << Eigen::Vector3d(2, 2, 0);
 }
 
 void TestProbeContact::discAreaByHand() {
     QFETCH(Eigen::Vector3d, centre);
     QFETCH(double, radius);
     QFETCH(double, area);
-    const double got = triangleDiscCut({0, 0, 0}, {10, 0, 0}, {0, 10, 0}, centre, radius).area;
-    QVERIFY2(std::abs(got - area) < 1e-12 * (1 + area), qPrintable(QString("%1 vs %2").arg(got).arg(area)));
+    QFETCH(Eigen::Vector3d, centroid);
+    const Eigen::Vector3d a(0, 0, 0), b(10, 0, 0), c(0, 10, 0);
+    // Either winding: the same cut, and weights that give the centroid back.
+    for (const bool reversed : {false, true}) {
+        const DiscCut cut = reversed ? triangleDiscCut(a, c, b, centre, radius) : triangleDiscCut(a, b, c, centre, radius);
+        QVERIFY2(std::abs(cut.area - area) < 1e-12 * (1 + area), qPrintable(QString("%1 vs %2").arg(cut.area).arg(area)));
+        QVERIFY2((cut.centroid - centroid).norm() < 1e-12 * 10, qPrintable(QString("%1 %2").arg(cut.centroid.x()).arg(cut.centroid.y())));
+        const Eigen::Vector3d& w = cut.weights;
+        const Eigen::Vector3d fromWeights = reversed ? Eigen::Vector3d(w[0] * a + w[1] * c + w[2] * b)
+                                                     : Eigen::Vector3d(w[0] * a + w[1] * b + w[2] * c);
+        QVERIFY2((fromWeights - centroid).norm() < 1e-12 * 10, qPrintable(QString("%1 %2").arg(fromWeights.x()).arg(fromWeights.y())));
+        QVERIFY(std::abs(w.sum() - 1.0) < 1e-12);
+    }
 }
 
 void TestProbeContact::frictionSticksBelowTheCone() {

@@ -54,17 +54,6 @@ void vertexNeighbours(const IndexedMesh& skin, std::vector<int>& start, std::vec
     }
 }
 
-// Barycentric weights of a point in the plane of triangle abc.
-Eigen::Vector3d barycentricOf(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                              const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    const double twice = n.squaredNorm();
-    if (!(twice > 0.0))
-        return {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    const double u = (c - b).cross(p - b).dot(n) / twice, v = (a - c).cross(p - c).dot(n) / twice;
-    return {u, v, 1.0 - u - v};
-}
-
 } // namespace
 
 ProbeContact::ProbeContact(const IndexedMesh& restSkin, const Embedding& embedding,
@@ -329,10 +318,10 @@ void ProbeContact::orderByDepth(const Eigen::VectorXd& x, const Eigen::Vector3d&
         const Eigen::Vector3d& b = skinVertex(x, p.vertex[1], p.element[1]);
         const Eigen::Vector3d& c = skinVertex(x, p.vertex[2], p.element[2]);
         // Touching within the margin only: the sphere's disc misses the triangle.
-        const DiscCut cut = p.distance < radius ? triangleDiscCut(a, b, c, centre, planeRadius)
-                                                : DiscCut{0.0, p.closest.point};
-        touches_.push_back({t, p.closest.barycentric, barycentricOf(cut.centroid, a, b, c),
-                            p.depth, cut.area, 0.5 * p.twiceArea});
+        const DiscCut cut = p.distance < radius
+                                ? triangleDiscCut(a, b, c, centre, planeRadius)
+                                : DiscCut{0.0, p.closest.point, p.closest.barycentric};
+        touches_.push_back({t, p.closest.barycentric, cut.weights, p.depth, cut.area, 0.5 * p.twiceArea});
     }
     // Only the reachable ones are ordered: most candidates are beyond reach.
     const double reach = kContactMargin * radius + 4.0 * deepest;
