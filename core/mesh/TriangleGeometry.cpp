@@ -131,13 +131,14 @@ DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, cons
     };
     const Eigen::Vector2d pa = planar(a), pb = planar(b), pc = planar(c);
     // Barycentric weights of a point of the plane from the planar corners
-    // (their signed areas are positive inside: the frame turns as abc does).
+    // (their signed areas are positive inside: the frame turns as abc does),
+    // over twice the area from 3D, which a sliver's planar corners would lose
+    // to cancellation.
     auto weightsOf = [&](const Eigen::Vector2d& q) {
         auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
             return u.x() * v.y() - u.y() * v.x();
         };
-        const double whole = cross(pb - pa, pc - pa);
-        const double u = cross(pb - q, pc - q) / whole, v = cross(pc - q, pa - q) / whole;
+        const double u = cross(pb - q, pc - q) / twiceArea, v = cross(pc - q, pa - q) / twiceArea;
         return Eigen::Vector3d(u, v, 1.0 - u - v);
     };
     result.weights = weightsOf(Eigen::Vector2d::Zero());

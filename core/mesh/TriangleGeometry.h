@@ -24,7 +24,9 @@ ClosestPoint closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vecto
 // edge), summed.
 struct DiscCut {
     double area = 0.0;
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero(); // in the plane; the centre if area is 0
+    // In the plane; if area is 0, the centre projected onto it (the centre
+    // itself for a triangle without a plane).
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     Eigen::Vector3d weights{1.0 / 3, 1.0 / 3, 1.0 / 3}; // of the centroid in a, b, c (a third each without a plane)
 };
 DiscCut triangleDiscCut(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,

@@ -24,6 +24,13 @@ constexpr double kRankTolerance = 1e-10;
 // of one's basis outside the other is below a billionth of it (squared here).
 constexpr double kSpanTolerance = 1e-18;
 
+// A rank is clean when what the pivoted factorisation leaves out of G (the
+// trace of what remains) is below this fraction of G's trace: the rows span
+// their rank's directions and nothing weaker but round-off. Only then is a
+// set nested in another of the same rank sure to span the same space (a
+// direction just below the rank tolerance would tilt it by up to 1e-5).
+constexpr double kCleanRank = 1e-14;
+
 // G = P L L^T P^T for the symmetric positive semi-definite G, stopping at the
 // first pivot below `tolerance` times the largest: writes the k x r factor
 // P L into `basis` and returns the rank r. Left-looking: a step computes one
@@ -251,14 +258,16 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
     // flat one (whose vertices weigh a cell's upper and lower corners in the
     // same ratio, rank k / 2) the sets that grow and shrink within its cells.
     // A set within the factored one, or around it, spans a space within or
-    // around its span; of the same rank, it is the same span: a contact that
-    // grows or shrinks by a ring of vertices needs no test of its span.
+    // around its span; of the same clean rank, it is the same span: a contact
+    // that grows or shrinks by a ring of vertices needs no test of its span.
+    // Always against the set factored, so that no chain of such steps drifts.
     const bool full = rank == k;
+    const bool clean = pivots_.head(k).sum() <= kCleanRank * G.trace();
+    const bool nestedInFactored = clean && factoredClean_ &&
+                                  (nested(vertices_, factoredVertices_) || nested(factoredVertices_, vertices_));
     if (rank > 0 && rank == factoredRank_ && nodes_ == factoredNodes_ &&
-        (full || nested(vertices_, factoredVertices_) || nested(factoredVertices_, vertices_) ||
-         sameSpan(candidate_.topLeftCorner(k, rank)))) {
+        (full || nestedInFactored || sameSpan(candidate_.topLeftCorner(k, rank)))) {
         rank_ = rank;
-        factoredVertices_ = vertices_;
         return;
     }
     rank_ = rank;
@@ -270,6 +279,7 @@ void StepResponse::prepare(const RestPreconditioner& restSystem,
     factoredNodes_ = nodes_;
     factoredRank_ = rank;
     factoredVertices_ = vertices_;
+    factoredClean_ = clean;
     if (!full)
         orthonormalise(basis_.topLeftCorner(k, rank));
     // C_:K in K's order, contiguous: the frame's move is then one product.

@@ -83,6 +83,7 @@ private:
     std::vector<int> factoredNodes_;    // the K, rank and a set of contact vertices
     Eigen::Index factoredRank_ = 0;     // (sorted) whose span system_ factors
     std::vector<int> factoredVertices_;
+    bool factoredClean_ = false;        // its rank clean (see kCleanRank)
     Eigen::MatrixXd gram_, candidate_, basis_, system_; // G, its factor, the Q factored, S
     Eigen::MatrixXd orthonormal_, overlap_, outside_;   // Q's span orthonormal; sameSpan's parts
     Eigen::MatrixXd component_, product_, reduced_; // S's parts: C^ab, C^ab Q, Q^T C^ab Q

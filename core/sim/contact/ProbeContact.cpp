@@ -343,8 +343,10 @@ bool ProbeContact::pushTriangle(Eigen::VectorXd& x, int slot, const Eigen::Vecto
     const Probe& p = probes_[std::size_t(slot)];
     const auto& tri = skin_.triangles[std::size_t(candidates_[std::size_t(slot)])];
     if (!unchanged(p)) {
-        // Too far out to reach a pushed depth; the 1e-9 covers the round-off of the bound.
-        if (p.distance - movedSince(p) > (1.0 - kPushTolerance + 1e-9) * radius)
+        // Outside the sphere by more than anything can have moved it (the
+        // 1e-9 covers the round-off of the bound): neither in front nor, having
+        // come through, behind it.
+        if (p.distance - movedSince(p) > (1.0 + 1e-9) * radius)
             return false;
         probe(x, slot, centre, radius, stepMotion);
     }

@@ -2,7 +2,8 @@
 // The probe: a sphere tool that collides with the coarse object's skin
 // triangles, position based, with Coulomb friction (method.md, Pre-computation
 // step 2). After the dynamic step, each skin triangle near the tool whose
-// closest point lies inside the sphere is pushed out to the sphere's surface:
+// closest point lies inside the sphere (by more than a millionth of its
+// radius) is pushed out to the sphere's surface:
 // radially while the tool's centre is on the triangle's outward side or by an
 // edge, and along the triangle's inward normal once the centre has crossed
 // its plane over its interior (never through to the far side). A correction at a point of a triangle goes
