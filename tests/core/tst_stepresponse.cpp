@@ -112,11 +112,11 @@ void TestStepResponse::keptFactorAnswersAsAFreshOne() {
                 v.push_back(i);
         return v;
     };
-    // Each set against the factor kept from the ones before: a set within
-    // the factored one, another of the same span that is not (the span
-    // tested), one around it of the same rank, one around it of a higher rank
-    // and one within it of a lower rank (both factored again), then other
-    // spans.
+    // Each set against the factor kept from the ones before: two sets within
+    // the factored one and the factored one again (kept, no span test), one
+    // around it of a higher rank and one within that of a lower rank (both
+    // factored again), then the same K and rank with another span (the span
+    // test refuses it) and other ranks.
     const std::vector<std::pair<const char*, std::vector<int>>> sets = {
         {"flat, mid-layer", range(0, 36)},
         {"flat, mid-layer, one vertex fewer", range(0, 36, 14)},
